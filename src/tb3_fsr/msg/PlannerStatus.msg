@@ -1,0 +1,17 @@
+# Outcome of one planning request (published on /planner/status).
+uint8 OK=0
+uint8 START_OCCUPIED=1
+uint8 GOAL_OCCUPIED=2
+uint8 OUTSIDE_MAP=3
+uint8 INVALID_REQUEST=4
+uint8 NO_PATH=5
+uint8 TIMEOUT=6
+uint8 NO_MAP=7
+
+Header header
+uint8 code
+string message
+string planner             # e.g. birrt, ompl_rrtconnect
+float64 planning_time_ms   # time spent planning this request
+float64 length             # m, length of the returned path (0 when none)
+uint32 node_count          # vertices in all trees / roadmaps

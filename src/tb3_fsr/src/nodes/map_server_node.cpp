@@ -1,0 +1,47 @@
+// map_server work-alike: `rosrun tb3_fsr map_server FILE.yaml` publishes the map latched on /map and
+// /map_metadata and serves static_map (nav_msgs/GetMap).
+#include <nav_msgs/GetMap.h>
+#include <nav_msgs/MapMetaData.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+
+#include "tb3_fsr/conversions.h"
+#include "tb3_fsr/map_io.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "map_server");
+  std::vector<std::string> args;
+  ros::removeROSArgs(argc, argv, args);
+  if (args.size() != 2) {
+    ROS_FATAL("usage: map_server MAP.yaml");
+    return 2;
+  }
+  // Load before contacting the master, so a bad map fails at once and publishes nothing.
+  nav_msgs::OccupancyGrid map;
+  try {
+    map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1]));
+  } catch (const tb3_fsr::MapLoadError& e) {
+    ROS_FATAL("map_server: %s", e.what());
+    return 1;
+  }
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  const std::string frame_id = pnh.param<std::string>("frame_id", "map");
+  map.header.frame_id = frame_id;
+  map.header.stamp = ros::Time::now();
+  map.info.map_load_time = map.header.stamp;
+
+  ros::Publisher map_pub = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  ros::Publisher meta_pub = nh.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
+  ros::ServiceServer service = nh.advertiseService<nav_msgs::GetMap::Request, nav_msgs::GetMap::Response>(
+      "static_map", [&map](nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res) {
+        res.map = map;
+        return true;
+      });
+  meta_pub.publish(map.info);
+  map_pub.publish(map);
+  ROS_INFO("map_server: %s: %ux%u cells at %.3f m/cell, origin (%.3f, %.3f)", args[1].c_str(), map.info.width,
+           map.info.height, map.info.resolution, map.info.origin.position.x, map.info.origin.position.y);
+  ros::spin();
+  return 0;
+}
