@@ -14,4 +14,5 @@ float64 position_error     # m, to the final goal
 float64 heading_error      # rad, to the goal yaw
 uint32 steps               # control steps since the plan arrived
 uint32 limited_steps       # of which the velocity limiter was active
+float64 lower_bound_time   # s, lower bound of the time to goal for this plan from the pose it arrived at
 string message             # reason for FAILED, or a short description
