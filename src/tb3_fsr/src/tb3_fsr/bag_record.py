@@ -1,0 +1,108 @@
+"""Reads a mission bag (simulated or from a real robot) into plain arrays and messages for the analysis.
+
+Times are seconds in the bag's own clock: header stamps where a message has one, the record time otherwise
+(simulated time when the recorder ran with use_sim_time, wall time on a real robot). Topics a bag lacks stay
+empty, so a real robot's bag without /base_pose_ground_truth or /collision still reads."""
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import rosbag
+
+TOPICS = ("/odom", "/cmd_vel", "/plan", "/base_pose_ground_truth", "/scan", "/tf", "/tf_static", "/map",
+          "/costmap", "/planner/markers", "/planner/status", "/controller/reference", "/controller/status",
+          "/collision")
+
+
+def yaw_of(q):
+    """Yaw of a geometry_msgs/Quaternion, rad in (-pi, pi]."""
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def normalize_angle(a):
+    """Angle wrapped to (-pi, pi], like tb3_fsr::normalizeAngle."""
+    a = math.fmod(a + math.pi, 2.0 * math.pi)
+    if a <= 0.0:
+        a += 2.0 * math.pi
+    return a - math.pi
+
+
+def _stamp(msg, t):
+    stamp = getattr(getattr(msg, "header", None), "stamp", None)
+    return stamp.to_sec() if stamp is not None and not stamp.is_zero() else t.to_sec()
+
+
+def _pose_rows(samples):
+    """[(t, Odometry)] -> array of rows (t, x, y, theta)."""
+    rows = [(t, m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m.pose.pose.orientation))
+            for t, m in samples]
+    return np.array(rows, dtype=float).reshape(-1, 4)
+
+
+@dataclass
+class BagRecord:
+    path: str
+    topics: set = field(default_factory=set)      # topics that hold at least one message
+    grid: object = None                            # last /map (nav_msgs/OccupancyGrid)
+    costmap: object = None                         # last /costmap
+    markers: dict = field(default_factory=dict)    # (ns, id) -> Marker, after applying every MarkerArray
+    plans: list = field(default_factory=list)      # [(t, nav_msgs/Path)]
+    planner_status: list = field(default_factory=list)     # [(t, PlannerStatus)]
+    controller_status: list = field(default_factory=list)  # [(t, ControllerStatus)]
+    reference: list = field(default_factory=list)          # [(t, ControllerReference)]
+    cmd_vel: np.ndarray = None        # rows (t, v, omega)
+    ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
+    odom: np.ndarray = None           # rows (t, x, y, theta) in odom
+    collision: np.ndarray = None      # rows (t, 0|1)
+    scan_count: int = 0
+    start_time: float = None
+    end_time: float = None
+
+
+def _apply_markers(markers, array):
+    for m in array.markers:
+        if m.action == 3:  # DELETEALL
+            markers.clear()
+        elif m.action == 2:  # DELETE
+            markers.pop((m.ns, m.id), None)
+        else:
+            markers[(m.ns, m.id)] = m
+
+
+def read_bag(path):
+    """Reads every analysed topic of the bag at `path`; raises IOError/ROSBagException on an unreadable file."""
+    rec = BagRecord(path=path)
+    cmd, gt, odom, coll = [], [], [], []
+    with rosbag.Bag(path) as bag:
+        rec.start_time, rec.end_time = bag.get_start_time(), bag.get_end_time()
+        for topic, msg, t in bag.read_messages(topics=list(TOPICS)):
+            rec.topics.add(topic)
+            if topic == "/cmd_vel":
+                cmd.append((t.to_sec(), msg.linear.x, msg.angular.z))
+            elif topic == "/base_pose_ground_truth":
+                gt.append((_stamp(msg, t), msg))
+            elif topic == "/odom":
+                odom.append((_stamp(msg, t), msg))
+            elif topic == "/collision":
+                coll.append((t.to_sec(), 1.0 if msg.data else 0.0))
+            elif topic == "/map":
+                rec.grid = msg
+            elif topic == "/costmap":
+                rec.costmap = msg
+            elif topic == "/planner/markers":
+                _apply_markers(rec.markers, msg)
+            elif topic == "/plan":
+                rec.plans.append((_stamp(msg, t), msg))
+            elif topic == "/planner/status":
+                rec.planner_status.append((_stamp(msg, t), msg))
+            elif topic == "/controller/status":
+                rec.controller_status.append((_stamp(msg, t), msg))
+            elif topic == "/controller/reference":
+                rec.reference.append((_stamp(msg, t), msg))
+            elif topic == "/scan":
+                rec.scan_count += 1
+    rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
+    rec.ground_truth = _pose_rows(gt)
+    rec.odom = _pose_rows(odom)
+    rec.collision = np.array(coll, dtype=float).reshape(-1, 2)
+    return rec

@@ -1,0 +1,152 @@
+"""The numbers of one mission run (metrics.json): which plan was driven, how well and how fast.
+
+A run is the last plan in the bag. Fields that need a topic the bag lacks (ground truth and /collision on a
+real robot, the controller's status before a controller ran) are None, written as null."""
+import math
+
+import numpy as np
+
+from tb3_fsr.bag_record import normalize_angle, yaw_of
+
+GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
+FAILED = 4
+IDLE = 0
+PLANNER_OK = 0     # tb3_fsr/PlannerStatus
+
+
+def _stamp_key(stamp):
+    return (stamp.secs, stamp.nsecs)
+
+
+def path_length(path):
+    """Length of the polyline through the poses of a nav_msgs/Path, m."""
+    p = [(s.pose.position.x, s.pose.position.y) for s in path.poses]
+    return float(sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(p, p[1:])))
+
+
+def plan_goal(path):
+    """(x, y, theta) of the last pose of a plan."""
+    last = path.poses[-1].pose
+    return last.position.x, last.position.y, yaw_of(last.orientation)
+
+
+class Run:
+    """The slice of a BagRecord that belongs to its last plan."""
+
+    def __init__(self, rec):
+        self.rec = rec
+        self.plan = rec.plans[-1][1] if rec.plans and rec.plans[-1][1].poses else None
+        plan_key = _stamp_key(self.plan.header.stamp) if self.plan else None
+        # Statuses of this plan, matched by its stamp (the controller echoes it in plan_stamp).
+        self.status = [(t, s) for t, s in rec.controller_status
+                       if plan_key is not None and _stamp_key(s.plan_stamp) == plan_key]
+        active = [t for t, s in self.status if s.state != IDLE]
+        if active:
+            self.arrival = active[0]
+        elif self.plan is not None:
+            self.arrival = rec.plans[-1][0]
+        else:
+            self.arrival = rec.start_time
+        self.reached_at = next((t for t, s in self.status if s.state == GOAL_REACHED), None)
+        self.failed = next((s for t, s in self.status if s.state == FAILED), None)
+
+    def controller(self):
+        for _, s in reversed(self.status or self.rec.controller_status):
+            if s.controller:
+                return s.controller
+        for _, r in reversed(self.rec.reference):
+            if r.controller:
+                return r.controller
+        return None
+
+    def planner_status(self):
+        """The last planner status published before (or with) the plan: the one that produced it."""
+        if not self.rec.planner_status:
+            return None
+        limit = self.rec.plans[-1][0] if self.plan is not None else math.inf
+        before = [s for t, s in self.rec.planner_status if t <= limit + 1e-6]
+        return (before or [self.rec.planner_status[-1][1]])[-1]
+
+
+def _max_or_none(values):
+    return float(np.max(values)) if len(values) else None
+
+
+def compute_metrics(rec, burger, wall_time_s=None):
+    """Flat dict of the run's metrics (see module docstring)."""
+    run = Run(rec)
+    status = run.planner_status()
+    m = {"bag": rec.path, "controller": run.controller()}
+    m["goal_reached"] = run.reached_at is not None
+    m["failure"] = run.failed.message if run.failed is not None else None
+    m["planner"] = status.planner if status is not None else None
+    m["planner_code"] = int(status.code) if status is not None else None
+    m["planner_message"] = status.message if status is not None else None
+    m["path_length_m"] = path_length(run.plan) if run.plan is not None else None
+    m["path_vertices"] = len(run.plan.poses) if run.plan is not None else 0
+    m["planning_time_ms"] = float(status.planning_time_ms) if status is not None else None
+    m["node_count"] = int(status.node_count) if status is not None else None
+    m["time_to_goal_s"] = run.reached_at - run.arrival if run.reached_at is not None else None
+    bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
+    m["lower_bound_time_s"] = float(bounds[0]) if bounds else None
+
+    gt = rec.ground_truth
+    if run.plan is not None and len(gt):
+        gx, gy, gth = plan_goal(run.plan)
+        m["final_position_error_m"] = float(math.hypot(gt[-1, 1] - gx, gt[-1, 2] - gy))
+        m["final_heading_error_rad"] = abs(normalize_angle(gt[-1, 3] - gth))
+    else:
+        m["final_position_error_m"] = m["final_heading_error_rad"] = None
+    last = run.status[-1][1] if run.status else None
+    m["controller_position_error_m"] = float(last.position_error) if last is not None else None
+    m["controller_heading_error_rad"] = abs(float(last.heading_error)) if last is not None else None
+    m["limited_steps"] = int(last.limited_steps) if last is not None else None
+    m["control_steps"] = int(last.steps) if last is not None else None
+
+    v, w = rec.cmd_vel[:, 1], rec.cmd_vel[:, 2]
+    m["cmd_vel_count"] = int(len(v))
+    m["max_abs_v"] = _max_or_none(np.abs(v))
+    m["max_abs_omega"] = _max_or_none(np.abs(w))
+    m["max_wheel_speed"] = _max_or_none(burger.wheel_rim_speed(v, w))
+    m["cmd_vel_within_limits"] = bool(
+        np.all(np.abs(v) <= burger.max_linear + 1e-9) and np.all(np.abs(w) <= burger.max_angular + 1e-9)
+        and np.all(burger.wheel_rim_speed(v, w) <= burger.max_wheel_rim + 1e-9)) if len(v) else None
+
+    c = rec.collision[:, 1] if len(rec.collision) else None
+    m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
+    m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
+    m["sim_duration_s"] = (rec.end_time - rec.start_time) if rec.end_time is not None else None
+    return m
+
+
+# Columns of the summary table: (field, heading, format).
+SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
+           ("path_length_m", "path m", "%.2f"), ("planning_time_ms", "plan ms", "%.1f"),
+           ("time_to_goal_s", "time s", "%.1f"), ("lower_bound_time_s", "bound s", "%.1f"),
+           ("final_position_error_m", "err mm", None), ("final_heading_error_rad", "err deg", None),
+           ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
+           ("max_wheel_speed", "wheel max", "%.4f"), ("collisions", "coll.", "%d"),
+           ("wall_time_s", "wall s", "%.1f"))
+
+
+def _cell(m, key, fmt):
+    value = m.get(key)
+    if value is None:
+        return "-"
+    if key == "final_position_error_m":
+        return "%.2f" % (1000.0 * value)
+    if key == "final_heading_error_rad":
+        return "%.3f" % math.degrees(value)
+    return fmt % value
+
+
+def summary_table(rows, names=None):
+    """Plain-text table, one line per metrics dict (names: first column labels, e.g. run folders)."""
+    head = ["run"] if names else []
+    head += [h for _, h, _ in SUMMARY]
+    body = []
+    for i, m in enumerate(rows):
+        body.append(([names[i]] if names else []) + [_cell(m, k, f) for k, _, f in SUMMARY])
+    widths = [max(len(r[c]) for r in [head] + body) for c in range(len(head))]
+    fmt = lambda r: "  ".join(s.rjust(w) for s, w in zip(r, widths))
+    return "\n".join([fmt(head), fmt(["-" * w for w in widths])] + [fmt(r) for r in body])

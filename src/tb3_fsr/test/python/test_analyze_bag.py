@@ -1,0 +1,250 @@
+"""analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
+three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
+/collision (a real robot's bag), a tracking-controller run, and unreadable input."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+rosbag = pytest.importorskip("rosbag")
+rospy = pytest.importorskip("rospy")
+from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
+from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
+from sensor_msgs.msg import LaserScan  # noqa: E402
+from std_msgs.msg import Bool  # noqa: E402
+from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
+
+msg = pytest.importorskip("tb3_fsr.msg")
+from tb3_fsr.burger import load_burger  # noqa: E402
+from tb3_fsr.bag_record import normalize_angle  # noqa: E402
+
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "analyze_bag")
+BURGER = load_burger()
+DT = 0.01
+PLAN = [(0.5, 0.5, 0.0), (1.5, 0.5, 0.0), (1.5, 1.5, math.pi / 2)]  # x, y, yaw (sparse /plan vertices)
+T_PLAN = 2.0          # simulated second at which the plan is published and arrives
+LOWER_BOUND = 9.25    # what the controller reports as ControllerStatus.lower_bound_time
+PLANNING_MS = 12.5
+
+
+def quat(yaw):
+    from geometry_msgs.msg import Quaternion
+    return Quaternion(0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+def stamp(t):
+    return rospy.Time.from_sec(t)
+
+
+def grid_msg(t, costmap=False):
+    g = OccupancyGrid()
+    g.header.frame_id, g.header.stamp = "map", stamp(t)
+    g.info.resolution, g.info.width, g.info.height = 0.05, 40, 40
+    g.info.origin.position.x = g.info.origin.position.y = 0.0
+    g.info.origin.orientation.w = 1.0
+    data = np.zeros((40, 40), dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = 100   # walls
+    data[25:, 20:24] = -1                                      # unknown patch
+    if costmap:
+        data[data == 0] = 0
+        data[1:3, 1:-1] = 60                                    # inflation along the lower wall
+    g.data = data.flatten().tolist()
+    return g
+
+
+def pose2d(x, y, th):
+    p = msg.ControllerReference().pose
+    p.x, p.y, p.theta = x, y, th
+    return p
+
+
+def drive(controller):
+    """Turn-then-go unicycle through PLAN within the Burger's limits; yields (t, x, y, th, v, w, wp)."""
+    x, y, th = PLAN[0]
+    t = T_PLAN
+    for wp in range(1, len(PLAN)):
+        gx, gy, gth = PLAN[wp]
+        while True:
+            rho = math.hypot(gx - x, gy - y)
+            err = normalize_angle((math.atan2(gy - y, gx - x) if rho > 0.002 else gth) - th)
+            if rho <= 0.002 and abs(err) < 0.002:
+                break
+            w = max(-BURGER.max_angular, min(BURGER.max_angular, 3.0 * err))
+            v = min(BURGER.max_linear, 0.8 * rho) if abs(err) < 0.1 and rho > 0.002 else 0.0
+            scale = min(1.0, BURGER.max_wheel_rim / max(1e-12, BURGER.wheel_rim_speed(v, w)))
+            v, w = v * scale, w * scale
+            yield t, x, y, th, v, w, wp
+            x += v * DT * math.cos(th)
+            y += v * DT * math.sin(th)
+            th = normalize_angle(th + w * DT)
+            t += DT
+    yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
+
+
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
+    """Records one synthetic run; returns the facts the analysis must recover."""
+    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
+    plan_stamp = stamp(T_PLAN)
+    with rosbag.Bag(path, "w") as bag:
+        bag.write("/map", grid_msg(0.0), stamp(0.0))
+        bag.write("/costmap", grid_msg(0.5, costmap=True), stamp(0.5))
+        trees = MarkerArray()
+        for i, (ns, col) in enumerate((("start_tree", (0.0, 0.6, 0.0)), ("goal_tree", (0.8, 0.0, 0.8)))):
+            m = Marker(ns=ns, id=i, type=Marker.LINE_LIST, action=Marker.ADD)
+            m.header.frame_id = "map"
+            m.pose.orientation.w = 1.0
+            m.scale.x = 0.01
+            m.color.r, m.color.g, m.color.b, m.color.a = col + (1.0,)
+            m.points = [Point(0.5 + 0.1 * k, 0.5 + 0.05 * i, 0) for k in range(8)]
+            trees.markers.append(m)
+        bag.write("/planner/markers", MarkerArray(markers=[Marker(action=Marker.DELETEALL)]), stamp(1.9))
+        bag.write("/planner/markers", trees, stamp(T_PLAN))
+        st = msg.PlannerStatus(code=msg.PlannerStatus.OK, message="ok", planner="birrt",
+                               planning_time_ms=PLANNING_MS, length=2.0, node_count=57)
+        st.header.stamp = plan_stamp
+        bag.write("/planner/status", st, plan_stamp)
+        path_msg = Path()
+        path_msg.header.frame_id, path_msg.header.stamp = "map", plan_stamp
+        for x, y, yaw in PLAN:
+            ps = PoseStamped()
+            ps.header = path_msg.header
+            ps.pose.position.x, ps.pose.position.y, ps.pose.orientation = x, y, quat(yaw)
+            path_msg.poses.append(ps)
+        bag.write("/plan", path_msg, plan_stamp)
+
+        last = None
+        for k, (t, x, y, th, v, w, wp) in enumerate(drive(controller)):
+            final = wp == len(PLAN) - 1 and v == 0.0 and w == 0.0
+            gx, gy, gth = PLAN[wp]
+            if ground_truth:
+                for topic in ("/odom", "/base_pose_ground_truth"):
+                    o = Odometry()
+                    o.header.stamp, o.header.frame_id = stamp(t), "map" if "truth" in topic else "odom"
+                    o.pose.pose.position.x, o.pose.pose.position.y = x, y
+                    o.pose.pose.orientation = quat(th)
+                    bag.write(topic, o, stamp(t))
+                if k % 10 == 0 or collision_at is not None:
+                    hit = collision_at is not None and collision_at <= t < collision_at + 0.05
+                    bag.write("/collision", Bool(data=hit), stamp(t))
+            if k % 20 == 0:
+                bag.write("/scan", LaserScan(ranges=[1.0] * 360), stamp(t))
+            ref = msg.ControllerReference(controller=controller)
+            ref.header.stamp, ref.header.frame_id = stamp(t), "map"
+            ref.pose, ref.desired = pose2d(x, y, th), pose2d(gx, gy, gth)
+            b = 0.05 if controller == "iofl" else 0.0
+            ref.b_point = Point(x + b * math.cos(th), y + b * math.sin(th), 0)
+            ref.b_reference = Point(gx, gy, 0) if b == 0.0 else Point(x + 0.06, y + 0.01, 0)
+            ref.rho = ref.position_error = math.hypot(gx - x, gy - y)
+            ref.heading_error = normalize_angle(th - gth)
+            ref.b_error = math.hypot(ref.b_point.x - ref.b_reference.x, ref.b_point.y - ref.b_reference.y)
+            ref.command = Twist()
+            ref.command.linear.x, ref.command.angular.z = v, w
+            bag.write("/controller/reference", ref, stamp(t))
+            if not final:
+                bag.write("/cmd_vel", ref.command, stamp(t))
+                facts["max_v"] = max(facts["max_v"], abs(v))
+                facts["max_w"] = max(facts["max_w"], abs(w))
+                facts["max_rim"] = max(facts["max_rim"], abs(v) + 0.08 * abs(w))
+            if k % 50 == 0 or final:
+                cs = msg.ControllerStatus(controller=controller, plan_stamp=plan_stamp, waypoint_index=wp,
+                                          steps=k, lower_bound_time=LOWER_BOUND)
+                cs.state = msg.ControllerStatus.GOAL_REACHED if final else msg.ControllerStatus.TRACKING
+                cs.position_error, cs.heading_error = ref.position_error, ref.heading_error
+                cs.header.stamp = stamp(t)
+                bag.write("/controller/status", cs, stamp(t))
+            last = (t, x, y, th)
+    t, x, y, th = last
+    gx, gy, gth = PLAN[-1]
+    facts.update(reached=t, err=math.hypot(x - gx, y - gy), herr=abs(normalize_angle(th - gth)))
+    return facts
+
+
+def analyze(bag, out, *extra):
+    return subprocess.run([sys.executable, SCRIPT, bag, "--out", out] + list(extra),
+                          capture_output=True, text=True, timeout=120)
+
+
+def load(out):
+    with open(os.path.join(out, "metrics.json")) as f:
+        return json.load(f)
+
+
+def assert_figures(out, names, exts=("png",)):
+    for name in names:
+        for ext in exts:
+            p = os.path.join(out, "%s.%s" % (name, ext))
+            assert os.path.getsize(p) > 5000, p
+            with open(p, "rb") as f:
+                head = f.read(8)
+            assert head.startswith(b"\x89PNG" if ext == "png" else b"%PDF"), p
+
+
+FIGS = ("fig_x", "fig_y", "fig_error", "fig_velocity", "top_view")
+
+
+def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
+    bag = str(tmp_path / "run.bag")
+    facts = write_bag(bag, collision_at=3.0)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out, "--pdf", "--wall-time", "4.5")
+    assert r.returncode == 0, r.stderr
+    assert "posture" in r.stdout and "err mm" in r.stdout   # the summary table
+    assert_figures(out, FIGS, ("png", "pdf"))
+    m = load(out)
+    assert m["controller"] == "posture" and m["goal_reached"] is True and m["failure"] is None
+    assert m["path_length_m"] == pytest.approx(2.0, abs=1e-9)
+    assert m["planning_time_ms"] == pytest.approx(PLANNING_MS)
+    assert m["planner"] == "birrt" and m["node_count"] == 57 and m["path_vertices"] == 3
+    # The first TRACKING status is stamped when the plan arrived (T_PLAN).
+    assert m["time_to_goal_s"] == pytest.approx(facts["reached"] - T_PLAN, abs=1e-6)
+    assert m["time_to_goal_s"] > m["path_length_m"] / BURGER.max_linear
+    assert m["lower_bound_time_s"] == pytest.approx(LOWER_BOUND)
+    assert m["final_position_error_m"] == pytest.approx(facts["err"], abs=1e-9)
+    assert m["final_position_error_m"] < 0.005
+    assert m["final_heading_error_rad"] == pytest.approx(facts["herr"], abs=1e-9)
+    assert m["max_abs_v"] == pytest.approx(facts["max_v"]) and 0.2 < m["max_abs_v"] <= BURGER.max_linear
+    assert m["max_abs_omega"] == pytest.approx(facts["max_w"])
+    assert m["max_wheel_speed"] == pytest.approx(facts["max_rim"])
+    assert m["cmd_vel_within_limits"] is True
+    assert m["collisions"] == 1
+    assert m["wall_time_s"] == pytest.approx(4.5)
+    assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
+
+
+def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
+    bag = str(tmp_path / "robot.bag")
+    write_bag(bag, ground_truth=False)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    assert_figures(out, FIGS)
+    m = load(out)
+    for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s"):
+        assert m[key] is None, key
+    assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
+    assert m["time_to_goal_s"] > 0 and m["max_abs_v"] > 0
+
+
+def test_tracking_controller_run(tmp_path):
+    bag = str(tmp_path / "iofl.bag")
+    write_bag(bag, controller="iofl")
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    assert_figures(out, FIGS)
+    m = load(out)
+    assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
+
+
+def test_bad_input_is_a_clear_error(tmp_path):
+    r = analyze(str(tmp_path / "absent.bag"), str(tmp_path / "out"))
+    assert r.returncode == 2 and "no such bag" in r.stderr
+    junk = tmp_path / "junk.bag"
+    junk.write_text("not a bag\n")
+    r = analyze(str(junk), str(tmp_path / "out"))
+    assert r.returncode == 2 and "cannot read" in r.stderr
+    assert not os.path.exists(tmp_path / "out" / "metrics.json")
