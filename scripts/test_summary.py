@@ -32,11 +32,16 @@ def summarise(folder):
     totals = [0, 0, 0]
     for dirpath, _, files in os.walk(folder):
         for name in sorted(files):
-            # rostest writes rosunit-*.xml per test node and repeats it in rostest-*.xml (which also holds
-            # the failure of a node that never reported): count the latter only.
-            if name.endswith(".xml") and not name.startswith("rosunit-"):
-                for i, n in enumerate(count_file(os.path.join(dirpath, name))):
-                    totals[i] += n
+            if not name.endswith(".xml"):
+                continue
+            passed, failed, skipped = count_file(os.path.join(dirpath, name))
+            # rostest writes each test node's cases to rosunit-*.xml and one case per node to rostest-*.xml,
+            # which fails only when the node itself never reported: count only those failures from it.
+            if name.startswith("rostest-"):
+                passed = skipped = 0
+            totals[0] += passed
+            totals[1] += failed
+            totals[2] += skipped
     return tuple(totals)
 
 

@@ -50,7 +50,9 @@ def test_no_tests_is_a_failure(tmp_path):
     assert test_summary.main(["x", str(tmp_path)]) == 1
 
 
-def test_rosunit_duplicates_are_not_counted(tmp_path):
-    write(tmp_path, "rosunit-node.xml", '<testsuite><testcase name="a"/><testcase name="b"/></testsuite>')
+def test_rostest_counts_node_cases_and_nodes_that_never_reported(tmp_path):
+    write(tmp_path, "rosunit-node.xml", '<testsuite><testcase name="a"/><testcase name="b"><failure/></testcase>'
+                                        '</testsuite>')
     write(tmp_path, "rostest-node.xml", '<testsuite><testcase name="node"/></testsuite>')
-    assert test_summary.summarise(str(tmp_path)) == (1, 0, 0)
+    write(tmp_path, "rostest-silent.xml", '<testsuite><testcase name="silent"><failure/></testcase></testsuite>')
+    assert test_summary.summarise(str(tmp_path)) == (1, 2, 0)
