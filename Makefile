@@ -1,22 +1,7 @@
-# Front door of the workspace. Every target sets up (installs missing Debian packages, builds) first.
-.PHONY: all setup build demo test bench maps clean
-
-all: build
-
-setup build:
-	@scripts/setup
-
-demo: setup
-	@scripts/demo
-
-test: setup
-	@scripts/run_tests
-
-bench: setup
-	@scripts/bench
-
-maps: setup
-	@scripts/make_maps
-
+# Same targets as ./run (which needs no make on a fresh machine).
+.PHONY: all setup demo test bench maps clean
+all: setup
+setup demo test bench maps:
+	@./run $@
 clean:
 	rm -rf build devel install .scratch
