@@ -3,28 +3,16 @@
 Times are seconds in the bag's own clock: header stamps where a message has one, the record time otherwise
 (simulated time when the recorder ran with use_sim_time, wall time on a real robot). Topics a bag lacks stay
 empty, so a real robot's bag without /base_pose_ground_truth or /collision still reads."""
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 import rosbag
 
+from tb3_fsr.pose2d import yaw_of
+
 TOPICS = ("/odom", "/cmd_vel", "/plan", "/base_pose_ground_truth", "/scan", "/tf", "/tf_static", "/map",
           "/costmap", "/planner/markers", "/planner/status", "/controller/reference", "/controller/status",
           "/collision")
-
-
-def yaw_of(q):
-    """Yaw of a geometry_msgs/Quaternion, rad in (-pi, pi]."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def normalize_angle(a):
-    """Angle wrapped to (-pi, pi], like tb3_fsr::normalizeAngle."""
-    a = math.fmod(a + math.pi, 2.0 * math.pi)
-    if a <= 0.0:
-        a += 2.0 * math.pi
-    return a - math.pi
 
 
 def _stamp(msg, t):

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from tb3_fsr.bag_record import normalize_angle, yaw_of
+from tb3_fsr.pose2d import normalize_angle, yaw_of
 
 GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-from tb3_fsr.bag_record import yaw_of  # noqa: E402
+from tb3_fsr.pose2d import yaw_of  # noqa: E402
 from tb3_fsr.run_metrics import Run  # noqa: E402
 
 FIGURES = ("fig_x", "fig_y", "fig_error", "fig_velocity", "top_view")
