@@ -1,5 +1,54 @@
 <launch>
-  <!-- The headless demo. Grows into the full mission as the simulator, planner and controllers land. -->
+  <!-- The mission, headless by default: simulator on the bookstore world, map server with the bookstore map,
+       planner, one controller, the goal sent once the planner has the map, and a bag of the run.
+       roslaunch launch/demo.launch controller:=iofl rviz:=true goal_x:=... -->
+  <arg name="controller" default="posture" doc="posture | iofl"/>
+  <arg name="rviz" default="false"/>
+  <arg name="rviz_config" default="$(dirname)/../rviz/navigation.rviz"/>
+  <arg name="record" default="true"/>
+  <arg name="bag" default="$(dirname)/../results/demo/mission.bag" doc="absolute path of the recorded bag"/>
+  <arg name="world" default="$(find tb3_sim2d)/worlds/bookstore.yaml"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
-  <node pkg="tb3_fsr" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
+  <arg name="rate" default="10.0" doc="simulated seconds per wall second"/>
+  <arg name="start_x" default="-6.0"/>
+  <arg name="start_y" default="5.5"/>
+  <arg name="start_yaw" default="0.0"/>
+  <arg name="goal_x" default="6.0"/>
+  <arg name="goal_y" default="-5.5"/>
+  <arg name="goal_yaw" default="1.5708"/>
+  <arg name="seed" default="1" doc="planner RNG seed"/>
+  <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
+  <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
+
+  <param name="use_sim_time" value="true"/>
+
+  <include file="$(dirname)/navigation.launch">
+    <arg name="controller" value="$(arg controller)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="localizer" value="false"/>
+  </include>
+
+  <node pkg="tb3_sim2d" type="sim2d" name="sim2d" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="rate_factor" value="$(arg rate)"/>
+    <param name="start_x" value="$(arg start_x)"/>
+    <param name="start_y" value="$(arg start_y)"/>
+    <param name="start_yaw" value="$(arg start_yaw)"/>
+  </node>
+
+  <node pkg="tb3_fsr" type="mission_runner" name="mission_runner" required="$(arg exit_when_done)" output="screen">
+    <param name="goal_x" value="$(arg goal_x)"/>
+    <param name="goal_y" value="$(arg goal_y)"/>
+    <param name="goal_yaw" value="$(arg goal_yaw)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+        args="-O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
+              /planner/markers /planner/status /controller/reference /controller/status /collision"/>
+
+  <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>
