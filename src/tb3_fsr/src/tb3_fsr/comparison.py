@@ -1,0 +1,121 @@
+"""Statistics, table and figure of the single- versus multiple-connection comparison (compare_connections)."""
+from dataclasses import dataclass, field
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+@dataclass
+class ConnectionSet:
+    connections: int
+    seeds: list
+    results: list          # plan CLI JSON objects, one per seed
+    ok: list               # [(seed, result)] that planned
+    drives: list = field(default_factory=list)  # drive_plan JSON objects, one per ok result
+
+    def lengths(self):
+        return np.array([r["length"] for _, r in self.ok], dtype=float)
+
+    def planning_ms(self):
+        return np.array([r["time_ms"] for _, r in self.ok], dtype=float)
+
+    def times(self):
+        """Time to goal of every path the controller drove to the goal."""
+        return np.array([d["time"] for d in self.drives if d.get("reached")], dtype=float)
+
+    def reached(self):
+        return sum(1 for d in self.drives if d.get("reached"))
+
+    def as_dict(self):
+        return {"connections": self.connections, "seeds": self.seeds, "plans": self.results,
+                "drives": self.drives}
+
+
+def _stats(values):
+    if not len(values):
+        return None
+    return {"mean": float(np.mean(values)), "std": float(np.std(values)), "median": float(np.median(values)),
+            "min": float(np.min(values)), "max": float(np.max(values))}
+
+
+ROWS = (("path length [m]", "lengths", "%.2f"), ("time to goal [s]", "times", "%.1f"),
+        ("planning time [ms]", "planning_ms", "%.1f"))
+
+
+def _rows(sets):
+    rows = []
+    for label, getter, fmt in ROWS:
+        for s in sets:
+            st = _stats(getattr(s, getter)())
+            cells = [fmt % st[k] for k in ("mean", "std", "median", "min", "max")] if st else ["-"] * 5
+            rows.append([label, str(s.connections)] + cells)
+    return rows
+
+
+HEAD = ["quantity", "connections", "mean", "std", "median", "min", "max"]
+
+
+def table_text(sets):
+    rows = [HEAD] + _rows(sets)
+    w = [max(len(r[c]) for r in rows) for c in range(len(HEAD))]
+    lines = ["  ".join(c.rjust(wi) for c, wi in zip(r, w)) for r in rows]
+    lines.insert(1, "  ".join("-" * wi for wi in w))
+    counts = ", ".join("%d connection(s): %d/%d planned, %d/%d driven to the goal" % (
+        s.connections, len(s.ok), len(s.seeds), s.reached(), len(s.ok)) for s in sets)
+    return "\n".join(lines + [counts])
+
+
+def table_markdown(sets, args):
+    lines = ["Query (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f), seeds %d..%d, %s controller, shortcutting %s."
+             % (tuple(args.start) + tuple(args.goal) + (sets[0].seeds[0], sets[0].seeds[-1], args.controller,
+                                                         "on" if args.shortcut else "off (as in the seed)")),
+             "", "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
+    lines += ["| " + " | ".join(r) + " |" for r in _rows(sets)]
+    lines += [""] + ["%d connection(s): %d/%d seeds planned, %d driven to the goal." % (
+        s.connections, len(s.ok), len(s.seeds), s.reached()) for s in sets]
+    return "\n".join(lines) + "\n"
+
+
+def _map_image(map_yaml):
+    """(pixels, extent) of a map_server map, drawn as the picture it is (row 0 at the top)."""
+    import os
+    import yaml
+    with open(map_yaml) as f:
+        meta = yaml.safe_load(f)
+    pixels = plt.imread(os.path.join(os.path.dirname(os.path.abspath(map_yaml)), meta["image"]))
+    if pixels.ndim == 3:
+        pixels = pixels[..., :3].mean(axis=2)
+    h, w = pixels.shape
+    r = float(meta["resolution"])
+    x0, y0 = float(meta["origin"][0]), float(meta["origin"][1])
+    return pixels, (x0, x0 + w * r, y0, y0 + h * r)
+
+
+def plot_comparison(map_yaml, sets, args, path):
+    img, extent = _map_image(map_yaml)
+    fig, axes = plt.subplots(1, len(sets), figsize=(6.5 * len(sets), 6.8))
+    colors = ("tab:red", "tab:blue")
+    for ax, s, color in zip(axes, sets, colors):
+        ax.imshow(img, cmap="gray", extent=extent, interpolation="nearest")
+        for _, r in s.ok:
+            p = np.array(r["path"], dtype=float)
+            ax.plot(p[:, 0], p[:, 1], color=color, alpha=0.35, linewidth=1.1)
+        ax.plot(*args.start[:2], "o", color="tab:green", markersize=8, label="start")
+        ax.plot(*args.goal[:2], "*", color="gold", markeredgecolor="k", markersize=13, label="goal")
+        L, T = _stats(s.lengths()), _stats(s.times())
+        title = "%d connection%s: %d paths" % (s.connections, "" if s.connections == 1 else "s", len(s.ok))
+        if L:
+            title += "\nlength %.2f +/- %.2f m" % (L["mean"], L["std"])
+        if T:
+            title += ", time to goal %.1f +/- %.1f s" % (T["mean"], T["std"])
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_aspect("equal")
+        ax.legend(loc="lower left", fontsize=8)
+    fig.suptitle("BiRRT + A*: single versus multiple connection (%d seeds)" % len(sets[0].seeds))
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
