@@ -9,12 +9,13 @@
   <arg name="bag" default="$(dirname)/../results/demo/mission.bag" doc="absolute path of the recorded bag"/>
   <arg name="world" default="$(find tb3_sim2d)/worlds/bookstore.yaml"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
-  <arg name="rate" default="10.0" doc="simulated seconds per wall second"/>
-  <arg name="start_x" default="-6.0"/>
-  <arg name="start_y" default="5.5"/>
+  <arg name="rate" default="10.0" doc="real-time factor: simulated seconds per wall second (0: flat out)"/>
+  <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one. -->
+  <arg name="start_x" default="-6.5"/>
+  <arg name="start_y" default="6.3"/>
   <arg name="start_yaw" default="0.0"/>
-  <arg name="goal_x" default="6.0"/>
-  <arg name="goal_y" default="-5.5"/>
+  <arg name="goal_x" default="6.3"/>
+  <arg name="goal_y" default="-6.3"/>
   <arg name="goal_yaw" default="1.5708"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
@@ -29,13 +30,13 @@
     <arg name="localizer" value="false"/>
   </include>
 
-  <node pkg="tb3_sim2d" type="sim2d" name="sim2d" required="true">
-    <param name="world" value="$(arg world)"/>
-    <param name="rate_factor" value="$(arg rate)"/>
-    <param name="start_x" value="$(arg start_x)"/>
-    <param name="start_y" value="$(arg start_y)"/>
-    <param name="start_yaw" value="$(arg start_yaw)"/>
-  </node>
+  <include file="$(find tb3_sim2d)/launch/sim2d.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="x" value="$(arg start_x)"/>
+    <arg name="y" value="$(arg start_y)"/>
+    <arg name="yaw" value="$(arg start_yaw)"/>
+    <arg name="rate" value="$(arg rate)"/>
+  </include>
 
   <node pkg="tb3_fsr" type="mission_runner" name="mission_runner" required="$(arg exit_when_done)" output="screen">
     <param name="goal_x" value="$(arg goal_x)"/>
