@@ -1,0 +1,35 @@
+# Parameters of the sim2d node (private namespace). The Burger's velocity limits and radius come from
+# tb3_fsr/config/burger.yaml (loaded by launch/sim2d.launch under robot/); the world and start pose are
+# launch arguments.
+step: 0.01               # s, integration step: /odom, tf and /clock at 100 Hz
+real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time); 0: as fast as possible
+cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
+contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle
+publish_map_odom: true   # false when a localiser or scan matcher publishes map -> odom
+marker_rate: 10.0        # Hz, footprint marker for RViz
+
+map_frame: map
+odom_frame: odom
+base_frame: base_footprint
+base_link_frame: base_link
+laser_frame: base_scan
+base_link_height: 0.010  # m, base_link above base_footprint (TurtleBot3 Burger URDF)
+
+robot:
+  max_linear_accel: 0.0   # m/s^2, 0: none (the acceleration limits are optional)
+  max_angular_accel: 0.0  # rad/s^2, 0: none
+
+laser:                   # LDS-01
+  beams: 360
+  range_min: 0.12        # m
+  range_max: 3.5         # m
+  rate: 5.0              # Hz
+  noise_stddev: 0.0      # m, Gaussian range noise; the LDS-01 is about 0.01 (config/noise.yaml)
+  seed: 1
+  x: -0.032              # m, base_scan in base_link (Burger URDF)
+  y: 0.0
+  z: 0.172
+
+odom_noise:              # exact odometry unless enabled (defaults for noisy runs: config/noise.yaml)
+  enabled: false
+  seed: 1

@@ -1,0 +1,38 @@
+// The simulated Burger: a disc on unicycle kinematics (seed eq. 2.2, integrated exactly over each step)
+// under the Burger's velocity and wheel limits, optional acceleration limits, stopping at contact.
+#pragma once
+
+#include "tb3_fsr/burger.h"
+#include "tb3_fsr/kinematics.h"
+#include "tb3_fsr/limits.h"
+#include "tb3_sim2d/world.h"
+
+namespace tb3_sim2d {
+
+using tb3_fsr::Pose2D;
+using tb3_fsr::Twist2D;
+
+struct RobotConfig {
+  double radius = tb3_fsr::burger::kRadius;
+  tb3_fsr::VelocityLimits limits;
+  double max_linear_accel = 0.0;   // m/s^2, 0: none
+  double max_angular_accel = 0.0;  // rad/s^2, 0: none
+};
+
+// The twist the robot reaches in one step of dt from `current` towards `target` (already within the
+// velocity limits) under the acceleration limits of `config`.
+Twist2D accelerationLimited(const Twist2D& target, const Twist2D& current, const RobotConfig& config, double dt);
+
+struct Motion {
+  Pose2D pose;
+  double fraction = 1.0;  // part of the step travelled before contact (1: the whole step)
+  bool blocked = false;   // the disc would have entered an obstacle
+};
+
+// Moves the disc along the arc of `twist` for dt. When the end pose collides, the robot stops at contact:
+// the latest collision-free point of the arc, found by bisection to `tolerance` (fraction of the step).
+// A disc that already collides cannot move (only a collision-free end pose is accepted).
+Motion moveUntilContact(const World& world, const Pose2D& pose, const Twist2D& twist, double dt, double radius,
+                        double tolerance = 1e-6);
+
+}  // namespace tb3_sim2d

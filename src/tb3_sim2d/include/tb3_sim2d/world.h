@@ -1,0 +1,30 @@
+// The one query interface of every simulated world (primitive shapes or a bitmap): ray casting for the
+// laser and disc collision for the robot's footprint.
+#pragma once
+
+#include <vector>
+
+#include "tb3_fsr/pose.h"
+
+namespace tb3_sim2d {
+
+using tb3_fsr::Point2D;
+
+class World {
+ public:
+  virtual ~World() = default;
+
+  // Distance from `origin` along the direction `angle` (rad, world frame) to the first obstacle surface;
+  // +inf when nothing is hit within max_range; 0 when the origin lies inside an obstacle.
+  virtual double castRay(const Point2D& origin, double angle, double max_range) const = 0;
+
+  // A fan of `count` rays starting at first_angle, `increment` apart. Worlds override it to share work
+  // between the rays of one scan.
+  virtual std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
+                                       double max_range) const;
+
+  // True when the open disc (centre, radius) overlaps an obstacle (touching at exactly `radius` is free).
+  virtual bool discCollides(const Point2D& centre, double radius) const = 0;
+};
+
+}  // namespace tb3_sim2d

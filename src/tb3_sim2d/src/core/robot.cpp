@@ -1,0 +1,36 @@
+#include "tb3_sim2d/robot.h"
+
+#include <algorithm>
+
+namespace tb3_sim2d {
+
+namespace {
+double towards(double target, double current, double max_accel, double dt) {
+  if (max_accel <= 0.0) return target;
+  const double max_change = max_accel * dt;
+  return current + std::clamp(target - current, -max_change, max_change);
+}
+}  // namespace
+
+Twist2D accelerationLimited(const Twist2D& target, const Twist2D& current, const RobotConfig& config, double dt) {
+  return {towards(target.v, current.v, config.max_linear_accel, dt),
+          towards(target.omega, current.omega, config.max_angular_accel, dt)};
+}
+
+Motion moveUntilContact(const World& world, const Pose2D& pose, const Twist2D& twist, double dt, double radius,
+                        double tolerance) {
+  const Pose2D end = tb3_fsr::integrateArc(pose, twist, dt);
+  if (!world.discCollides({end.x, end.y}, radius)) return {end, 1.0, false};
+  if (world.discCollides({pose.x, pose.y}, radius)) return {pose, 0.0, true};
+  // free at `lo`, colliding at `hi`: the contact lies between (steps are short, so the first contact is
+  // the only one along the arc).
+  double lo = 0.0, hi = 1.0;
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    const Pose2D p = tb3_fsr::integrateArc(pose, twist, mid * dt);
+    (world.discCollides({p.x, p.y}, radius) ? hi : lo) = mid;
+  }
+  return {tb3_fsr::integrateArc(pose, twist, lo * dt), lo, true};
+}
+
+}  // namespace tb3_sim2d

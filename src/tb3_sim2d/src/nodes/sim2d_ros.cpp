@@ -1,0 +1,281 @@
+#include "sim2d_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Bool.h>
+#include <visualization_msgs/Marker.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "tb3_fsr/conversions.h"
+#include "tb3_sim2d/world_file.h"
+
+namespace tb3_sim2d {
+
+namespace {
+
+template <typename T>
+T param(ros::NodeHandle& pnh, const std::string& name, const T& fallback) {
+  T value;
+  return pnh.getParam(name, value) ? value : fallback;
+}
+
+double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+  const double v = param(pnh, name, fallback);
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw std::runtime_error("parameter ~" + name + " must be a positive number (got " + std::to_string(v) + ")");
+  return v;
+}
+
+double nonNegative(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+  const double v = param(pnh, name, fallback);
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw std::runtime_error("parameter ~" + name + " must be a number >= 0 (got " + std::to_string(v) + ")");
+  return v;
+}
+
+uint32_t seed(ros::NodeHandle& pnh, const std::string& name) {
+  const int v = param(pnh, name, 1);
+  if (v < 0) throw std::runtime_error("parameter ~" + name + " must be >= 0");
+  return static_cast<uint32_t>(v);
+}
+
+geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent, const std::string& child,
+                                          const tb3_fsr::Pose2D& p, double z = 0.0) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = p.x;
+  t.transform.translation.y = p.y;
+  t.transform.translation.z = z;
+  t.transform.rotation = tb3_fsr::quaternionFromYaw(p.theta);
+  return t;
+}
+
+SimulatorConfig readConfig(ros::NodeHandle& pnh) {
+  SimulatorConfig c;
+  c.step = positive(pnh, "step", c.step);
+  c.command_timeout = positive(pnh, "cmd_vel_timeout", c.command_timeout);
+  c.contact_margin = nonNegative(pnh, "contact_margin", c.contact_margin);
+
+  c.robot.radius = positive(pnh, "robot/radius", c.robot.radius);
+  c.robot.limits.max_linear = positive(pnh, "robot/max_linear", c.robot.limits.max_linear);
+  c.robot.limits.max_angular = positive(pnh, "robot/max_angular", c.robot.limits.max_angular);
+  c.robot.limits.max_wheel_rim = positive(pnh, "robot/max_wheel_rim", c.robot.limits.max_wheel_rim);
+  c.robot.limits.half_wheel_separation =
+      positive(pnh, "robot/wheel_separation", 2.0 * c.robot.limits.half_wheel_separation) / 2.0;
+  c.robot.max_linear_accel = nonNegative(pnh, "robot/max_linear_accel", 0.0);
+  c.robot.max_angular_accel = nonNegative(pnh, "robot/max_angular_accel", 0.0);
+
+  c.laser.beams = param(pnh, "laser/beams", c.laser.beams);
+  c.laser.range_min = nonNegative(pnh, "laser/range_min", c.laser.range_min);
+  c.laser.range_max = positive(pnh, "laser/range_max", c.laser.range_max);
+  c.laser.rate = positive(pnh, "laser/rate", c.laser.rate);
+  c.laser.noise_stddev = nonNegative(pnh, "laser/noise_stddev", c.laser.noise_stddev);
+  c.laser.seed = seed(pnh, "laser/seed");
+  c.laser.mount.x = param(pnh, "laser/x", c.laser.mount.x);
+  c.laser.mount.y = param(pnh, "laser/y", c.laser.mount.y);
+
+  c.odometry.enabled = param(pnh, "odom_noise/enabled", false);
+  c.odometry.alpha1 = nonNegative(pnh, "odom_noise/alpha1", 0.0);
+  c.odometry.alpha2 = nonNegative(pnh, "odom_noise/alpha2", 0.0);
+  c.odometry.alpha3 = nonNegative(pnh, "odom_noise/alpha3", 0.0);
+  c.odometry.alpha4 = nonNegative(pnh, "odom_noise/alpha4", 0.0);
+  c.odometry.seed = seed(pnh, "odom_noise/seed");
+  return c;
+}
+
+}  // namespace
+
+Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  std::string world_path;
+  if (!pnh.getParam("world", world_path) || world_path.empty())
+    throw std::runtime_error("parameter ~world (a world YAML or a map_server YAML) is required");
+  const WorldFile world = loadWorld(world_path);
+
+  // The start pose: parameters override the world's hint; without either, the origin.
+  tb3_fsr::Pose2D start = world.start.value_or(tb3_fsr::Pose2D{});
+  start.x = param(pnh, "start_x", start.x);
+  start.y = param(pnh, "start_y", start.y);
+  start.theta = param(pnh, "start_yaw", start.theta);
+
+  const SimulatorConfig config = readConfig(pnh);
+  sim_ = std::make_unique<Simulator>(world.world, config, start);
+
+  frames_.map = param(pnh, "map_frame", frames_.map);
+  frames_.odom = param(pnh, "odom_frame", frames_.odom);
+  frames_.base = param(pnh, "base_frame", frames_.base);
+  frames_.base_link = param(pnh, "base_link_frame", frames_.base_link);
+  frames_.laser = param(pnh, "laser_frame", frames_.laser);
+  base_link_height_ = param(pnh, "base_link_height", base_link_height_);
+  laser_height_ = param(pnh, "laser/z", laser_height_);
+  publish_map_odom_ = param(pnh, "publish_map_odom", true);
+  steps_per_marker_ = std::max<uint64_t>(
+      1, static_cast<uint64_t>(std::llround(1.0 / (positive(pnh, "marker_rate", 10.0) * config.step))));
+
+  publish_clock_ = param(nh, "/use_sim_time", false);
+  double factor = nonNegative(pnh, "real_time_factor", 1.0);
+  if (!publish_clock_ && factor != 1.0) {
+    ROS_WARN("sim2d: real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
+    factor = 1.0;
+  }
+  pacer_ = std::make_unique<StepPacer>(config.step, factor);
+  time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
+
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
+  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
+  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 10);
+  marker_pub_ = nh.advertise<visualization_msgs::Marker>("sim/footprint", 2);
+  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());
+  initial_pose_sub_ = nh.subscribe("initialpose", 2, &Sim2dNode::onInitialPose, this);
+  reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
+
+  publishStatic();
+  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s", world.name.c_str(),
+           world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y, start.theta, config.step,
+           publish_clock_ ? ("simulated time x" + std::to_string(factor)).c_str() : "wall-clock time");
+}
+
+ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
+
+void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
+  switch (sim_->setCommand({msg.linear.x, msg.angular.z})) {
+    case CommandStatus::kRejected:
+      ROS_WARN_THROTTLE(1.0, "sim2d: non-finite cmd_vel (v %f, omega %f) rejected: robot stopped", msg.linear.x,
+                        msg.angular.z);
+      break;
+    case CommandStatus::kLimited:
+      ROS_DEBUG_THROTTLE(1.0, "sim2d: cmd_vel (v %f, omega %f) scaled back to the Burger's limits", msg.linear.x,
+                         msg.angular.z);
+      break;
+    case CommandStatus::kAccepted:
+      break;
+  }
+}
+
+void Sim2dNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != frames_.map) {
+    ROS_WARN("sim2d: initialpose in frame '%s' ignored: expected '%s'", msg.header.frame_id.c_str(),
+             frames_.map.c_str());
+    return;
+  }
+  const tb3_fsr::Pose2D pose = tb3_fsr::toPose2D(msg.pose.pose);
+  if (!sim_->teleport(pose)) {
+    ROS_WARN("sim2d: initialpose (%.3f, %.3f, %.3f) ignored: not finite or in collision", pose.x, pose.y,
+             pose.theta);
+    return;
+  }
+  ROS_INFO("sim2d: teleported to (%.3f, %.3f, %.3f)", pose.x, pose.y, pose.theta);
+}
+
+bool Sim2dNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  sim_->reset();
+  ROS_INFO("sim2d: reset to the start pose");
+  return true;
+}
+
+void Sim2dNode::publishStatic() {
+  const ros::Time t = stamp();
+  static_tf_.sendTransform(
+      {transform(t, frames_.base, frames_.base_link, {}, base_link_height_),
+       transform(t, frames_.base_link, frames_.laser, sim_->config().laser.mount, laser_height_)});
+}
+
+void Sim2dNode::publishStep(bool scan_due) {
+  const ros::Time t = stamp();
+  if (publish_clock_) {
+    rosgraph_msgs::Clock clock;
+    clock.clock = t;
+    clock_pub_.publish(clock);
+  }
+  const Twist2D& twist = sim_->twist();
+
+  std::vector<geometry_msgs::TransformStamped> tfs{transform(t, frames_.odom, frames_.base, sim_->odomPose())};
+  if (publish_map_odom_) tfs.push_back(transform(t, frames_.map, frames_.odom, sim_->mapToOdom()));
+  tf_.sendTransform(tfs);
+
+  nav_msgs::Odometry odom;
+  odom.header.stamp = t;
+  odom.header.frame_id = frames_.odom;
+  odom.child_frame_id = frames_.base;
+  odom.pose.pose = tb3_fsr::toPoseMsg(sim_->odomPose());
+  odom.twist.twist.linear.x = twist.v;
+  odom.twist.twist.angular.z = twist.omega;
+  odom_pub_.publish(odom);
+
+  nav_msgs::Odometry truth = odom;
+  truth.header.frame_id = frames_.map;
+  truth.pose.pose = tb3_fsr::toPoseMsg(sim_->pose());
+  truth_pub_.publish(truth);
+
+  std_msgs::Bool collision;
+  collision.data = sim_->inCollision();
+  collision_pub_.publish(collision);
+
+  if (scan_due) {
+    const LaserConfig& lc = sim_->config().laser;
+    sensor_msgs::LaserScan scan;
+    scan.header.stamp = t;
+    scan.header.frame_id = frames_.laser;
+    scan.angle_min = lc.angle_min;
+    scan.angle_increment = lc.angleIncrement();
+    scan.angle_max = lc.angle_min + (lc.beams - 1) * lc.angleIncrement();
+    scan.time_increment = 0.0;  // the whole scan is taken at one instant
+    scan.scan_time = 1.0 / lc.rate;
+    scan.range_min = lc.range_min;
+    scan.range_max = lc.range_max;
+    scan.ranges = sim_->scan();
+    scan_pub_.publish(scan);
+  }
+
+  if (sim_->steps() % steps_per_marker_ == 0 && marker_pub_.getNumSubscribers() > 0) {
+    // The footprint disc and a radius towards the heading (there is no URDF to draw the robot).
+    visualization_msgs::Marker m;
+    m.header.stamp = t;
+    m.header.frame_id = frames_.base;
+    m.ns = "footprint";
+    m.type = visualization_msgs::Marker::LINE_LIST;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.frame_locked = true;
+    m.scale.x = 0.01;
+    m.color.r = sim_->inCollision() ? 1.0 : 0.1;
+    m.color.g = sim_->inCollision() ? 0.1 : 0.6;
+    m.color.b = 0.9;
+    m.color.a = 1.0;
+    const double r = sim_->config().robot.radius;
+    const int n = 36;
+    for (int i = 0; i < n; ++i) {
+      for (int k : {i, i + 1}) {
+        geometry_msgs::Point p;
+        p.x = r * std::cos(2.0 * M_PI * k / n);
+        p.y = r * std::sin(2.0 * M_PI * k / n);
+        m.points.push_back(p);
+      }
+    }
+    geometry_msgs::Point centre, front;
+    front.x = r;
+    m.points.push_back(centre);
+    m.points.push_back(front);
+    marker_pub_.publish(m);
+  }
+}
+
+void Sim2dNode::run(uint64_t max_steps) {
+  while (ros::ok() && (max_steps == 0 || sim_->steps() < max_steps)) {
+    std::this_thread::sleep_until(pacer_->nextDeadline());
+    ros::spinOnce();  // commands, teleports and resets apply before the step
+    const bool scan_due = sim_->step();
+    publishStep(scan_due);
+    pacer_->advance();
+  }
+}
+
+}  // namespace tb3_sim2d

@@ -1,0 +1,42 @@
+// Small worlds and files for the core tests.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tb3_fsr/occupancy_grid.h"
+
+namespace tb3_sim2d_test {
+
+// A temporary folder removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    char tmpl[] = "/tmp/tb3_sim2d_XXXXXX";
+    path_ = mkdtemp(tmpl);
+  }
+  ~TempDir() { std::system(("rm -rf " + path_).c_str()); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string p = path_ + "/" + name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  // A binary PGM (P5) of `rows` given top row first, one byte per pixel.
+  std::string writePgm(const std::string& name, int width, const std::vector<unsigned char>& pixels) const {
+    const std::string p = path_ + "/" + name;
+    std::ofstream f(p, std::ios::binary);
+    f << "P5\n" << width << " " << pixels.size() / width << "\n255\n";
+    f.write(reinterpret_cast<const char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
+    return p;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace tb3_sim2d_test
