@@ -10,9 +10,9 @@ import rosbag
 
 from tb3_fsr.pose2d import yaw_of
 
-TOPICS = ("/odom", "/cmd_vel", "/plan", "/base_pose_ground_truth", "/scan", "/tf", "/tf_static", "/map",
-          "/costmap", "/planner/markers", "/planner/status", "/controller/reference", "/controller/status",
-          "/collision")
+# The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
+ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
+            "/planner/status", "/controller/reference", "/controller/status", "/collision")
 
 
 def _stamp(msg, t):
@@ -30,7 +30,7 @@ def _pose_rows(samples):
 @dataclass
 class BagRecord:
     path: str
-    topics: set = field(default_factory=set)      # topics that hold at least one message
+    topics: set = field(default_factory=set)      # every topic of the bag that holds a message
     grid: object = None                            # last /map (nav_msgs/OccupancyGrid)
     costmap: object = None                         # last /costmap
     markers: dict = field(default_factory=dict)    # (ns, id) -> Marker, after applying every MarkerArray
@@ -40,9 +40,7 @@ class BagRecord:
     reference: list = field(default_factory=list)          # [(t, ControllerReference)]
     cmd_vel: np.ndarray = None        # rows (t, v, omega)
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
-    odom: np.ndarray = None           # rows (t, x, y, theta) in odom
     collision: np.ndarray = None      # rows (t, 0|1)
-    scan_count: int = 0
     start_time: float = None
     end_time: float = None
 
@@ -60,17 +58,17 @@ def _apply_markers(markers, array):
 def read_bag(path):
     """Reads every analysed topic of the bag at `path`; raises IOError/ROSBagException on an unreadable file."""
     rec = BagRecord(path=path)
-    cmd, gt, odom, coll = [], [], [], []
+    cmd, gt, coll = [], [], []
     with rosbag.Bag(path) as bag:
-        rec.start_time, rec.end_time = bag.get_start_time(), bag.get_end_time()
-        for topic, msg, t in bag.read_messages(topics=list(TOPICS)):
-            rec.topics.add(topic)
+        info = bag.get_type_and_topic_info().topics
+        rec.topics = {name for name, t in info.items() if t.message_count > 0}
+        if rec.topics:
+            rec.start_time, rec.end_time = bag.get_start_time(), bag.get_end_time()
+        for topic, msg, t in bag.read_messages(topics=list(ANALYSED)):
             if topic == "/cmd_vel":
                 cmd.append((t.to_sec(), msg.linear.x, msg.angular.z))
             elif topic == "/base_pose_ground_truth":
                 gt.append((_stamp(msg, t), msg))
-            elif topic == "/odom":
-                odom.append((_stamp(msg, t), msg))
             elif topic == "/collision":
                 coll.append((t.to_sec(), 1.0 if msg.data else 0.0))
             elif topic == "/map":
@@ -87,10 +85,7 @@ def read_bag(path):
                 rec.controller_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/reference":
                 rec.reference.append((_stamp(msg, t), msg))
-            elif topic == "/scan":
-                rec.scan_count += 1
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
-    rec.odom = _pose_rows(odom)
     rec.collision = np.array(coll, dtype=float).reshape(-1, 2)
     return rec
