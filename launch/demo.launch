@@ -20,6 +20,7 @@
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
+  <arg name="send_goal" default="true" doc="false: no mission_runner (a test or RViz gives the goal)"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -28,6 +29,7 @@
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="localizer" value="false"/>
+    <arg name="profile" value="sim"/>
   </include>
 
   <include file="$(find tb3_sim2d)/launch/sim2d.launch">
@@ -38,7 +40,8 @@
     <arg name="rate" value="$(arg rate)"/>
   </include>
 
-  <node pkg="tb3_fsr" type="mission_runner" name="mission_runner" required="$(arg exit_when_done)" output="screen">
+  <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
+        required="$(arg exit_when_done)" output="screen">
     <param name="goal_x" value="$(arg goal_x)"/>
     <param name="goal_y" value="$(arg goal_y)"/>
     <param name="goal_yaw" value="$(arg goal_yaw)"/>

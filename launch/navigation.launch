@@ -1,13 +1,15 @@
 <launch>
-  <!-- Map server, planner and one controller: everything but the robot. On a real TurtleBot3 run its own
+  <!-- Map server, planner and one controller: everything but the robot. On a real TurtleBot3 start its own
        bringup (it publishes /scan, /odom, odom->base_footprint and listens on /cmd_vel), then
-       roslaunch launch/navigation.launch map_file:=/abs/map.yaml rviz:=true
-       and give the start with RViz's "2D Pose Estimate" (map->odom comes from map_odom_publisher). -->
+         roslaunch launch/navigation.launch map_file:=/abs/path/map.yaml controller:=iofl rviz:=true
+       give the start with RViz's "2D Pose Estimate" (map->odom comes from map_odom_publisher) and the goal
+       with "2D Nav Goal". demo.launch includes this file with the simulator in place of the robot. -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
+  <arg name="profile" default="real_robot" doc="controller tolerances: real_robot | sim"/>
   <arg name="localizer" default="true" doc="publish map->odom from /initialpose (false when a simulator does)"/>
-  <arg name="initial_x" default="0.0"/>
+  <arg name="initial_x" default="0.0" doc="map->odom before the first /initialpose"/>
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
   <arg name="rviz" default="false"/>
@@ -15,16 +17,16 @@
 
   <node pkg="tb3_fsr" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
 
-  <node pkg="tb3_fsr" type="planner" name="planner" output="log">
-    <rosparam command="load" file="$(find tb3_fsr)/config/planner.yaml"/>
-    <param name="seed" value="$(arg seed)"/>
-  </node>
+  <include file="$(find tb3_fsr)/launch/planner.launch">
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
 
   <!-- An unknown controller name stops the launch with a KeyError naming it. -->
-  <node pkg="tb3_fsr" name="controller"
-        type="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])">
-    <rosparam command="load" file="$(find tb3_fsr)/config/controllers.yaml"/>
-  </node>
+  <include file="$(find tb3_fsr)/launch/controller.launch">
+    <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="output" value="log"/>
+  </include>
 
   <node if="$(arg localizer)" pkg="tb3_fsr" type="map_odom_publisher" name="map_odom_publisher">
     <param name="initial_x" value="$(arg initial_x)"/>

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""rostest node, end to end on the bookstore: the demo's launch plans and drives to the goal with the
-controller under test. Asserts the planner and controller outcomes, the final ground-truth error
+"""rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal on
+/move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the planner and controller outcomes, the final ground-truth error
 (<= ~final_position_tolerance, <= ~final_heading_tolerance), no contact, and every /cmd_vel within the
 Burger's limits (config/burger.yaml)."""
 import math
@@ -9,13 +9,13 @@ import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from std_msgs.msg import Bool
 
 from tb3_fsr.burger import load_burger
 from tb3_fsr.msg import ControllerStatus, PlannerStatus
-from tb3_fsr.pose2d import normalize_angle, yaw_of
+from tb3_fsr.pose2d import normalize_angle, quaternion_from_yaw, yaw_of
 
 
 class MissionTest(unittest.TestCase):
@@ -30,6 +30,7 @@ class MissionTest(unittest.TestCase):
         rospy.Subscriber("/planner/status", PlannerStatus, self.on_planner, queue_size=10)
         rospy.Subscriber("/controller/status", ControllerStatus, self.on_controller, queue_size=100)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=10)
+        self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
 
     def on_collision(self, m):
         self.contacts += 1 if m.data else 0
@@ -45,7 +46,18 @@ class MissionTest(unittest.TestCase):
         p = m.pose.pose
         self.pose = (p.position.x, p.position.y, yaw_of(p.orientation))
 
+    def send_goal(self):
+        rospy.wait_for_message("/odom", Odometry, timeout=60.0)
+        rospy.wait_for_message("/costmap", OccupancyGrid, timeout=60.0)  # the planner has the map
+        goal = PoseStamped()
+        goal.header.frame_id, goal.header.stamp = "map", rospy.Time.now()
+        goal.pose.position.x, goal.pose.position.y = self.goal[:2]
+        (goal.pose.orientation.x, goal.pose.orientation.y, goal.pose.orientation.z,
+         goal.pose.orientation.w) = quaternion_from_yaw(self.goal[2])
+        self.goal_pub.publish(goal)
+
     def test_plan_and_drive_to_goal(self):
+        self.send_goal()
         deadline = time.monotonic() + float(rospy.get_param("~wall_timeout", 150.0))
         while self.final is None and time.monotonic() < deadline and not rospy.is_shutdown():
             if self.planner is not None and self.planner.code != PlannerStatus.OK:
@@ -53,6 +65,8 @@ class MissionTest(unittest.TestCase):
             time.sleep(0.05)
         self.assertIsNotNone(self.planner, "no /planner/status")
         self.assertEqual(self.planner.code, PlannerStatus.OK, self.planner.message)
+        plan = rospy.wait_for_message("/plan", Path, timeout=5.0)
+        self.assertGreaterEqual(len(plan.poses), 3, "the route should turn past the table legs")
         self.assertIsNotNone(self.final, "no GOAL_REACHED or FAILED before the wall-clock timeout")
         self.assertEqual(self.final.state, ControllerStatus.GOAL_REACHED, self.final.message)
         self.assertEqual(self.final.controller, rospy.get_param("~controller"))
