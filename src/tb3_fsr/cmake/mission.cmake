@@ -8,6 +8,13 @@ catkin_install_python(PROGRAMS
   scripts/mission_runner
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# Closed-loop time to goal of planned paths (compare_connections), on the controllers' core.
+if(TARGET tb3_fsr_control)
+  add_executable(drive_plan src/tools/drive_plan.cpp)
+  target_link_libraries(drive_plan tb3_fsr_control)
+  install(TARGETS drive_plan RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/map_odom_publisher.test)

@@ -57,6 +57,20 @@ def _rows(sets):
 HEAD = ["quantity", "connections", "mean", "std", "median", "min", "max"]
 
 
+def paired(sets):
+    """Per seed (same seed, same trees up to the first connection): how the K-connection path compares."""
+    single, multi = sets[0], sets[-1]
+    a = {seed: r for seed, r in single.ok}
+    b = {seed: r for seed, r in multi.ok}
+    common = [s for s in single.seeds if s in a and s in b]
+    saved = np.array([a[s]["length"] - b[s]["length"] for s in common], dtype=float)
+    if not len(saved):
+        return "no seed planned with both settings"
+    return ("paired by seed: %d connections shorter in %d of %d seeds, equal in %d; saving %.2f m on average, "
+            "%.2f m at most" % (multi.connections, int(np.sum(saved > 1e-6)), len(common),
+                                int(np.sum(np.abs(saved) <= 1e-6)), float(np.mean(saved)), float(np.max(saved))))
+
+
 def table_text(sets):
     rows = [HEAD] + _rows(sets)
     w = [max(len(r[c]) for r in rows) for c in range(len(HEAD))]
@@ -64,7 +78,7 @@ def table_text(sets):
     lines.insert(1, "  ".join("-" * wi for wi in w))
     counts = ", ".join("%d connection(s): %d/%d planned, %d/%d driven to the goal" % (
         s.connections, len(s.ok), len(s.seeds), s.reached(), len(s.ok)) for s in sets)
-    return "\n".join(lines + [counts])
+    return "\n".join(lines + [counts, paired(sets)])
 
 
 def table_markdown(sets, args):
@@ -74,7 +88,7 @@ def table_markdown(sets, args):
              "", "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
     lines += ["| " + " | ".join(r) + " |" for r in _rows(sets)]
     lines += [""] + ["%d connection(s): %d/%d seeds planned, %d driven to the goal." % (
-        s.connections, len(s.ok), len(s.seeds), s.reached()) for s in sets]
+        s.connections, len(s.ok), len(s.seeds), s.reached()) for s in sets] + [paired(sets) + "."]
     return "\n".join(lines) + "\n"
 
 
