@@ -98,6 +98,16 @@ def _grid_array(grid):
     return np.asarray(grid.data, dtype=np.int16).reshape(grid.info.height, grid.info.width)
 
 
+def _known_extent(grid, margin=0.5):
+    """(x0, x1, y0, y1) around the known cells of the grid (all of it when nothing is known)."""
+    rows, cols = np.nonzero(_grid_array(grid) >= 0)
+    if not len(rows):
+        return _grid_extent(grid)
+    r, (x0, _, y0, _) = grid.info.resolution, _grid_extent(grid)
+    return (x0 + cols.min() * r - margin, x0 + (cols.max() + 1) * r + margin,
+            y0 + rows.min() * r - margin, y0 + (rows.max() + 1) * r + margin)
+
+
 def _draw_grids(ax, rec):
     if rec.grid is not None:
         data = _grid_array(rec.grid)
@@ -164,7 +174,7 @@ def _top_view(run, burger):
     if driven is not None:
         ax.plot(driven[:, 0], driven[:, 1], color="tab:blue", linewidth=1.2, label=label, zorder=3)
     if rec.grid is not None:
-        x0, x1, y0, y1 = _grid_extent(rec.grid)
+        x0, x1, y0, y1 = _known_extent(rec.grid)
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
     else:
