@@ -1,0 +1,32 @@
+# Planning area: costmap, the seed's BiRRT + A* + shortcutting (ROS-free), OMPL planners in their own
+# library, the planner node, the `plan` CLI, the benchmark and their tests.
+find_package(ompl REQUIRED)
+
+add_library(tb3_fsr_planning
+  src/core/costmap.cpp
+  src/core/roadmap.cpp
+  src/core/astar.cpp
+  src/core/shortcut.cpp
+  src/core/birrt.cpp
+  src/core/planner.cpp
+  src/core/birrt_planner.cpp
+  src/core/grid_search.cpp
+  src/core/random_obstacle_map.cpp
+)
+target_include_directories(tb3_fsr_planning PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tb3_fsr_planning tb3_fsr_core opencv_core opencv_imgproc)
+
+# OMPL stays in this library: no planning header includes OMPL.
+add_library(tb3_fsr_ompl src/core/ompl_planner.cpp src/core/planner_factory.cpp)
+target_include_directories(tb3_fsr_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(tb3_fsr_ompl tb3_fsr_planning ${OMPL_LIBRARIES})
+
+add_executable(tb3_fsr_plan src/tools/plan.cpp)
+set_target_properties(tb3_fsr_plan PROPERTIES OUTPUT_NAME plan)
+target_link_libraries(tb3_fsr_plan tb3_fsr_ompl tb3_fsr_core)
+
+add_executable(bench_planner src/tools/bench_planner.cpp)
+target_compile_definitions(bench_planner PRIVATE
+  TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
+  TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
+target_link_libraries(bench_planner tb3_fsr_ompl tb3_fsr_core)

@@ -1,0 +1,23 @@
+#include "tb3_fsr/roadmap.h"
+
+#include <stdexcept>
+
+namespace tb3_fsr {
+
+int Roadmap::addVertex(const Point2D& p) {
+  vertices_.push_back(p);
+  adjacency_.emplace_back();
+  return size() - 1;
+}
+
+void Roadmap::addEdge(int a, int b) { addEdge(a, b, distance(vertices_.at(a), vertices_.at(b))); }
+
+void Roadmap::addEdge(int a, int b, double weight) {
+  if (a < 0 || b < 0 || a >= size() || b >= size() || !(weight >= 0.0)) {
+    throw std::invalid_argument("roadmap: edge between unknown vertices or with a negative weight");
+  }
+  adjacency_[a].push_back({b, weight});
+  adjacency_[b].push_back({a, weight});
+}
+
+}  // namespace tb3_fsr
