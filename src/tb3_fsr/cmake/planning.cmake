@@ -30,3 +30,18 @@ target_compile_definitions(bench_planner PRIVATE
   TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
   TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
 target_link_libraries(bench_planner tb3_fsr_ompl tb3_fsr_core)
+
+add_executable(planner src/nodes/planner_node.cpp)
+target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)
+add_dependencies(planner ${PROJECT_NAME}_generate_messages_cpp)
+
+install(TARGETS tb3_fsr_planning tb3_fsr_ompl tb3_fsr_plan bench_planner planner
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Map independent: the lead adds a run on maps/bookstore.yaml (the launch file's default) once it exists.
+  add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml)
+endif()

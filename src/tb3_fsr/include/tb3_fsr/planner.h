@@ -33,7 +33,7 @@ struct PlannerParams {
   double time_budget = 1.0;     // s, per request
   bool shortcut = true;         // BiRRT: shortcut the A* route
   double shortcut_spacing = 0.1;  // m, resampling of the route before it is pulled tight
-  double roadmap_link_radius = 0.0;  // m, BiRRT: also join tree nodes this close (0: the seed's roadmap)
+  double roadmap_link_radius = 1.6;  // m, BiRRT: also join tree nodes this close (0: the seed's roadmap)
   BiRRTParams birrt;            // its seed is the planners' seed
   double anytime_budget = 0.25;  // s, fixed planning time of the anytime OMPL planners (RRT*, PRM*)
   double ompl_range = 0.8;       // m, OMPL's tree step (RRTConnect, RRT*)
@@ -78,6 +78,9 @@ class Planner {
  private:
   PlannerParams params_;
 };
+
+// Empty when the parameters are usable, else what is wrong with them.
+std::string invalidParams(const PlannerParams& params);
 
 // The request checks alone: kOk with an empty message when the planners may run.
 PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal);

@@ -40,6 +40,18 @@ const char* statusName(PlanStatus status) {
   return "unknown";
 }
 
+std::string invalidParams(const PlannerParams& p) {
+  if (!(p.time_budget > 0.0)) return "time_budget must be > 0";
+  if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
+  if (!(p.ompl_range > 0.0)) return "ompl_range must be > 0";
+  if (!(p.shortcut_spacing >= 0.0) || !(p.roadmap_link_radius >= 0.0)) {
+    return "shortcut_spacing and roadmap_link_radius must be >= 0";
+  }
+  if (p.birrt.tree_size < 1 || p.birrt.connections < 1) return "tree_size and connections must be >= 1";
+  if (!(p.birrt.step > 0.0) || !(p.birrt.max_connect_edge > 0.0)) return "step and max_connect_edge must be > 0";
+  return "";
+}
+
 PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal) {
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
     return failure(PlanStatus::kInvalidRequest, "start and goal coordinates must be finite numbers");

@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   double anytime_budget = 0.1;
   std::vector<int> ks{1, 2, 3, 5, 8, 12};
   bool random_map = true;
-  double link_radius = 1.6;
+  double link_radius = PlannerParams{}.roadmap_link_radius;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
   for (int k : ks) {
     Variant v{"birrt_k" + std::to_string(k) + "_shortcut", "birrt", defaults};
     v.params.birrt.connections = k;
+    v.params.roadmap_link_radius = 0.0;  // the seed's roadmap: trees and connection edges only
     variants.push_back(v);
   }
   for (int k : ks) {
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
     Variant v{"birrt_k" + std::to_string(k), "birrt", defaults};
     v.params.birrt.connections = k;
     v.params.shortcut = false;
+    v.params.roadmap_link_radius = 0.0;
     variants.push_back(v);
   }
   for (const char* p : {"ompl_rrtconnect", "ompl_rrtstar", "ompl_prmstar"}) {
@@ -219,8 +221,9 @@ int main(int argc, char** argv) {
   csv.close();
 
   // Targets of issue 5, on the bookstore map (the first map) and the random 100 m map.
-  std::printf("\n== targets (default BiRRT: K=%d with shortcutting)\n", defaults.birrt.connections);
-  const std::string best = "birrt_k" + std::to_string(defaults.birrt.connections) + "_shortcut";
+  std::printf("\n== targets (default BiRRT: K=%d, roadmap links %.2f m, shortcutting)\n", defaults.birrt.connections,
+              link_radius);
+  const std::string best = "birrt_k" + std::to_string(defaults.birrt.connections) + "_link_shortcut";
   auto find = [&](const std::string& map, const std::string& label) -> const Summary* {
     for (const Summary& s : summaries) if (s.map == map && s.label == label) return &s;
     return nullptr;
