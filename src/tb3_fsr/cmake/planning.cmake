@@ -42,6 +42,15 @@ install(TARGETS tb3_fsr_planning tb3_fsr_ompl tb3_fsr_plan bench_planner planner
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  catkin_add_gtest(test_planning
+    test/test_costmap.cpp
+    test/test_astar.cpp
+    test/test_birrt.cpp
+    test/test_planner.cpp
+  )
+  target_compile_definitions(test_planning PRIVATE
+    TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
+  target_link_libraries(test_planning tb3_fsr_ompl tb3_fsr_core GTest::gtest_main)
   # Map independent: the lead adds a run on maps/bookstore.yaml (the launch file's default) once it exists.
   add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml)
 endif()

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+#include "tb3_fsr/astar.h"
+
+namespace tb3_fsr {
+namespace {
+
+// All-pairs shortest path costs by Floyd-Warshall: the brute-force reference.
+std::vector<std::vector<double>> floydWarshall(const Roadmap& g) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int n = g.size();
+  std::vector<std::vector<double>> d(n, std::vector<double>(n, inf));
+  for (int i = 0; i < n; ++i) {
+    d[i][i] = 0.0;
+    for (const Roadmap::Edge& e : g.edges(i)) d[i][e.to] = std::min(d[i][e.to], e.length);
+  }
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) d[i][j] = std::min(d[i][j], d[i][k] + d[k][j]);
+  return d;
+}
+
+double routeCost(const Roadmap& g, const std::vector<int>& route) {
+  double cost = 0.0;
+  for (size_t i = 1; i < route.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Roadmap::Edge& e : g.edges(route[i - 1])) {
+      if (e.to == route[i]) best = std::min(best, e.length);
+    }
+    cost += best;  // infinite when consecutive vertices are not joined
+  }
+  return cost;
+}
+
+Roadmap randomGraph(std::mt19937_64& rng, int n, int edges, bool euclidean) {
+  std::uniform_real_distribution<double> coord(0.0, 10.0), weight(0.1, 5.0);
+  Roadmap g;
+  for (int i = 0; i < n; ++i) g.addVertex({coord(rng), coord(rng)});
+  for (int k = 0; k < edges; ++k) {
+    const int a = static_cast<int>(rng() % n), b = static_cast<int>(rng() % n);
+    euclidean ? g.addEdge(a, b) : g.addEdge(a, b, weight(rng));
+  }
+  return g;
+}
+
+TEST(AStar, EqualsBruteForceOnRandomGraphs) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 60; ++trial) {
+    const bool euclidean = trial % 2 == 0;
+    const Roadmap g = randomGraph(rng, 25, 45, euclidean);
+    const auto d = floydWarshall(g);
+    for (int s = 0; s < g.size(); s += 4) {
+      for (int t = 0; t < g.size(); t += 3) {
+        // The Euclidean heuristic is admissible only for length-weighted edges: Dijkstra otherwise.
+        const AStarResult r = aStar(g, s, t, euclidean);
+        ASSERT_EQ(r.found, d[s][t] < std::numeric_limits<double>::infinity()) << trial << " " << s << "->" << t;
+        if (!r.found) {
+          EXPECT_TRUE(r.route.empty());
+          continue;
+        }
+        EXPECT_NEAR(r.cost, d[s][t], 1e-9);
+        EXPECT_EQ(r.route.front(), s);
+        EXPECT_EQ(r.route.back(), t);
+        EXPECT_NEAR(routeCost(g, r.route), r.cost, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(AStar, ReparentsWhenACheaperWayArrives) {
+  // 0 -> 2 directly costs 10; 0 -> 1 -> 2 costs 2 + 2: vertex 2 is first reached directly and re-parented.
+  Roadmap g;
+  for (int i = 0; i < 4; ++i) g.addVertex({0.0, 0.0});
+  g.addEdge(0, 2, 10.0);
+  g.addEdge(0, 1, 2.0);
+  g.addEdge(1, 2, 2.0);
+  g.addEdge(2, 3, 1.0);
+  const AStarResult r = aStar(g, 0, 3, false);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.route, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_DOUBLE_EQ(r.cost, 5.0);
+}
+
+TEST(AStar, TrivialAndInvalidQueries) {
+  Roadmap g;
+  g.addVertex({0.0, 0.0});
+  g.addVertex({1.0, 0.0});
+  const AStarResult self = aStar(g, 1, 1);
+  ASSERT_TRUE(self.found);
+  EXPECT_EQ(self.route, (std::vector<int>{1}));
+  EXPECT_FALSE(aStar(g, 0, 1).found);  // no edge
+  EXPECT_THROW(aStar(g, 0, 2), std::invalid_argument);
+  EXPECT_THROW(g.addEdge(0, 1, -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tb3_fsr

@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include "planning_test_util.h"
+#include "tb3_fsr/birrt_planner.h"
+#include "tb3_fsr/shortcut.h"
+
+namespace tb3_fsr {
+namespace {
+
+using test::denselyFree;
+using test::fill;
+
+// 5 m x 5 m, four walls across with their gaps alternating right and left: a serpentine corridor.
+OccupancyGrid maze() {
+  OccupancyGrid g(100, 100, 0.05, Pose2D{}, OccupancyGrid::kFree);
+  fill(g, 0, 0, 100, 2, OccupancyGrid::kOccupied);
+  fill(g, 0, 98, 100, 100, OccupancyGrid::kOccupied);
+  fill(g, 0, 0, 2, 100, OccupancyGrid::kOccupied);
+  fill(g, 98, 0, 100, 100, OccupancyGrid::kOccupied);
+  for (int k = 1; k <= 4; ++k) {
+    const int y = 20 * k;
+    if (k % 2) fill(g, 0, y, 82, y + 2, OccupancyGrid::kOccupied);
+    else fill(g, 18, y, 100, y + 2, OccupancyGrid::kOccupied);
+  }
+  return g;
+}
+
+// 6 m x 3 m split by a wall at x = 3 m with a 0.5 m gap: 0.1 m of free corridor after inflation.
+OccupancyGrid narrowPassage() {
+  OccupancyGrid g(120, 60, 0.05, Pose2D{-3.0, -1.5, 0.0}, OccupancyGrid::kFree);
+  fill(g, 59, 0, 61, 25, OccupancyGrid::kOccupied);
+  fill(g, 59, 35, 61, 60, OccupancyGrid::kOccupied);
+  return g;
+}
+
+void expectValidPath(const Costmap& costmap, const PlanResult& r, const Point2D& start, const Point2D& goal) {
+  ASSERT_TRUE(r.ok()) << statusName(r.status) << ": " << r.message;
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front().x, start.x);
+  EXPECT_EQ(r.path.front().y, start.y);
+  EXPECT_EQ(r.path.back().x, goal.x);
+  EXPECT_EQ(r.path.back().y, goal.y);
+  const MotionCheck check(costmap, start);
+  for (size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(check.isValid(r.path[i - 1], r.path[i])) << "segment " << i;
+  if (costmap.isFree(start)) {
+    EXPECT_TRUE(denselyFree(costmap, r.path));
+  }
+  EXPECT_NEAR(r.length, pathLength(r.path), 1e-9);
+  EXPECT_GE(r.length, distance(start, goal) - 1e-9);
+}
+
+TEST(BiRRT, SolvesTheMaze) {
+  const Costmap costmap(maze(), CostmapParams{});
+  const Point2D start{0.5, 0.5}, goal{4.5, 4.5};
+  for (bool shortcut : {false, true}) {
+    for (int k : {1, 5}) {
+      PlannerParams p;
+      p.shortcut = shortcut;
+      p.birrt.connections = k;
+      BiRRTPlanner planner(p);
+      const PlanResult r = planner.plan(costmap, start, goal);
+      expectValidPath(costmap, r, start, goal);
+      EXPECT_GT(r.length, 4 * 4.0);  // the serpentine crosses the map four times
+    }
+  }
+}
+
+TEST(BiRRT, SolvesTheNarrowPassage) {
+  const Costmap costmap(narrowPassage(), CostmapParams{});
+  const Point2D start{-2.0, -1.0}, goal{2.0, 1.0};
+  for (uint64_t seed : {1, 2, 3}) {
+    PlannerParams p;
+    p.birrt.seed = seed;
+    p.time_budget = 2.0;
+    BiRRTPlanner planner(p);
+    expectValidPath(costmap, planner.plan(costmap, start, goal), start, goal);
+  }
+}
+
+TEST(BiRRT, SameSeedSamePath) {
+  const Costmap costmap(maze(), CostmapParams{});
+  PlannerParams p;
+  p.birrt.seed = 11;
+  const PlanResult a = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  const PlanResult b = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+  }
+  EXPECT_EQ(a.nodes, b.nodes);
+  // One planner object re-seeds for every request.
+  BiRRTPlanner planner(p);
+  const PlanResult first = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  const PlanResult second = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  EXPECT_EQ(first.nodes, second.nodes);
+  EXPECT_EQ(first.length, second.length);
+  p.birrt.seed = 12;
+  EXPECT_NE(BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5}).nodes, a.nodes);
+}
+
+TEST(BiRRT, TreesFollowTheSeedsParameters) {
+  const Costmap costmap(maze(), CostmapParams{});
+  const Point2D start{0.5, 0.5}, goal{4.5, 4.5};
+  const MotionCheck check(costmap, start);
+  BiRRTParams p;
+  p.connections = 4;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  const BiRRTResult r = growBiRRT(check, start, goal, p, deadline);
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.connections.size(), 4u);
+  EXPECT_GE(r.start_tree.nodes.size(), 50u);
+  EXPECT_GE(r.goal_tree.nodes.size(), 50u);
+  EXPECT_EQ(r.start_tree.nodes[0].x, start.x);
+  EXPECT_EQ(r.goal_tree.nodes[0].y, goal.y);
+  for (const RRTTree* tree : {&r.start_tree, &r.goal_tree}) {
+    for (size_t i = 1; i < tree->nodes.size(); ++i) {
+      const Point2D& a = tree->nodes[tree->parent[i]];
+      EXPECT_LE(distance(a, tree->nodes[i]), std::max(p.step, p.max_connect_edge) + 1e-9);
+      EXPECT_TRUE(check.isValid(a, tree->nodes[i]));
+      EXPECT_LT(tree->parent[i], static_cast<int>(i));
+    }
+  }
+  for (const auto& c : r.connections) {
+    const Point2D a = r.start_tree.nodes[c.first], b = r.goal_tree.nodes[c.second];
+    EXPECT_LE(distance(a, b), p.max_connect_edge + 1e-9);
+    EXPECT_TRUE(check.isValid(a, b));
+  }
+  // The seed's roadmap holds every tree edge and every connection edge.
+  const Roadmap seed_graph = buildRoadmap(r, check, 0.0);
+  size_t edges = 0;
+  for (int v = 0; v < seed_graph.size(); ++v) edges += seed_graph.edges(v).size();
+  EXPECT_EQ(edges / 2, r.nodeCount() - 2 + r.connections.size());
+  const Roadmap linked = buildRoadmap(r, check, 1.6);
+  size_t linked_edges = 0;
+  for (int v = 0; v < linked.size(); ++v) {
+    for (const Roadmap::Edge& e : linked.edges(v)) EXPECT_TRUE(check.isValid(linked.vertex(v), linked.vertex(e.to)));
+    linked_edges += linked.edges(v).size();
+  }
+  EXPECT_GT(linked_edges, edges);
+}
+
+TEST(Shortcut, NeverLongerAndStillValid) {
+  const Costmap costmap(maze(), CostmapParams{});
+  PlannerParams p;
+  p.shortcut = false;
+  p.roadmap_link_radius = 0.0;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    p.birrt.seed = seed;
+    const PlanResult raw = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+    ASSERT_TRUE(raw.ok());
+    const MotionCheck check(costmap, raw.path.front());
+    for (double spacing : {0.0, 0.1}) {
+      const std::vector<Point2D> shorter = shortcutPath(raw.path, check, spacing);
+      EXPECT_LE(pathLength(shorter), pathLength(raw.path) + 1e-9);
+      EXPECT_EQ(shorter.front().x, raw.path.front().x);
+      EXPECT_EQ(shorter.back().y, raw.path.back().y);
+      EXPECT_TRUE(denselyFree(costmap, shorter));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tb3_fsr
