@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "planning_test_util.h"
+#include "tb3_fsr/astar.h"
 #include "tb3_fsr/birrt_planner.h"
 #include "tb3_fsr/shortcut.h"
 
@@ -128,17 +129,33 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
     EXPECT_TRUE(check.isValid(a, b));
   }
   // The seed's roadmap holds every tree edge and every connection edge.
-  const Roadmap seed_graph = buildRoadmap(r, check, 0.0);
+  const Roadmap seed_graph = buildRoadmap(r, 0.0);
   size_t edges = 0;
   for (int v = 0; v < seed_graph.size(); ++v) edges += seed_graph.edges(v).size();
   EXPECT_EQ(edges / 2, r.nodeCount() - 2 + r.connections.size());
-  const Roadmap linked = buildRoadmap(r, check, 1.6);
-  size_t linked_edges = 0;
+  for (int v = 0; v < seed_graph.size(); ++v) {
+    for (const Roadmap::Edge& e : seed_graph.edges(v)) EXPECT_TRUE(e.checked);
+  }
+  // Links are candidates: the lazy search returns a route of valid edges only.
+  Roadmap linked = buildRoadmap(r, 1.6);
+  size_t linked_edges = 0, invalid_candidates = 0;
   for (int v = 0; v < linked.size(); ++v) {
-    for (const Roadmap::Edge& e : linked.edges(v)) EXPECT_TRUE(check.isValid(linked.vertex(v), linked.vertex(e.to)));
+    for (const Roadmap::Edge& e : linked.edges(v)) {
+      if (!e.checked && !check.isValid(linked.vertex(v), linked.vertex(e.to))) ++invalid_candidates;
+    }
     linked_edges += linked.edges(v).size();
   }
   EXPECT_GT(linked_edges, edges);
+  EXPECT_GT(invalid_candidates, 0u);  // the maze's walls cut some links
+  const int goal_id = static_cast<int>(r.start_tree.nodes.size());
+  const AStarResult lazy = lazyAStar(linked, 0, goal_id, [&](int a, int b) {
+    return check.isValid(linked.vertex(a), linked.vertex(b));
+  });
+  ASSERT_TRUE(lazy.found);
+  for (size_t i = 1; i < lazy.route.size(); ++i) {
+    EXPECT_TRUE(check.isValid(linked.vertex(lazy.route[i - 1]), linked.vertex(lazy.route[i])));
+  }
+  EXPECT_LE(lazy.cost, aStar(seed_graph, 0, goal_id).cost + 1e-9);
 }
 
 TEST(Shortcut, NeverLongerAndStillValid) {

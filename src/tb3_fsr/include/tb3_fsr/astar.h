@@ -2,6 +2,7 @@
 // (admissible for length-weighted edges), re-parenting a vertex whenever a cheaper g reaches it.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "tb3_fsr/roadmap.h"
@@ -17,5 +18,9 @@ struct AStarResult {
 
 // With use_heuristic false it is Dijkstra (h = 0), for graphs whose weights are not Euclidean lengths.
 AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic = true);
+
+// Lazy A*: searches, checks the unchecked edges of the route found with edge_valid(a, b), drops the
+// invalid ones and searches again until the route holds only valid edges.
+AStarResult lazyAStar(Roadmap& graph, int start, int goal, const std::function<bool(int, int)>& edge_valid);
 
 }  // namespace tb3_fsr

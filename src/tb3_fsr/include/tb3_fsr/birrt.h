@@ -44,8 +44,9 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
                       const BiRRTParams& params, Deadline deadline);
 
 // Both trees and all connection edges as one graph: vertex 0 is the start, vertex start_tree.size() the goal.
-// With link_radius > 0 (beyond the seed) any two nodes of either tree closer than it whose segment is
-// valid are joined as well, so that A* can leave a tree's branch for a shorter way round an obstacle.
-Roadmap buildRoadmap(const BiRRTResult& result, const MotionCheck& check, double link_radius);
+// With link_radius > 0 (beyond the seed) any two nodes of either tree closer than it are joined as well
+// by candidate edges (checked lazily, see lazyAStar), so that A* can leave a tree's branch for a shorter
+// way round an obstacle.
+Roadmap buildRoadmap(const BiRRTResult& result, double link_radius);
 
 }  // namespace tb3_fsr

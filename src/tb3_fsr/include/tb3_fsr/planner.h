@@ -37,6 +37,9 @@ struct PlannerParams {
   BiRRTParams birrt;            // its seed is the planners' seed
   double anytime_budget = 0.25;  // s, fixed planning time of the anytime OMPL planners (RRT*, PRM*)
   double ompl_range = 0.8;       // m, OMPL's tree step (RRTConnect, RRT*)
+  // Fill PlanDebug (for RViz). Off in the benchmark: copying a dense OMPL roadmap out costs more than
+  // planning; OMPL's node count is then only known for PRM* (its milestones).
+  bool debug = true;
 };
 
 using Segment = std::pair<Point2D, Point2D>;

@@ -1,18 +1,28 @@
 // An undirected graph of points joined by straight edges weighted by their length: the BiRRT's two trees
-// and their connection edges form one roadmap that A* searches.
+// and their connection edges form one roadmap that A* searches. Candidate edges are not collision-checked
+// yet (lazy search checks only those on a candidate route).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "tb3_fsr/pose.h"
 
 namespace tb3_fsr {
 
+// distance() without std::hypot's overflow care, which costs more than the rest of a roadmap search on
+// planar map coordinates.
+inline double planarDistance(const Point2D& a, const Point2D& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
 class Roadmap {
  public:
   struct Edge {
     int to;
     double length;
+    bool checked;  // known collision-free
   };
 
   int addVertex(const Point2D& p);
@@ -20,12 +30,19 @@ class Roadmap {
   void addEdge(int a, int b);
   // Adds an undirected edge with an explicit non-negative weight (used by tests of the search).
   void addEdge(int a, int b, double weight);
+  // An edge whose segment has not been checked yet.
+  void addCandidateEdge(int a, int b);
+  bool isChecked(int a, int b) const;
+  void setChecked(int a, int b);
+  void removeEdge(int a, int b);
 
   int size() const { return static_cast<int>(vertices_.size()); }
   const Point2D& vertex(int i) const { return vertices_[i]; }
   const std::vector<Edge>& edges(int i) const { return adjacency_[i]; }
 
  private:
+  void insert(int a, int b, double weight, bool checked);
+
   std::vector<Point2D> vertices_;
   std::vector<std::vector<Edge>> adjacency_;
 };

@@ -16,7 +16,7 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic)
   std::vector<double> g(n, inf);
   std::vector<int> parent(n, -1);
   std::vector<char> closed(n, 0);
-  auto h = [&](int v) { return use_heuristic ? distance(graph.vertex(v), graph.vertex(goal)) : 0.0; };
+  auto h = [&](int v) { return use_heuristic ? planarDistance(graph.vertex(v), graph.vertex(goal)) : 0.0; };
   // The open list: (f, vertex); a vertex whose g improves is pushed again (its f updated) and stale
   // entries are skipped when popped.
   using Entry = std::pair<double, int>;
@@ -47,6 +47,24 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic)
   for (int v = goal; v != -1; v = parent[v]) result.route.push_back(v);
   std::reverse(result.route.begin(), result.route.end());
   return result;
+}
+
+AStarResult lazyAStar(Roadmap& graph, int start, int goal, const std::function<bool(int, int)>& edge_valid) {
+  while (true) {
+    AStarResult r = aStar(graph, start, goal);
+    bool valid = true;
+    for (size_t i = 1; i < r.route.size(); ++i) {
+      const int a = r.route[i - 1], b = r.route[i];
+      if (graph.isChecked(a, b)) continue;
+      if (edge_valid(a, b)) {
+        graph.setChecked(a, b);
+      } else {
+        graph.removeEdge(a, b);  // every pass removes an edge: the loop ends
+        valid = false;
+      }
+    }
+    if (valid) return r;
+  }
 }
 
 }  // namespace tb3_fsr

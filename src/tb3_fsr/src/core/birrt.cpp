@@ -114,7 +114,7 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
   return r;
 }
 
-Roadmap buildRoadmap(const BiRRTResult& r, const MotionCheck& check, double link_radius) {
+Roadmap buildRoadmap(const BiRRTResult& r, double link_radius) {
   Roadmap graph;
   for (const Point2D& p : r.start_tree.nodes) graph.addVertex(p);
   const int offset = graph.size();
@@ -137,9 +137,9 @@ Roadmap buildRoadmap(const BiRRTResult& r, const MotionCheck& check, double link
       const Point2D& a = graph.vertex(order[i]);
       for (size_t j = i + 1; j < order.size() && graph.vertex(order[j]).x - a.x <= link_radius; ++j) {
         const int u = order[i], v = order[j];
-        if (distance(a, graph.vertex(v)) > link_radius) continue;
+        if (planarDistance(a, graph.vertex(v)) > link_radius) continue;
         if (std::find(linked[u].begin(), linked[u].end(), v) != linked[u].end()) continue;
-        if (check.isValid(a, graph.vertex(v))) graph.addEdge(u, v);
+        graph.addCandidateEdge(u, v);
       }
     }
   }

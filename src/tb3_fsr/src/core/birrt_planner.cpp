@@ -20,20 +20,26 @@ PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, c
   const BiRRTResult trees = growBiRRT(check, start, goal, params().birrt, deadline);
   PlanResult r;
   r.nodes = trees.nodeCount();
-  r.debug.start_tree = treeSegments(trees.start_tree);
-  r.debug.goal_tree = treeSegments(trees.goal_tree);
-  for (const auto& c : trees.connections) {
-    r.debug.connections.emplace_back(trees.start_tree.nodes[c.first], trees.goal_tree.nodes[c.second]);
+  if (params().debug) {
+    r.debug.start_tree = treeSegments(trees.start_tree);
+    r.debug.goal_tree = treeSegments(trees.goal_tree);
+    for (const auto& c : trees.connections) {
+      r.debug.connections.emplace_back(trees.start_tree.nodes[c.first], trees.goal_tree.nodes[c.second]);
+    }
   }
   if (trees.connections.empty()) {
     r.status = PlanStatus::kTimeout;
     r.message = "the trees did not connect within the time budget";
     return r;
   }
-  const Roadmap graph = buildRoadmap(trees, check, params().roadmap_link_radius);
-  const AStarResult search = aStar(graph, 0, static_cast<int>(trees.start_tree.nodes.size()));
-  for (int v : search.route) r.debug.route.push_back(graph.vertex(v));
-  r.path = params().shortcut ? shortcutPath(r.debug.route, check, params().shortcut_spacing) : r.debug.route;
+  Roadmap graph = buildRoadmap(trees, params().roadmap_link_radius);
+  const AStarResult search = lazyAStar(graph, 0, static_cast<int>(trees.start_tree.nodes.size()), [&](int a, int b) {
+    return check.isValid(graph.vertex(a), graph.vertex(b));
+  });
+  std::vector<Point2D> route;
+  for (int v : search.route) route.push_back(graph.vertex(v));
+  r.path = params().shortcut ? shortcutPath(route, check, params().shortcut_spacing) : route;
+  if (params().debug) r.debug.route = std::move(route);
   r.status = PlanStatus::kOk;
   return r;
 }

@@ -23,7 +23,10 @@ GridSearchResult searchGrid16(const MotionCheck& check, const Point2D& start, co
   std::vector<int> parent(n, -1);
   std::vector<uint8_t> closed(n, 0);
   const double res = grid.resolution;
-  auto h = [&](int x, int y) { return std::hypot(x - t.x, y - t.y) * res; };
+  auto h = [&](int x, int y) {
+    const double dx = x - t.x, dy = y - t.y;
+    return std::sqrt(dx * dx + dy * dy) * res;
+  };
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const int si = grid.index(s), ti = grid.index(t);
@@ -44,7 +47,7 @@ GridSearchResult searchGrid16(const MotionCheck& check, const Point2D& start, co
       if (!grid.contains(nb)) continue;
       const int j = grid.index(nb);
       if (closed[j]) continue;
-      const float candidate = g[i] + static_cast<float>(std::hypot(m[0], m[1]) * res);
+      const float candidate = g[i] + static_cast<float>(std::sqrt(m[0] * m[0] + m[1] * m[1]) * res);
       if (candidate >= g[j]) continue;
       if (!check.isValid(from, grid.cellToWorld(nb))) continue;
       g[j] = candidate;

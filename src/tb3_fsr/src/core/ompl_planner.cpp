@@ -119,21 +119,27 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   const ob::PlannerStatus solved = ss.solve(std::max(budget, 0.0));
 
   PlanResult r;
-  ob::PlannerData data(si);
-  ss.getPlannerData(data);
-  r.nodes = data.numVertices();
-  for (unsigned int i = 0; i < data.numVertices(); ++i) {
-    std::vector<unsigned int> out;
-    data.getEdges(i, out);
-    auto& tree = data.getVertex(i).getTag() == 2 ? r.debug.goal_tree : r.debug.start_tree;
-    for (unsigned int j : out) tree.emplace_back(toPoint(data.getVertex(i).getState()), toPoint(data.getVertex(j).getState()));
+  if (params().debug) {
+    ob::PlannerData data(si);
+    ss.getPlannerData(data);
+    r.nodes = data.numVertices();
+    for (unsigned int i = 0; i < data.numVertices(); ++i) {
+      std::vector<unsigned int> out;
+      data.getEdges(i, out);
+      auto& tree = data.getVertex(i).getTag() == 2 ? r.debug.goal_tree : r.debug.start_tree;
+      for (unsigned int j : out) tree.emplace_back(toPoint(data.getVertex(i).getState()), toPoint(data.getVertex(j).getState()));
+    }
+  } else if (kind_ == Kind::kPRMStar) {
+    r.nodes = ss.getPlanner()->as<og::PRM>()->milestoneCount();
   }
   if (!solved || !ss.haveExactSolutionPath()) {
     r.status = PlanStatus::kTimeout;
     r.message = "no solution within the time budget";
     return r;
   }
-  for (const ob::State* st : ss.getSolutionPath().getStates()) r.debug.route.push_back(toPoint(st));
+  if (params().debug) {
+    for (const ob::State* st : ss.getSolutionPath().getStates()) r.debug.route.push_back(toPoint(st));
+  }
   ss.simplifySolution();
   for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
   r.status = PlanStatus::kOk;

@@ -7,6 +7,10 @@ namespace tb3_fsr {
 
 namespace {
 
+// Enough to settle bends within a few millimetres of the obstacle corners.
+constexpr int kRelaxRounds = 4;
+constexpr int kBisections = 8;
+
 std::vector<Point2D> resample(const std::vector<Point2D>& path, double spacing) {
   if (!(spacing > 0.0)) return path;
   std::vector<Point2D> out{path.front()};
@@ -62,7 +66,7 @@ void relax(std::vector<Point2D>& path, const MotionCheck& check, int rounds) {
       const double u = ab2 > 0.0 ? std::clamp(((p.x - a.x) * abx + (p.y - a.y) * aby) / ab2, 0.0, 1.0) : 0.0;
       const Point2D target{a.x + u * abx, a.y + u * aby};
       double lo = 0.0, hi = 1.0;
-      for (int k = 0; k < 12; ++k) {
+      for (int k = 0; k < kBisections; ++k) {
         const double mid = 0.5 * (lo + hi);
         const Point2D q{p.x + (target.x - p.x) * mid, p.y + (target.y - p.y) * mid};
         (check.isValid(a, q) && check.isValid(q, b) ? lo : hi) = mid;
@@ -82,10 +86,10 @@ std::vector<Point2D> shortcutPath(const std::vector<Point2D>& path, const Motion
   if (path.size() <= 2) return path;
   // Coarse first (cheap on the few route vertices), then pulled tight on the resampled route, then the
   // vertices that pulling left in sight of each other removed.
-  std::vector<Point2D> out = farthestVisible(path, check);
+  std::vector<Point2D> out = stringPull(path, check);
   if (!(spacing > 0.0)) return out;
   out = stringPull(resample(out, spacing), check);
-  relax(out, check, 10);
+  relax(out, check, kRelaxRounds);
   return farthestVisible(out, check);
 }
 

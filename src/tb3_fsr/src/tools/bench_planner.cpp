@@ -1,5 +1,5 @@
 // bench_planner --out DIR [--map M.yaml]... [--queries N] [--seed S] [--anytime-budget T] [--ks 1,2,3,5,8]
-//               [--no-random-map]
+//               [--link-radius R] [--spacing S] [--no-random-map]
 // N reproducible start/goal pairs per map (free, >= 1 m apart, connected by the reference: a 16-connected
 // grid search on the inflated map, string-pulled), every planner variant on the same pairs in the same
 // run: success rate, median / p90 planning time and length / reference length. Writes
@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
   std::vector<int> ks{1, 2, 3, 5, 8, 12};
   bool random_map = true;
   double link_radius = PlannerParams{}.roadmap_link_radius;
+  double spacing = PlannerParams{}.shortcut_spacing;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -109,9 +110,10 @@ int main(int argc, char** argv) {
     else if (a == "--ks" && has_value) ks = parseList(argv[++i]);
     else if (a == "--no-random-map") random_map = false;
     else if (a == "--link-radius" && has_value) link_radius = std::atof(argv[++i]);
+    else if (a == "--spacing" && has_value) spacing = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: bench_planner --out DIR [--map M.yaml]... [--queries N] [--seed S] "
-                           "[--anytime-budget T] [--ks 1,2,3,5,8] [--no-random-map]\n");
+                           "[--anytime-budget T] [--ks 1,2,3,5,8] [--link-radius R] [--spacing S] [--no-random-map]\n");
       return 1;
     }
   }
@@ -154,7 +156,11 @@ int main(int argc, char** argv) {
     v.params.anytime_budget = anytime_budget;
     variants.push_back(v);
   }
-  for (Variant& v : variants) v.params.birrt.seed = seed;
+  for (Variant& v : variants) {
+    v.params.birrt.seed = seed;
+    v.params.debug = false;
+    v.params.shortcut_spacing = spacing;
+  }
 
   std::vector<std::pair<std::string, OccupancyGrid>> grids;
   for (const std::string& m : maps) {
