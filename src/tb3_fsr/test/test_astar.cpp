@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <set>
 #include <random>
 
 #include "tb3_fsr/astar.h"
@@ -65,6 +66,44 @@ TEST(AStar, EqualsBruteForceOnRandomGraphs) {
         EXPECT_EQ(r.route.front(), s);
         EXPECT_EQ(r.route.back(), t);
         EXPECT_NEAR(routeCost(g, r.route), r.cost, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(AStar, CandidateEdgesCountOnlyWhenValid) {
+  // Candidate edges with a random verdict: the search equals brute force on the valid edges alone.
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::uniform_real_distribution<double> coord(0.0, 10.0);
+    Roadmap candidates, valid_only;
+    for (int i = 0; i < 20; ++i) {
+      const Point2D p{coord(rng), coord(rng)};
+      candidates.addVertex(p);
+      valid_only.addVertex(p);
+    }
+    std::set<std::pair<int, int>> invalid, used;
+    for (int k = 0; k < 50; ++k) {
+      const int a = static_cast<int>(rng() % 20), b = static_cast<int>(rng() % 20);
+      // One edge per pair: the verdict is per pair.
+      if (a == b || !used.insert({std::min(a, b), std::max(a, b)}).second) continue;
+      if (k % 3 == 0) {
+        candidates.addEdge(a, b);  // checked
+        valid_only.addEdge(a, b);
+      } else {
+        candidates.addCandidateEdge(a, b);
+        if (rng() % 2) valid_only.addEdge(a, b);
+        else invalid.insert({std::min(a, b), std::max(a, b)});
+      }
+    }
+    auto edge_valid = [&](int a, int b) { return invalid.count({std::min(a, b), std::max(a, b)}) == 0; };
+    const auto d = floydWarshall(valid_only);
+    for (int t = 1; t < 20; ++t) {
+      const AStarResult r = aStar(candidates, 0, t, true, edge_valid);
+      ASSERT_EQ(r.found, d[0][t] < std::numeric_limits<double>::infinity());
+      if (r.found) {
+        EXPECT_NEAR(r.cost, d[0][t], 1e-9);
+        for (size_t i = 1; i < r.route.size(); ++i) EXPECT_TRUE(edge_valid(r.route[i - 1], r.route[i]));
       }
     }
   }

@@ -136,7 +136,7 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
   for (int v = 0; v < seed_graph.size(); ++v) {
     for (const Roadmap::Edge& e : seed_graph.edges(v)) EXPECT_TRUE(e.checked);
   }
-  // Links are candidates: the lazy search returns a route of valid edges only.
+  // Links are candidates: A* with the check returns a route of valid edges only.
   Roadmap linked = buildRoadmap(r, 1.6);
   size_t linked_edges = 0, invalid_candidates = 0;
   for (int v = 0; v < linked.size(); ++v) {
@@ -148,7 +148,7 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
   EXPECT_GT(linked_edges, edges);
   EXPECT_GT(invalid_candidates, 0u);  // the maze's walls cut some links
   const int goal_id = static_cast<int>(r.start_tree.nodes.size());
-  const AStarResult lazy = lazyAStar(linked, 0, goal_id, [&](int a, int b) {
+  const AStarResult lazy = aStar(linked, 0, goal_id, true, [&](int a, int b) {
     return check.isValid(linked.vertex(a), linked.vertex(b));
   });
   ASSERT_TRUE(lazy.found);

@@ -16,11 +16,10 @@ struct AStarResult {
   int expanded = 0;        // vertices taken from the open list
 };
 
+// Candidate (unchecked) edges are checked with edge_valid(from, to) only when they would improve a
+// vertex's cost, and skipped when invalid; without edge_valid every edge counts as valid.
 // With use_heuristic false it is Dijkstra (h = 0), for graphs whose weights are not Euclidean lengths.
-AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic = true);
-
-// Lazy A*: searches, checks the unchecked edges of the route found with edge_valid(a, b), drops the
-// invalid ones and searches again until the route holds only valid edges.
-AStarResult lazyAStar(Roadmap& graph, int start, int goal, const std::function<bool(int, int)>& edge_valid);
+AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic = true,
+                  const std::function<bool(int, int)>& edge_valid = nullptr);
 
 }  // namespace tb3_fsr

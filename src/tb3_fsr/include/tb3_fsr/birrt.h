@@ -45,7 +45,7 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
 
 // Both trees and all connection edges as one graph: vertex 0 is the start, vertex start_tree.size() the goal.
 // With link_radius > 0 (beyond the seed) any two nodes of either tree closer than it are joined as well
-// by candidate edges (checked lazily, see lazyAStar), so that A* can leave a tree's branch for a shorter
+// by candidate edges (checked only when A* would use them), so that A* can leave a tree's branch for a shorter
 // way round an obstacle.
 Roadmap buildRoadmap(const BiRRTResult& result, double link_radius);
 

@@ -1,6 +1,6 @@
 // An undirected graph of points joined by straight edges weighted by their length: the BiRRT's two trees
 // and their connection edges form one roadmap that A* searches. Candidate edges are not collision-checked
-// yet (lazy search checks only those on a candidate route).
+// yet (A* checks those it would use).
 #pragma once
 
 #include <cmath>
@@ -32,9 +32,6 @@ class Roadmap {
   void addEdge(int a, int b, double weight);
   // An edge whose segment has not been checked yet.
   void addCandidateEdge(int a, int b);
-  bool isChecked(int a, int b) const;
-  void setChecked(int a, int b);
-  void removeEdge(int a, int b);
 
   int size() const { return static_cast<int>(vertices_.size()); }
   const Point2D& vertex(int i) const { return vertices_[i]; }

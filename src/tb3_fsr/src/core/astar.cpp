@@ -7,7 +7,8 @@
 
 namespace tb3_fsr {
 
-AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic) {
+AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic,
+                  const std::function<bool(int, int)>& edge_valid) {
   if (start < 0 || goal < 0 || start >= graph.size() || goal >= graph.size()) {
     throw std::invalid_argument("aStar: start or goal is not a vertex of the graph");
   }
@@ -34,6 +35,7 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic)
     for (const Roadmap::Edge& e : graph.edges(best)) {
       const double candidate = g[best] + e.length;
       if (candidate < g[e.to]) {
+        if (!e.checked && edge_valid && !edge_valid(best, e.to)) continue;
         g[e.to] = candidate;
         parent[e.to] = best;  // re-parenting: a cheaper way in
         closed[e.to] = 0;     // with a consistent h never needed; keeps the search exact otherwise
@@ -47,24 +49,6 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic)
   for (int v = goal; v != -1; v = parent[v]) result.route.push_back(v);
   std::reverse(result.route.begin(), result.route.end());
   return result;
-}
-
-AStarResult lazyAStar(Roadmap& graph, int start, int goal, const std::function<bool(int, int)>& edge_valid) {
-  while (true) {
-    AStarResult r = aStar(graph, start, goal);
-    bool valid = true;
-    for (size_t i = 1; i < r.route.size(); ++i) {
-      const int a = r.route[i - 1], b = r.route[i];
-      if (graph.isChecked(a, b)) continue;
-      if (edge_valid(a, b)) {
-        graph.setChecked(a, b);
-      } else {
-        graph.removeEdge(a, b);  // every pass removes an edge: the loop ends
-        valid = false;
-      }
-    }
-    if (valid) return r;
-  }
 }
 
 }  // namespace tb3_fsr

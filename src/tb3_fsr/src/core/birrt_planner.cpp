@@ -32,8 +32,9 @@ PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, c
     r.message = "the trees did not connect within the time budget";
     return r;
   }
-  Roadmap graph = buildRoadmap(trees, params().roadmap_link_radius);
-  const AStarResult search = lazyAStar(graph, 0, static_cast<int>(trees.start_tree.nodes.size()), [&](int a, int b) {
+  const Roadmap graph = buildRoadmap(trees, params().roadmap_link_radius);
+  const int goal_id = static_cast<int>(trees.start_tree.nodes.size());
+  const AStarResult search = aStar(graph, 0, goal_id, true, [&](int a, int b) {
     return check.isValid(graph.vertex(a), graph.vertex(b));
   });
   std::vector<Point2D> route;

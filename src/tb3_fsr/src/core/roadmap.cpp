@@ -1,6 +1,5 @@
 #include "tb3_fsr/roadmap.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace tb3_fsr {
@@ -23,26 +22,6 @@ void Roadmap::insert(int a, int b, double weight, bool checked) {
   }
   adjacency_[a].push_back({b, weight, checked});
   adjacency_[b].push_back({a, weight, checked});
-}
-
-bool Roadmap::isChecked(int a, int b) const {
-  for (const Edge& e : adjacency_.at(a)) {
-    if (e.to == b && e.checked) return true;
-  }
-  return false;
-}
-
-void Roadmap::setChecked(int a, int b) {
-  for (Edge& e : adjacency_.at(a)) e.checked = e.checked || e.to == b;
-  for (Edge& e : adjacency_.at(b)) e.checked = e.checked || e.to == a;
-}
-
-void Roadmap::removeEdge(int a, int b) {
-  auto drop = [](std::vector<Edge>& edges, int to) {
-    edges.erase(std::remove_if(edges.begin(), edges.end(), [to](const Edge& e) { return e.to == to; }), edges.end());
-  };
-  drop(adjacency_.at(a), b);
-  drop(adjacency_.at(b), a);
 }
 
 }  // namespace tb3_fsr
