@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 set(SIM_CATKIN_COMPONENTS tb3_fsr roscpp std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-    visualization_msgs rosgraph_msgs tf2 tf2_ros)
+    visualization_msgs rosgraph_msgs tf2 tf2_ros tf2_msgs)
 find_package(catkin REQUIRED COMPONENTS ${SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -41,6 +41,12 @@ target_link_libraries(tb3_sim2d_core tb3_fsr_core ${YAML_CPP_LIBRARIES})
 add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp)
 target_include_directories(sim2d SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim2d tb3_sim2d_core tb3_fsr_ros ${catkin_LIBRARIES})
+
+# --- Benchmark (run by `make bench`, never a test).
+add_executable(bench_sim src/tools/bench_sim.cpp)
+target_include_directories(bench_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_compile_definitions(bench_sim PRIVATE TB3_SIM2D_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+target_link_libraries(bench_sim tb3_sim2d_core ${catkin_LIBRARIES})
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(TARGETS tb3_sim2d_core sim2d

@@ -184,18 +184,24 @@ TEST(Simulator, OdometryNoiseGrowsWithDistanceAndIsSeeded) {
 
 TEST(StepPacer, RealTimeFactorAndNoSkipping) {
   using Clock = StepPacer::Clock;
+  using std::chrono::microseconds;
+  using std::chrono::milliseconds;
   const Clock::time_point t0{};
-  StepPacer pacer(0.01, 10.0, t0);  // a step every millisecond of wall time
+  StepPacer pacer(0.01, 10.0, t0, milliseconds(10));  // a step every millisecond of wall time
   EXPECT_EQ(pacer.nextDeadline(), t0);
-  EXPECT_FALSE(pacer.advance(t0 + std::chrono::microseconds(200)));
-  EXPECT_EQ(pacer.nextDeadline(), t0 + std::chrono::milliseconds(1));
-  // Late by 5 ms: the next step runs now, the schedule restarts from now (no burst to catch up).
-  EXPECT_TRUE(pacer.advance(t0 + std::chrono::milliseconds(7)));
-  EXPECT_EQ(pacer.nextDeadline(), t0 + std::chrono::milliseconds(7));
-  EXPECT_FALSE(pacer.advance(t0 + std::chrono::microseconds(7100)));
-  EXPECT_EQ(pacer.nextDeadline(), t0 + std::chrono::milliseconds(8));
+  EXPECT_FALSE(pacer.advance(t0 + microseconds(200)));
+  EXPECT_EQ(pacer.nextDeadline(), t0 + milliseconds(1));
+  // A little late (5 ms): the schedule holds, the next steps are due at once until caught up.
+  EXPECT_FALSE(pacer.advance(t0 + milliseconds(6)));
+  EXPECT_EQ(pacer.nextDeadline(), t0 + milliseconds(2));
+  // Far behind (more than 10 ms): the schedule restarts from now; no burst, the simulation slows.
+  EXPECT_TRUE(pacer.advance(t0 + milliseconds(20)));
+  EXPECT_EQ(pacer.nextDeadline(), t0 + milliseconds(20));
+  EXPECT_FALSE(pacer.advance(t0 + microseconds(20100)));
+  EXPECT_EQ(pacer.nextDeadline(), t0 + milliseconds(21));
   StepPacer fast(0.01, 0.0, t0);
   EXPECT_FALSE(fast.advance(t0 + std::chrono::seconds(1)));
+  EXPECT_EQ(fast.nextDeadline(), t0);
   EXPECT_THROW(StepPacer(0.01, -1.0), std::invalid_argument);
   EXPECT_THROW(StepPacer(0.0, 1.0), std::invalid_argument);
 }

@@ -161,6 +161,23 @@ TEST(WorldFile, LoadsOurWorldsWithFreeStarts) {
   }
 }
 
+TEST(WorldFile, ScanFansAgreeWithSingleRays) {
+  // castRays bins the shapes by beam; every beam must match the brute-force single ray, including
+  // fans that start anywhere and wrap past a full turn.
+  const WorldFile f = loadWorld(std::string(TB3_SIM2D_WORLDS_DIR) + "/bookstore.yaml");
+  const double inc = 2 * M_PI / 360;
+  for (const auto& p : std::vector<tb3_fsr::Point2D>{{0, 0}, {-5.0, 4.0}, {5.0, -1.0}, {1.5, 6.8}, {-7.3, 0.0}}) {
+    for (double first : {0.0, 2.5, -3.0}) {
+      const auto fan = f.world->castRays(p, first, inc, 400, kRange);
+      for (int i = 0; i < 400; ++i) {
+        const double single = f.world->castRay(p, first + i * inc, kRange);
+        if (std::isinf(single)) EXPECT_TRUE(std::isinf(fan[i])) << p.x << " " << p.y << " beam " << i;
+        else EXPECT_NEAR(fan[i], single, 1e-9) << p.x << " " << p.y << " beam " << i;
+      }
+    }
+  }
+}
+
 TEST(WorldFile, BookstoreMatchesTheGmappingMap) {
   const std::string gmapping = std::string(TB3_SHARED_MAPS_DIR) + "/bookstore_gmapping.yaml";
   if (!std::ifstream(gmapping).good()) GTEST_SKIP() << "absent: " << gmapping;

@@ -43,12 +43,16 @@ class PrimitiveWorld : public World {
     std::vector<Point2D> points;  // polygon vertices (empty for a circle)
     Point2D centre;               // circle centre, or the centre of the polygon's bounding circle
     double radius = 0.0;          // circle radius, or the polygon's bounding radius
+    bool convex = false;          // polygons: convex (their angular extent comes from the vertices)
   };
 
-  // Distance along the unit ray to the shape (0 inside, +inf on a miss).
-  static double rayShape(const Shape& s, const Point2D& origin, double dx, double dy);
-  double castAmong(const std::vector<const Shape*>& shapes, const Point2D& origin, double angle,
-                   double max_range) const;
+  // The directions [lo, lo + width] (rad) in which a ray from `origin` can meet the shape; false when
+  // every direction can (the origin lies inside the shape or its extent is unknown).
+  static bool angularExtent(const Shape& s, const Point2D& origin, double& lo, double& width);
+
+  static bool contains(const Shape& s, const Point2D& p);
+  // Distance along the unit ray from an origin outside the shape to its boundary (+inf on a miss).
+  static double rayBoundary(const Shape& s, const Point2D& origin, double dx, double dy);
 
   std::vector<Shape> shapes_;
 };

@@ -30,7 +30,7 @@ struct Motion {
 };
 
 // Moves the disc along the arc of `twist` for dt. When the end pose collides, the robot stops at contact:
-// the latest collision-free point of the arc, found by bisection to `tolerance` (fraction of the step).
+// the latest collision-free point of the arc, found by bisection to `tolerance` metres of travel.
 // A disc that already collides cannot move (only a collision-free end pose is accepted).
 Motion moveUntilContact(const World& world, const Pose2D& pose, const Twist2D& twist, double dt, double radius,
                         double tolerance = 1e-6);

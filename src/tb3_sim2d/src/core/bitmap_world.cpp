@@ -33,19 +33,26 @@ double BitmapWorld::castRay(const Point2D& o, double angle, double max_range) co
   double next_y = dy != 0.0 ? ((cy + (sy > 0 ? 1 : 0)) - gy) * res / dy : kInf;
   const double step_x = dx != 0.0 ? res / std::abs(dx) : kInf;
   const double step_y = dy != 0.0 ? res / std::abs(dy) : kInf;
+  // Far from the grid's edges the cells within range need no bounds checks.
+  const int reach = static_cast<int>(std::ceil(max_range / res)) + 2;
+  const bool inside = cx - reach >= 0 && cy - reach >= 0 && cx + reach < grid_.width && cy + reach < grid_.height;
+  std::size_t index = static_cast<std::size_t>(cy) * grid_.width + cx;
+  const std::ptrdiff_t row = sy * static_cast<std::ptrdiff_t>(grid_.width);
   while (true) {
     double t;
     if (next_x < next_y) {
       t = next_x;
       next_x += step_x;
       cx += sx;
+      index += sx;
     } else {
       t = next_y;
       next_y += step_y;
       cy += sy;
+      index += row;
     }
     if (t > max_range) return kInf;
-    if (isObstacle(cx, cy)) return t;  // the grid's outside is an obstacle, so this ends
+    if (inside ? obstacle_[index] != 0 : isObstacle(cx, cy)) return t;  // outside the grid is an obstacle
   }
 }
 

@@ -58,14 +58,29 @@ void PrimitiveWorld::addPolygon(const Polygon& polygon) {
   }
   s.centre = {(minx + maxx) / 2.0, (miny + maxy) / 2.0};
   for (const auto& p : s.points) s.radius = std::max(s.radius, tb3_fsr::distance(p, s.centre));
+  // Convex when every turn along the boundary goes the same way.
+  int sign = 0;
+  s.convex = true;
+  const std::size_t n = s.points.size();
+  for (std::size_t i = 0; i < n && s.convex; ++i) {
+    const Point2D& a = s.points[i];
+    const Point2D& b = s.points[(i + 1) % n];
+    const Point2D& c = s.points[(i + 2) % n];
+    const double turn = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    const int t = turn > 1e-12 ? 1 : (turn < -1e-12 ? -1 : 0);
+    if (t != 0 && sign != 0 && t != sign) s.convex = false;
+    if (t != 0) sign = t;
+  }
   shapes_.push_back(s);
 }
 
-double PrimitiveWorld::rayShape(const Shape& s, const Point2D& o, double dx, double dy) {
+bool PrimitiveWorld::contains(const Shape& s, const Point2D& p) {
+  if (s.is_circle) return tb3_fsr::distance(p, s.centre) <= s.radius;
+  return s.points.size() >= 3 && tb3_fsr::distance(p, s.centre) <= s.radius && pointInPolygon(p, s.points);
+}
+
+double PrimitiveWorld::rayBoundary(const Shape& s, const Point2D& o, double dx, double dy) {
   if (s.is_circle) return rayCircle(o, dx, dy, s.centre, s.radius);
-  // Cheap rejection with the bounding circle before the edges.
-  if (rayCircle(o, dx, dy, s.centre, s.radius) == kInf) return kInf;
-  if (s.points.size() >= 3 && pointInPolygon(o, s.points)) return 0.0;
   double best = kInf;
   const std::size_t n = s.points.size();
   const std::size_t edges = n == 2 ? 1 : n;
@@ -73,26 +88,92 @@ double PrimitiveWorld::rayShape(const Shape& s, const Point2D& o, double dx, dou
   return best;
 }
 
-double PrimitiveWorld::castAmong(const std::vector<const Shape*>& shapes, const Point2D& o, double angle,
-                                 double max_range) const {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = kInf;
-  for (const Shape* s : shapes) best = std::min(best, rayShape(*s, o, dx, dy));
-  return best <= max_range ? best : kInf;
+bool PrimitiveWorld::angularExtent(const Shape& s, const Point2D& o, double& lo, double& width) {
+  const double d = tb3_fsr::distance(o, s.centre);
+  if (d <= s.radius) {
+    // Inside the bounding circle: a convex polygon not containing the origin still spans less than a
+    // half turn, bounded by its vertices' directions.
+    if (s.is_circle || !s.convex || contains(s, o)) return false;
+    const double ref = std::atan2(s.points[0].y - o.y, s.points[0].x - o.x);
+    double min_rel = 0.0, max_rel = 0.0;
+    for (const auto& p : s.points) {
+      const double rel = tb3_fsr::normalizeAngle(std::atan2(p.y - o.y, p.x - o.x) - ref);
+      min_rel = std::min(min_rel, rel), max_rel = std::max(max_rel, rel);
+    }
+    lo = ref + min_rel;
+    width = max_rel - min_rel;
+    return width < M_PI;
+  }
+  const double half = std::asin(s.radius / d);
+  lo = std::atan2(s.centre.y - o.y, s.centre.x - o.x) - half;
+  width = 2.0 * half;
+  return true;
 }
 
 double PrimitiveWorld::castRay(const Point2D& origin, double angle, double max_range) const {
-  return castRays(origin, angle, 0.0, 1, max_range).front();
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  double best = kInf;
+  for (const Shape& s : shapes_) {
+    if (contains(s, origin)) return 0.0;
+    // Cheap rejection with the bounding circle before the edges.
+    if (!s.is_circle && rayCircle(origin, dx, dy, s.centre, s.radius) == kInf) continue;
+    best = std::min(best, rayBoundary(s, origin, dx, dy));
+  }
+  return best <= max_range ? best : kInf;
 }
 
 std::vector<double> PrimitiveWorld::castRays(const Point2D& origin, double first_angle, double increment,
                                              int count, double max_range) const {
-  // Only the shapes that reach within max_range of the origin can be hit by any ray of the fan.
+  if (count <= 0) return {};
+  if (!(increment > 0.0)) return World::castRays(origin, first_angle, increment, count, max_range);
+  // Each shape within max_range is tested only by the beams inside its angular extent: bin the shapes
+  // by beam (counting pass, then filling pass).
+  constexpr double kPad = 1e-9;
+  const double two_pi = 2.0 * M_PI;
+  const int turns = static_cast<int>(std::ceil(count * increment / two_pi)) + 1;
   std::vector<const Shape*> near;
-  for (const Shape& s : shapes_)
+  for (const Shape& s : shapes_) {
+    if (contains(s, origin)) return std::vector<double>(count, 0.0);  // every beam starts in an obstacle
     if (tb3_fsr::distance(origin, s.centre) - s.radius <= max_range) near.push_back(&s);
-  std::vector<double> ranges(count > 0 ? count : 0);
-  for (int i = 0; i < count; ++i) ranges[i] = castAmong(near, origin, first_angle + i * increment, max_range);
+  }
+  std::vector<int> start(count + 1, 0);
+  auto visit = [&](auto&& emit) {
+    for (std::size_t j = 0; j < near.size(); ++j) {
+      double lo, width;
+      if (!angularExtent(*near[j], origin, lo, width)) {
+        for (int k = 0; k < count; ++k) emit(k, j);
+        continue;
+      }
+      // Beam k looks at first_angle + k * increment; find the k whose direction falls in the extent,
+      // over every turn the fan covers.
+      double rel = std::fmod(lo - first_angle - kPad, two_pi);
+      if (rel < 0.0) rel += two_pi;
+      const double w = width + 2.0 * kPad;
+      for (int m = -1; m < turns; ++m) {
+        const int k0 = std::max(0, static_cast<int>(std::ceil((rel + m * two_pi) / increment)));
+        const int k1 = std::min(count - 1, static_cast<int>(std::floor((rel + w + m * two_pi) / increment)));
+        for (int k = k0; k <= k1; ++k) emit(k, j);
+      }
+    }
+  };
+  visit([&](int k, std::size_t) { ++start[k + 1]; });
+  for (int k = 0; k < count; ++k) start[k + 1] += start[k];
+  std::vector<const Shape*> binned(start[count]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  visit([&](int k, std::size_t j) { binned[fill[k]++] = near[j]; });
+
+  std::vector<double> ranges(count);
+  // The beam direction turns by `increment` from beam to beam (a rotation instead of cos/sin per beam).
+  double dx = std::cos(first_angle), dy = std::sin(first_angle);
+  const double ci = std::cos(increment), si = std::sin(increment);
+  for (int k = 0; k < count; ++k) {
+    double best = kInf;
+    for (int i = start[k]; i < start[k + 1]; ++i) best = std::min(best, rayBoundary(*binned[i], origin, dx, dy));
+    ranges[k] = best <= max_range ? best : kInf;
+    const double nx = dx * ci - dy * si;
+    dy = dx * si + dy * ci;
+    dx = nx;
+  }
   return ranges;
 }
 

@@ -25,7 +25,10 @@ Motion moveUntilContact(const World& world, const Pose2D& pose, const Twist2D& t
   // free at `lo`, colliding at `hi`: the contact lies between (steps are short, so the first contact is
   // the only one along the arc).
   double lo = 0.0, hi = 1.0;
-  while (hi - lo > tolerance) {
+  // Bisect until the uncertain part of the path (of the centre, or of the rim when turning) is shorter
+  // than `tolerance` metres.
+  const double path = std::max(std::abs(twist.v), std::abs(twist.omega) * radius) * dt;
+  while ((hi - lo) * path > tolerance) {
     const double mid = 0.5 * (lo + hi);
     const Pose2D p = tb3_fsr::integrateArc(pose, twist, mid * dt);
     (world.discCollides({p.x, p.y}, radius) ? hi : lo) = mid;

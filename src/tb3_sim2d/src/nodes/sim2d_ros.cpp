@@ -127,12 +127,13 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pacer_ = std::make_unique<StepPacer>(config.step, factor);
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
 
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
+  // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 100);
   scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
-  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 10);
+  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 100);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("sim/footprint", 2);
-  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   initial_pose_sub_ = nh.subscribe("initialpose", 2, &Sim2dNode::onInitialPose, this);
   reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
