@@ -70,4 +70,6 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest(test/hz.test)
   add_rostest(test/node.test)
+  add_rostest(test/wall_clock.test)
+  add_rostest(test/gmapping_world.test)
 endif()
