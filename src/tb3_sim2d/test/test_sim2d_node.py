@@ -14,6 +14,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 from std_srvs.srv import Empty
+from visualization_msgs.msg import MarkerArray
 
 
 def yaw_of(q):
@@ -106,6 +107,9 @@ class Sim2dNodeTest(unittest.TestCase):
         for parent, child in (("map", "odom"), ("odom", "base_footprint"), ("base_footprint", "base_link"),
                               ("base_link", "base_scan")):
             self.tf_buffer.lookup_transform(parent, child, rospy.Time(0), rospy.Duration(5.0))
+        world = rospy.wait_for_message("sim/world", MarkerArray, timeout=5.0)
+        self.assertEqual(world.markers[0].header.frame_id, "map")
+        self.assertEqual(len(world.markers[0].points), 4 * 4 * 2)  # four walls, four edges each
         laser = self.tf_buffer.lookup_transform("base_footprint", "base_scan", rospy.Time(0), rospy.Duration(1.0))
         self.assertAlmostEqual(laser.transform.translation.x, -0.032, places=6)
         self.assertAlmostEqual(laser.transform.translation.z, 0.182, places=6)

@@ -75,6 +75,19 @@ TEST(PrimitiveWorld, RotatedRectangleAndPolygon) {
   EXPECT_THROW(w.addPolygon({{{0, 0}}}), std::invalid_argument);
 }
 
+TEST(PrimitiveWorld, OutlinesForDrawing) {
+  PrimitiveWorld w;
+  w.addPolygon(rectanglePolygon({1.0, 2.0}, 2.0, 1.0, 0.0));
+  w.addCircle({{-1.0, 0.0}, 0.5});
+  const auto lines = w.outlines(8);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].size(), 4u);
+  ASSERT_EQ(lines[1].size(), 8u);
+  for (const auto& p : lines[1]) EXPECT_NEAR(std::hypot(p.x + 1.0, p.y), 0.5, 1e-12);
+  EXPECT_NEAR(lines[0][0].x, 2.0, 1e-12);
+  EXPECT_NEAR(lines[0][0].y, 2.5, 1e-12);
+}
+
 TEST(PrimitiveWorld, DiscCollision) {
   PrimitiveWorld w;
   w.addPolygon(wallPolygon({2.05, -2.0}, {2.05, 2.0}, 0.1));

@@ -32,6 +32,10 @@ class PrimitiveWorld : public World {
 
   std::size_t size() const { return shapes_.size(); }
 
+  // The shapes' outlines as closed polylines (circles as regular polygons of `circle_sides` sides), for
+  // drawing the world (RViz markers).
+  std::vector<std::vector<Point2D>> outlines(int circle_sides = 32) const;
+
   double castRay(const Point2D& origin, double angle, double max_range) const override;
   std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
                                double max_range) const override;

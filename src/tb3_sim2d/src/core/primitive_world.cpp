@@ -74,6 +74,23 @@ void PrimitiveWorld::addPolygon(const Polygon& polygon) {
   shapes_.push_back(s);
 }
 
+std::vector<std::vector<Point2D>> PrimitiveWorld::outlines(int circle_sides) const {
+  std::vector<std::vector<Point2D>> out;
+  for (const Shape& s : shapes_) {
+    if (!s.is_circle) {
+      out.push_back(s.points);
+      continue;
+    }
+    std::vector<Point2D> ring;
+    for (int i = 0; i < circle_sides; ++i) {
+      const double a = 2.0 * M_PI * i / circle_sides;
+      ring.push_back({s.centre.x + s.radius * std::cos(a), s.centre.y + s.radius * std::sin(a)});
+    }
+    out.push_back(ring);
+  }
+  return out;
+}
+
 bool PrimitiveWorld::contains(const Shape& s, const Point2D& p) {
   if (s.is_circle) return tb3_fsr::distance(p, s.centre) <= s.radius;
   return s.points.size() >= 3 && tb3_fsr::distance(p, s.centre) <= s.radius && pointInPolygon(p, s.points);

@@ -6,12 +6,14 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <thread>
 
 #include "tb3_fsr/conversions.h"
+#include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/world_file.h"
 
 namespace tb3_sim2d {
@@ -138,7 +140,10 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   initial_pose_sub_ = nh.subscribe("initialpose", 2, &Sim2dNode::onInitialPose, this);
   reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
 
+  world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world", 1, true);
+
   publishStatic();
+  publishWorld();
   ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s", world.name.c_str(),
            world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y, start.theta, config.step,
            publish_clock_ ? ("simulated time x" + std::to_string(factor)).c_str() : "wall-clock time");
@@ -187,6 +192,36 @@ void Sim2dNode::publishStatic() {
   static_tf_.sendTransform(
       {transform(t, frames_.base, frames_.base_link, {}, base_link_height_),
        transform(t, frames_.base_link, frames_.laser, sim_->config().laser.mount, laser_height_)});
+}
+
+void Sim2dNode::publishWorld() {
+  // The shapes of a primitive world for RViz (a bitmap world is its own picture: serve it as a map).
+  const auto* primitives = dynamic_cast<const PrimitiveWorld*>(&sim_->world());
+  if (!primitives) return;
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp();
+  m.header.frame_id = frames_.map;
+  m.ns = "world";
+  m.type = visualization_msgs::Marker::LINE_LIST;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = 0.02;
+  m.color.r = m.color.g = m.color.b = 0.2;
+  m.color.a = 1.0;
+  for (const auto& outline : primitives->outlines()) {
+    const std::size_t n = outline.size();
+    for (std::size_t i = 0; i < (n == 2 ? 1 : n); ++i) {
+      for (const auto& p : {outline[i], outline[(i + 1) % n]}) {
+        geometry_msgs::Point q;
+        q.x = p.x;
+        q.y = p.y;
+        m.points.push_back(q);
+      }
+    }
+  }
+  visualization_msgs::MarkerArray array;
+  array.markers.push_back(m);
+  world_pub_.publish(array);
 }
 
 void Sim2dNode::publishStep(bool scan_due) {

@@ -38,6 +38,7 @@ class Sim2dNode {
 
   ros::Time stamp() const;
   void publishStatic();
+  void publishWorld();
   void publishStep(bool scan_due);
 
   std::unique_ptr<Simulator> sim_;
@@ -50,7 +51,7 @@ class Sim2dNode {
   double laser_height_ = 0.172;
   uint64_t steps_per_marker_ = 10;
 
-  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_;
+  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_;
   ros::Subscriber cmd_sub_, initial_pose_sub_;
   ros::ServiceServer reset_srv_;
   tf2_ros::TransformBroadcaster tf_;
