@@ -191,6 +191,18 @@ TEST(WorldFile, ScanFansAgreeWithSingleRays) {
   }
 }
 
+TEST(WorldFile, NarrowCorridorIsPassableAndNarrow) {
+  const WorldFile f = loadWorld(std::string(TB3_SIM2D_WORLDS_DIR) + "/narrow_corridor.yaml");
+  const double r = tb3_fsr::burger::kRadius;
+  // Along the corridor's centre line, from the left room round the bend into the bottom room.
+  for (double x = -3.0; x <= 2.4; x += 0.05) EXPECT_FALSE(f.world->discCollides({x, 0.0}, r)) << x;
+  for (double y = 0.0; y >= -5.0; y -= 0.05) EXPECT_FALSE(f.world->discCollides({2.4, y}, r)) << y;
+  EXPECT_NEAR(f.world->castRay({0.0, 0.0}, M_PI / 2, kRange), 0.2, 1e-9);
+  EXPECT_NEAR(f.world->castRay({0.0, 0.0}, -M_PI / 2, kRange), 0.2, 1e-9);
+  EXPECT_NEAR(f.world->castRay({2.4, -2.0}, 0.0, kRange), 0.2, 1e-9);
+  EXPECT_TRUE(f.world->discCollides({0.0, 0.2 - r + 0.01}, r));
+}
+
 TEST(WorldFile, BookstoreMatchesTheGmappingMap) {
   const std::string gmapping = std::string(TB3_SHARED_MAPS_DIR) + "/bookstore_gmapping.yaml";
   if (!std::ifstream(gmapping).good()) GTEST_SKIP() << "absent: " << gmapping;
