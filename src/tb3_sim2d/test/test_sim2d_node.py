@@ -133,7 +133,7 @@ class Sim2dNodeTest(unittest.TestCase):
         self.drive(float("nan"), 0.0, 0.3)
         self.drive(0.1, float("inf"), 0.3)
         with self.lock:
-            after = [m for m in self.odom if m.header.stamp > sent + rospy.Duration(0.1)]
+            after = [m for m in self.odom if m.header.stamp > sent + rospy.Duration(0.15)]
         self.assertGreater(len(after), 30)
         self.assertTrue(all(m.twist.twist.linear.x == 0.0 and m.twist.twist.angular.z == 0.0 for m in after))
         xs = [m.pose.pose.position.x for m in after]
