@@ -126,7 +126,9 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ROS_WARN("sim2d: real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
     factor = 1.0;
   }
-  pacer_ = std::make_unique<StepPacer>(config.step, factor);
+  // On the wall clock the stamps must keep up with everyone's clock: catch up on lags of up to a second.
+  pacer_ = std::make_unique<StepPacer>(config.step, factor, StepPacer::Clock::now(),
+                                       publish_clock_ ? std::chrono::milliseconds(10) : std::chrono::milliseconds(1000));
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
 
   // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
@@ -144,9 +146,10 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   publishStatic();
   publishWorld();
-  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s", world.name.c_str(),
-           world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y, start.theta, config.step,
-           publish_clock_ ? ("simulated time x" + std::to_string(factor)).c_str() : "wall-clock time");
+  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, real-time factor %.3g%s",
+           world.name.c_str(), world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y,
+           start.theta, config.step, publish_clock_ ? "simulated" : "wall-clock", factor,
+           factor == 0.0 ? " (as fast as possible)" : "");
 }
 
 ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
