@@ -1,0 +1,79 @@
+"""sim2d refuses bad input with a clear, specific message and exit status 1 (never a crash or a hang):
+missing or malformed worlds, a start pose in collision, bad parameters. Runs the built node against a
+private rosmaster; skips when the workspace is not built."""
+import os
+import socket
+import subprocess
+import time
+
+import pytest
+
+WS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
+NODE = os.path.join(WS, "devel", "lib", "tb3_sim2d", "sim2d")
+WORLDS = os.path.join(WS, "src", "tb3_sim2d", "worlds")
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+@pytest.fixture(scope="module")
+def master():
+    if not os.path.exists(NODE):
+        pytest.skip("sim2d is not built: %s" % NODE)
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d/" % port)
+    proc = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 10
+    while time.time() < deadline:
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                break
+        time.sleep(0.1)
+    yield env
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+def run(env, tmp_path, *params):
+    out = subprocess.run([NODE, "__name:=sim2d_bad_%d" % free_port()] + list(params), env=env, timeout=20,
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=tmp_path)
+    return out.returncode, out.stdout
+
+
+def expect_error(env, tmp_path, text, *params):
+    code, output = run(env, tmp_path, *params)
+    assert code == 1, output
+    assert text in output, output
+
+
+def test_missing_world_parameter(master, tmp_path):
+    expect_error(master, tmp_path, "parameter ~world", "_laser/beams:=360")
+
+
+def test_absent_world_file(master, tmp_path):
+    expect_error(master, tmp_path, "cannot open the world file", "_world:=%s/none.yaml" % tmp_path)
+
+
+def test_malformed_world_names_the_entry(master, tmp_path):
+    world = tmp_path / "bad.yaml"
+    world.write_text("circles:\n  - {center: [1, 2], radius: -0.5}\n")
+    expect_error(master, tmp_path, "entry 'circles[0]'", "_world:=%s" % world)
+
+
+def test_start_pose_in_collision(master, tmp_path):
+    expect_error(master, tmp_path, "collides with the world", "_world:=%s/empty_room.yaml" % WORLDS,
+                 "_start_x:=3.0", "_start_y:=0.0")
+
+
+def test_bad_parameters(master, tmp_path):
+    world = "_world:=%s/empty_room.yaml" % WORLDS
+    expect_error(master, tmp_path, "~step must be a positive number", world, "_step:=-0.01")
+    expect_error(master, tmp_path, "range_min < range_max", world, "_laser/range_min:=5.0")
+    expect_error(master, tmp_path, "beams must be positive", world, "_laser/beams:=0")
+    expect_error(master, tmp_path, "~real_time_factor must be a number >= 0", world, "_real_time_factor:=-2.0")
