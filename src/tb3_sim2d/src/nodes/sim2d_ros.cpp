@@ -126,9 +126,7 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ROS_WARN("sim2d: real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
     factor = 1.0;
   }
-  // On the wall clock the stamps must keep up with everyone's clock: catch up on lags of up to a second.
-  pacer_ = std::make_unique<StepPacer>(config.step, factor, StepPacer::Clock::now(),
-                                       publish_clock_ ? std::chrono::milliseconds(10) : std::chrono::milliseconds(1000));
+  real_time_factor_ = factor;
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
 
   // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
@@ -308,12 +306,16 @@ void Sim2dNode::publishStep(bool scan_due) {
 }
 
 void Sim2dNode::run(uint64_t max_steps) {
+  // On the wall clock the stamps must keep up with everyone's clock: catch up on lags of up to a second.
+  StepPacer pacer(sim_->config().step, real_time_factor_, StepPacer::Clock::now(),
+                  publish_clock_ ? std::chrono::milliseconds(10) : std::chrono::milliseconds(1000));
+  if (!publish_clock_) time_offset_ = ros::Time(ros::WallTime::now().toSec()) - ros::Duration(sim_->time());
   while (ros::ok() && (max_steps == 0 || sim_->steps() < max_steps)) {
-    std::this_thread::sleep_until(pacer_->nextDeadline());
+    std::this_thread::sleep_until(pacer.nextDeadline());
     ros::spinOnce();  // commands, teleports and resets apply before the step
     const bool scan_due = sim_->step();
     publishStep(scan_due);
-    pacer_->advance();
+    pacer.advance();
   }
 }
 

@@ -42,10 +42,10 @@ class Sim2dNode {
   void publishStep(bool scan_due);
 
   std::unique_ptr<Simulator> sim_;
-  std::unique_ptr<StepPacer> pacer_;
   Frames frames_;
   bool publish_map_odom_ = true;
   bool publish_clock_ = false;
+  double real_time_factor_ = 1.0;
   ros::Time time_offset_;  // stamp of simulated time 0 (0 with use_sim_time, the wall start otherwise)
   double base_link_height_ = 0.010;
   double laser_height_ = 0.172;
