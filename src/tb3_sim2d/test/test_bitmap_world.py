@@ -59,6 +59,8 @@ class BitmapWorldTest(unittest.TestCase):
         self.assertFalse(self.collision)
 
         cmd = rospy.Publisher("cmd_vel", Twist, queue_size=10)
+        while cmd.get_num_connections() == 0:  # commands sent before the connection would be lost
+            rospy.sleep(0.01)
         rate = rospy.Rate(20)
         end = rospy.Time.now() + rospy.Duration((ahead + 0.5) / 0.2)
         while not rospy.is_shutdown() and rospy.Time.now() < end:

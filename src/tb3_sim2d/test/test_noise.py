@@ -29,6 +29,8 @@ class NoiseTest(unittest.TestCase):
         self.assertAlmostEqual(sigma, 0.01, delta=0.003)
 
         cmd = rospy.Publisher("cmd_vel", Twist, queue_size=10)
+        while cmd.get_num_connections() == 0:  # commands sent before the connection would be lost
+            rospy.sleep(0.01)
         rate = rospy.Rate(20)
         end = rospy.Time.now() + rospy.Duration(5.0)  # 1 m at 0.2 m/s
         while not rospy.is_shutdown() and rospy.Time.now() < end:

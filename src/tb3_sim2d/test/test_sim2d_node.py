@@ -36,6 +36,8 @@ class Sim2dNodeTest(unittest.TestCase):
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         rospy.wait_for_service("sim/reset", timeout=20.0)
+        while cls.cmd.get_num_connections() == 0:  # commands sent before the connection would be lost
+            rospy.sleep(0.01)
         cls.reset = rospy.ServiceProxy("sim/reset", Empty)
         while not rospy.is_shutdown() and rospy.Time.now().is_zero():
             rospy.sleep(0.01)
