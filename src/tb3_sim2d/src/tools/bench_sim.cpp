@@ -269,7 +269,8 @@ int main(int argc, char** argv) {
   for (const auto& n : node_runs) {
     const bool keeps_up = n.odom_fraction >= 0.99 && n.scan_fraction >= 0.99 &&
                           (n.requested == 0.0 || n.result.factor() >= 0.95 * n.requested);
-    if (keeps_up) sustained = std::max(sustained, n.result.factor());
+    // A paced run that keeps up counts at the factor asked for; the fastest run at what it reached.
+    if (keeps_up) sustained = std::max(sustained, n.requested > 0.0 ? n.requested : n.result.factor());
     std::printf("%-32s %12.1f %10.3f %14.0f   (/odom received %.1f %%, /scan %.1f %%)\n", n.result.name.c_str(),
                 n.result.sim_seconds, n.result.wall_seconds, n.result.factor(), 100.0 * n.odom_fraction,
                 100.0 * n.scan_fraction);
