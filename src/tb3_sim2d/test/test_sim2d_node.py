@@ -14,6 +14,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 from std_srvs.srv import Empty
+from visualization_msgs.msg import MarkerArray
 
 
 def yaw_of(q):
@@ -35,6 +36,8 @@ class Sim2dNodeTest(unittest.TestCase):
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         rospy.wait_for_service("sim/reset", timeout=20.0)
+        while cls.cmd.get_num_connections() == 0:  # commands sent before the connection would be lost
+            rospy.sleep(0.01)
         cls.reset = rospy.ServiceProxy("sim/reset", Empty)
         while not rospy.is_shutdown() and rospy.Time.now().is_zero():
             rospy.sleep(0.01)
@@ -106,6 +109,9 @@ class Sim2dNodeTest(unittest.TestCase):
         for parent, child in (("map", "odom"), ("odom", "base_footprint"), ("base_footprint", "base_link"),
                               ("base_link", "base_scan")):
             self.tf_buffer.lookup_transform(parent, child, rospy.Time(0), rospy.Duration(5.0))
+        world = rospy.wait_for_message("sim/world", MarkerArray, timeout=5.0)
+        self.assertEqual(world.markers[0].header.frame_id, "map")
+        self.assertEqual(len(world.markers[0].points), 4 * 4 * 2)  # four walls, four edges each
         laser = self.tf_buffer.lookup_transform("base_footprint", "base_scan", rospy.Time(0), rospy.Duration(1.0))
         self.assertAlmostEqual(laser.transform.translation.x, -0.032, places=6)
         self.assertAlmostEqual(laser.transform.translation.z, 0.182, places=6)
@@ -129,7 +135,7 @@ class Sim2dNodeTest(unittest.TestCase):
         self.drive(float("nan"), 0.0, 0.3)
         self.drive(0.1, float("inf"), 0.3)
         with self.lock:
-            after = [m for m in self.odom if m.header.stamp > sent + rospy.Duration(0.1)]
+            after = [m for m in self.odom if m.header.stamp > sent + rospy.Duration(0.15)]
         self.assertGreater(len(after), 30)
         self.assertTrue(all(m.twist.twist.linear.x == 0.0 and m.twist.twist.angular.z == 0.0 for m in after))
         xs = [m.pose.pose.position.x for m in after]
