@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES tb3_fsr_core
+  LIBRARIES tb3_fsr_core tb3_fsr_ros
   CATKIN_DEPENDS ${TB3_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3
 )
