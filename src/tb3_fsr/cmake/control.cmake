@@ -43,4 +43,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_controllers_closed_loop.cpp
   )
   target_link_libraries(test_control tb3_fsr_control GTest::gtest_main)
+
+  # The nodes' ROS contract against a scripted robot (no simulator).
+  find_package(rostest REQUIRED)
+  add_rostest(test/controller_node.test ARGS controller:=posture_regulation)
+  add_rostest(test/controller_node.test ARGS controller:=io_linearization)
 endif()

@@ -33,7 +33,7 @@ struct PathControllerParams {
   PostureGains final_gains;             // posture law of the final approach
   GoalTolerance goal;
   double turn_gain = 4.0;               // rad/s per rad of heading error, turns on the spot
-  double turn_tolerance = 0.01;         // rad, a turn on the spot (waypoint mode) ends below this error
+  double turn_tolerance = 0.6 * M_PI / 180.0;  // rad, a turn on the spot (waypoint mode) ends below this
   double final_approach_timeout = 60.0; // s of final approach before FAILED
   double max_time_gap = 0.1;            // s; a longer gap between steps (stale pose) stops the clocks
   VelocityLimits limits;

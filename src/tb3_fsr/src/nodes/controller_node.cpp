@@ -34,7 +34,7 @@ PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns,
           positiveParam(pnh, ns + "/k3", d.k3)};
 }
 
-PathControllerParams loadPathControllerParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
   PathControllerParams p;
   p.final_gains = loadPostureGains(pnh, "final_gains", p.final_gains);
   p.goal.position = positiveParam(pnh, "goal_tolerance/position", p.goal.position);
@@ -43,12 +43,12 @@ PathControllerParams loadPathControllerParams(const ros::NodeHandle& nh, const r
   p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
   p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
   p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
-  // The robot's limits: config/burger.yaml loaded under robot/ (defaults: the Burger constants).
-  p.limits.max_linear = positiveParam(nh, "robot/max_linear", p.limits.max_linear);
-  p.limits.max_angular = positiveParam(nh, "robot/max_angular", p.limits.max_angular);
-  p.limits.max_wheel_rim = positiveParam(nh, "robot/max_wheel_rim", p.limits.max_wheel_rim);
+  // The robot's limits: config/burger.yaml loaded under ~robot/ (defaults: the Burger constants).
+  p.limits.max_linear = positiveParam(pnh, "robot/max_linear", p.limits.max_linear);
+  p.limits.max_angular = positiveParam(pnh, "robot/max_angular", p.limits.max_angular);
+  p.limits.max_wheel_rim = positiveParam(pnh, "robot/max_wheel_rim", p.limits.max_wheel_rim);
   p.limits.half_wheel_separation =
-      positiveParam(nh, "robot/wheel_separation", 2.0 * p.limits.half_wheel_separation) / 2.0;
+      positiveParam(pnh, "robot/wheel_separation", 2.0 * p.limits.half_wheel_separation) / 2.0;
   const std::string error = validate(p);
   if (!error.empty()) throw std::invalid_argument(error);
   return p;

@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   ros::Time::waitForValid();  // simulated time: wait for the first /clock
   try {
-    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(nh, pnh);
+    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(pnh);
     tb3_fsr::TrackingParams params;
     params.gains.k1 = pnh.param("gains/k1", params.gains.k1);
     params.gains.k2 = pnh.param("gains/k2", params.gains.k2);

@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   ros::Time::waitForValid();  // simulated time: wait for the first /clock
   try {
-    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(nh, pnh);
+    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(pnh);
     tb3_fsr::WaypointParams params;
     params.gains = tb3_fsr::loadPostureGains(pnh, "gains", params.gains);
     params.switch_tolerance = pnh.param("switch_tolerance", params.switch_tolerance);

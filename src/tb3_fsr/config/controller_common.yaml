@@ -1,0 +1,24 @@
+# Parameters both controller nodes read (private namespace); the robot's limits come from burger.yaml,
+# loaded under ~robot/ by launch/controller.launch. Every command goes through the core's limiter.
+rate: 100.0              # Hz, control loop on ROS time (follows /clock with use_sim_time)
+global_frame: map
+base_frame: base_footprint
+pose_timeout: 0.5        # s without a pose update (tf map -> base_footprint) -> zero command and a warning
+status_rate: 2.0         # Hz, /controller/status besides every state change
+max_time_gap: 0.1        # s; a longer gap between control steps stops the controller's clocks
+
+goal_tolerance:          # GOAL_REACHED: one zero command, then silence until the next plan
+  position: 0.005        # m
+  heading_deg: 1.0
+final_approach_timeout: 60.0  # s of final approach before FAILED with the errors in the message
+
+# Final approach: the book's posture law (Siciliano et al. 11.6.2, WITH k1 in the omega law, which the
+# seed's text drops; see include/tb3_fsr/posture_regulation.h) on the full goal pose. Measured with
+# bench_controllers (96 start poses 0.8 m from the goal, exact arcs, Burger limits): these gains reach
+# 5 mm and 1 deg within 13.1 s (median 9.3 s); the seed's (0.2, 1.2, 0.8) need up to 200 s (median 171 s)
+# because the heading settles through the slow root of l^2 + k2 l + k1^2 k3 = 0 (-0.027 1/s).
+final_gains: {k1: 1.0, k2: 3.0, k3: 2.0}
+
+# Turns on the spot (waypoint mode, at every vertex): omega = -turn_gain * heading error until below this.
+turn_gain: 4.0           # 1/s
+turn_tolerance_deg: 0.6
