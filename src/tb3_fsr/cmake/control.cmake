@@ -27,7 +27,8 @@ target_link_libraries(io_linearization tb3_fsr_controller_node)
 
 # --- Benchmark (run by `make bench`, never by the tests).
 add_executable(bench_controllers src/tools/bench_controllers.cpp)
-target_link_libraries(bench_controllers tb3_fsr_control)
+target_link_libraries(bench_controllers tb3_fsr_control ${YAML_CPP_LIBRARIES})
+target_include_directories(bench_controllers PRIVATE ${YAML_CPP_INCLUDE_DIR})
 
 install(TARGETS tb3_fsr_control tb3_fsr_controller_node posture_regulation io_linearization bench_controllers
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

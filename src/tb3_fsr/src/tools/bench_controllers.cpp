@@ -1,6 +1,7 @@
-// bench_controllers --out DIR: both controllers in closed loop with the unicycle model (no ROS) on a fixed set
-// of store-like routes (sparse vertices as the planner publishes them), plus the posture law alone from 96
-// start poses 0.8 m around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
+// bench_controllers --out DIR [--plans FILE]: both controllers in closed loop with the unicycle model (no ROS)
+// on a fixed set of store-like routes (sparse vertices as the planner publishes them), or on the planner's
+// routes: FILE holds the JSON lines of the `plan` CLI (routes with fewer than two vertices are skipped; start
+// and goal yaw 0 in the map frame). Plus the posture law alone from 96 start poses 0.8 m around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
 // the share of limited steps for seed-gain posture regulation, tuned posture regulation and I/O linearization;
 // writes controllers.csv, regulation.csv and one time series per controller and route to DIR.
 #include <algorithm>
@@ -10,6 +11,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "tb3_fsr/closed_loop.h"
 #include "tb3_fsr/limits.h"
@@ -25,12 +28,12 @@ constexpr double kDt = 0.01;  // the nodes' 100 Hz
 constexpr double kDeg = M_PI / 180.0;
 
 struct Route {
-  const char* name;
+  std::string name;
   std::vector<Pose2D> plan;  // pose 0 = start; intermediate yaws = arriving segment; last = goal yaw
 };
 
 // Builds a plan the way /plan carries it from vertices, a start yaw and a goal yaw.
-Route makeRoute(const char* name, const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
+Route makeRoute(const std::string& name, const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
   Route r{name, {}};
   for (std::size_t i = 0; i < v.size(); ++i) {
     double yaw = start_yaw;
@@ -54,6 +57,23 @@ std::vector<Route> routes() {
                 180 * kDeg, 45 * kDeg),
       makeRoute("short_hop", {{0.0, 0.0}, {0.4, 0.3}}, 0.0, -120 * kDeg),
   };
+}
+
+// The `plan` CLI's output: one JSON object per line with "path": [[x, y], ...] (JSON is YAML).
+std::vector<Route> loadPlans(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file);
+  std::vector<Route> out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const YAML::Node node = YAML::Load(line);
+    std::vector<Point2D> vertices;
+    for (const YAML::Node& p : node["path"]) vertices.push_back({p[0].as<double>(), p[1].as<double>()});
+    if (vertices.size() < 2) continue;
+    out.push_back(makeRoute("plan_line_" + std::to_string(n), vertices, 0.0, 0.0));
+  }
+  return out;
 }
 
 struct Variant {
@@ -111,14 +131,27 @@ void regulationSweep(const char* name, const PostureGains& gains, std::FILE* csv
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out = ".";
+  std::string out = ".", plans;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
       out = argv[++i];
+    } else if (std::strcmp(argv[i], "--plans") == 0 && i + 1 < argc) {
+      plans = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: bench_controllers [--out DIR]\n");
+      std::fprintf(stderr, "usage: bench_controllers [--out DIR] [--plans FILE]\n");
       return 2;
     }
+  }
+  std::vector<Route> route_set;
+  try {
+    route_set = plans.empty() ? routes() : loadPlans(plans);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_controllers: %s: %s\n", plans.c_str(), e.what());
+    return 1;
+  }
+  if (route_set.empty()) {
+    std::fprintf(stderr, "bench_controllers: no route with two or more vertices in %s\n", plans.c_str());
+    return 1;
   }
   std::FILE* csv = std::fopen((out + "/controllers.csv").c_str(), "w");
   std::FILE* reg = std::fopen((out + "/regulation.csv").c_str(), "w");
@@ -140,7 +173,7 @@ int main(int argc, char** argv) {
               "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "lim%");
   for (const Variant& v : variants) {
     std::vector<double> ratios;
-    for (const Route& r : routes()) {
+    for (const Route& r : route_set) {
       auto controller = makeController(v);
       std::ofstream series(out + "/series_" + v.name + "_" + r.name + ".csv");
       series << "t,x,y,theta,v,omega,x_d,y_d,theta_d,b_x,b_y,b_ref_x,b_ref_y,state\n";
@@ -160,10 +193,10 @@ int main(int argc, char** argv) {
       if (v.judged && (!reached || res.final_position_error > 0.005 || std::abs(res.final_heading_error) > kDeg ||
           (v.tracking && ratio > 2.0) || !res.limits_held))
         targets_met = false;
-      std::printf("  %-14s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %5d %5.1f%%\n", v.name, r.name,
+      std::printf("  %-14s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %5d %5.1f%%\n", v.name, r.name.c_str(),
                   toString(res.state), res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
                   res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes, limited);
-      std::fprintf(csv, "%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%.4f\n", v.name, r.name, toString(res.state),
+      std::fprintf(csv, "%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%.4f\n", v.name, r.name.c_str(), toString(res.state),
                    res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
                    res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes,
                    limited / 100.0);
