@@ -105,7 +105,7 @@ class PathController {
   virtual RouteStep driveRoute(const Pose2D& pose, double dt, ControlReference& reference) = 0;
   // The derived controller's own position in the plan (1-based targets map to plan indices).
   void setWaypointIndex(std::size_t target_index) { waypoint_index_ = target_index + plan_offset_; }
-  // A turn on the spot towards `heading` (unlimited).
+  // A turn on the spot that removes heading_error = theta - target heading (unlimited).
   Twist2D turnTowards(double heading_error) const { return {0.0, -params_.turn_gain * heading_error}; }
 
  private:

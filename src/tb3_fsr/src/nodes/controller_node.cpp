@@ -166,8 +166,10 @@ void ControllerNode::onTimer(const ros::TimerEvent&) {
 
   if (controller_->active() && !have_pose) {
     // Hold the robot; the controller's clocks stop (max_time_gap) until the pose is back.
-    if (!stale_) ROS_WARN("%s: %s: zero command", ros::this_node::getName().c_str(), reason.c_str());
-    ROS_WARN_THROTTLE(5.0, "%s: still no pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
+    if (!stale_)
+      ROS_WARN("%s: %s: zero command", ros::this_node::getName().c_str(), reason.c_str());
+    else
+      ROS_WARN_THROTTLE(5.0, "%s: still no pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
     stale_ = true;
     publishCommand({});
   } else {
