@@ -29,6 +29,9 @@ target_link_libraries(io_linearization tb3_fsr_controller_node)
 add_executable(bench_controllers src/tools/bench_controllers.cpp)
 target_link_libraries(bench_controllers tb3_fsr_control ${YAML_CPP_LIBRARIES})
 target_include_directories(bench_controllers PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_compile_definitions(bench_controllers PRIVATE TB3_FSR_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+catkin_install_python(PROGRAMS scripts/plot_bench_controllers.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS tb3_fsr_control tb3_fsr_controller_node posture_regulation io_linearization bench_controllers
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

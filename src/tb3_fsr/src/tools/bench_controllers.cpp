@@ -3,10 +3,12 @@
 // routes: FILE holds the JSON lines of the `plan` CLI (routes with fewer than two vertices are skipped; start
 // and goal yaw 0 in the map frame). Plus the posture law alone from 96 start poses 0.8 m around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
 // the share of limited steps for seed-gain posture regulation, tuned posture regulation and I/O linearization;
-// writes controllers.csv, regulation.csv and one time series per controller and route to DIR.
+// writes controllers.csv, regulation.csv, one time series per controller and route, and the seed's comparison
+// (path, v and omega of the three variants on one route: scripts/plot_bench_controllers.py) to DIR.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -212,6 +214,14 @@ int main(int argc, char** argv) {
   std::printf("targets for posture_tuned and iofl (final <= 5 mm and 1 deg on every route, iofl <= 2x bound, "
               "limits held): %s\n",
               targets_met ? "met" : "NOT met");
+  // The seed's comparison as a figure, for the first route with three or more segments.
+  for (const Route& r : route_set) {
+    if (r.plan.size() < 4) continue;
+    const std::string cmd = "/usr/bin/python3 '" TB3_FSR_SCRIPTS_DIR "/plot_bench_controllers.py' '" + out +
+                            "' '" + r.name + "'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_controllers: the plot failed\n");
+    break;
+  }
   std::printf("bench_controllers: CSV in %s\n", out.c_str());
   return 0;
 }
