@@ -6,7 +6,11 @@
 // Final approach (both controllers): when the route is done the robot is near the goal (within the switching
 // tolerance); the book's posture law regulates the full goal pose until the position error <= goal.position
 // and the heading error <= goal.heading (GOAL_REACHED), or until final_approach_timeout (FAILED, with the
-// errors in the message). Starting close keeps the law's manoeuvre small: its paths scale with rho.
+// errors in the message). Starting close keeps the law's manoeuvre small: its paths scale with rho. Once the
+// position is within tolerance, a turn on the spot removes what is left of the heading error: there the law's
+// gamma is the direction of a sub-millimetre residual, and its omega = k2 gamma spins the robot towards it
+// (measured in the simulator: 1.3 deg of extra turn in the one step before the zero command; and with the seed
+// gains rho reaches the 1e-16 m resolution of map coordinates before the slow heading mode settles).
 #pragma once
 
 #include <cstddef>
@@ -33,7 +37,7 @@ struct PathControllerParams {
   PostureGains final_gains;             // posture law of the final approach
   GoalTolerance goal;
   double turn_gain = 4.0;               // rad/s per rad of heading error, turns on the spot
-  double turn_tolerance = 0.6 * M_PI / 180.0;  // rad, a turn on the spot (waypoint mode) ends below this
+  double turn_tolerance = 0.6 * M_PI / 180.0;  // rad, a turn on the spot (at a vertex) ends below this
   double final_approach_timeout = 60.0; // s of final approach before FAILED
   double max_time_gap = 0.1;            // s; a longer gap between steps (stale pose) stops the clocks
   VelocityLimits limits;

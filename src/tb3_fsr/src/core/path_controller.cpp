@@ -140,7 +140,12 @@ ControlOutput PathController::step(const Pose2D& pose, double t) {
         fail(msg);
       } else {
         final_elapsed_ += dt;
-        raw = postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+        // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at
+        // rho near 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position
+        // is done there; a turn on the spot (v = 0 keeps it) removes the heading error.
+        raw = goal_position_error_ <= params_.goal.position
+                  ? turnTowards(goal_heading_error_)
+                  : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
       }
     }
     ref.polar = polarError(pose, ref.desired);
