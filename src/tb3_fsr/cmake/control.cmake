@@ -27,9 +27,11 @@ target_link_libraries(io_linearization tb3_fsr_controller_node)
 
 # --- Benchmark (run by `make bench`, never by the tests).
 add_executable(bench_controllers src/tools/bench_controllers.cpp)
-target_link_libraries(bench_controllers tb3_fsr_control ${YAML_CPP_LIBRARIES})
+# tb3_fsr_planning (cmake/planning.cmake): the benchmark drives routes the seed's planner makes on the bookstore.
+target_link_libraries(bench_controllers tb3_fsr_control tb3_fsr_planning ${YAML_CPP_LIBRARIES})
 target_include_directories(bench_controllers PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_compile_definitions(bench_controllers PRIVATE TB3_FSR_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_compile_definitions(bench_controllers PRIVATE TB3_FSR_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+  TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 catkin_install_python(PROGRAMS scripts/plot_bench_controllers.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

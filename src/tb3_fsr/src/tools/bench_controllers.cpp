@@ -1,7 +1,10 @@
-// bench_controllers --out DIR [--plans FILE]: both controllers in closed loop with the unicycle model (no ROS)
-// on a fixed set of store-like routes (sparse vertices as the planner publishes them), or on the planner's
-// routes: FILE holds the JSON lines of the `plan` CLI (routes with fewer than two vertices are skipped; start
-// and goal yaw 0 in the map frame). Plus the posture law alone from 96 start poses 0.8 m around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
+// bench_controllers --out DIR [--map M.yaml] [--queries N] [--seed S] [--plans FILE]: both controllers in
+// closed loop with the unicycle model (no ROS) on a fixed set of store-like routes (sparse vertices as the
+// planner publishes them) and on N seeded BiRRT + A* + shortcut routes on the bookstore map (default: the
+// project's maps/bookstore.yaml, else ../shared/maps/bookstore_gmapping.yaml; random start and goal yaws), with
+// the smallest obstacle clearance of the wheel-axle centre along the run. --plans FILE replaces both with the
+// JSON lines of the `plan` CLI (start and goal yaw 0). Plus the posture law alone from 96 start poses 0.8 m
+// around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
 // the share of limited steps for seed-gain posture regulation, tuned posture regulation and I/O linearization;
 // writes controllers.csv, regulation.csv, one time series per controller and route, and the seed's comparison
 // (path, v and omega of the three variants on one route: scripts/plot_bench_controllers.py) to DIR.
@@ -14,9 +17,14 @@
 #include <string>
 #include <vector>
 
+#include <random>
+
 #include <yaml-cpp/yaml.h>
 
+#include "tb3_fsr/birrt_planner.h"
 #include "tb3_fsr/closed_loop.h"
+#include "tb3_fsr/costmap.h"
+#include "tb3_fsr/map_io.h"
 #include "tb3_fsr/limits.h"
 #include "tb3_fsr/posture_regulation.h"
 #include "tb3_fsr/tracking_controller.h"
@@ -32,6 +40,7 @@ constexpr double kDeg = M_PI / 180.0;
 struct Route {
   std::string name;
   std::vector<Pose2D> plan;  // pose 0 = start; intermediate yaws = arriving segment; last = goal yaw
+  const Costmap* costmap = nullptr;  // the map it was planned on, for the clearance
 };
 
 // Builds a plan the way /plan carries it from vertices, a start yaw and a goal yaw.
@@ -74,6 +83,38 @@ std::vector<Route> loadPlans(const std::string& file) {
     for (const YAML::Node& p : node["path"]) vertices.push_back({p[0].as<double>(), p[1].as<double>()});
     if (vertices.size() < 2) continue;
     out.push_back(makeRoute("plan_line_" + std::to_string(n), vertices, 0.0, 0.0));
+  }
+  return out;
+}
+
+bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+// Seeded queries between free cells at least 2 m apart, planned with the seed's pipeline.
+std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& label, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(costmap.freeMin().x, costmap.freeMax().x),
+      uy(costmap.freeMin().y, costmap.freeMax().y), yaw(-M_PI, M_PI);
+  auto randomFree = [&] {
+    for (;;) {
+      const Point2D p{ux(rng), uy(rng)};
+      if (costmap.isFree(p)) return p;
+    }
+  };
+  std::vector<Route> out;
+  for (int attempt = 0; static_cast<int>(out.size()) < n && attempt < 20 * n; ++attempt) {
+    const Point2D start = randomFree(), goal = randomFree();
+    const double start_yaw = yaw(rng), goal_yaw = yaw(rng);
+    if (distance(start, goal) < 2.0 ||
+        costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
+      continue;
+    PlannerParams params;
+    params.debug = false;
+    params.birrt.seed = seed + attempt;
+    const PlanResult r = BiRRTPlanner(params).plan(costmap, start, goal);
+    if (!r.ok()) continue;
+    Route route = makeRoute(label + "_q" + std::to_string(out.size()), r.path, start_yaw, goal_yaw);
+    route.costmap = &costmap;
+    out.push_back(route);
   }
   return out;
 }
@@ -133,22 +174,54 @@ void regulationSweep(const char* name, const PostureGains& gains, std::FILE* csv
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out = ".", plans;
+  std::string out = ".", plans, map;
+  int queries = 6;
+  unsigned seed = 1;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+    const bool value = i + 1 < argc;
+    if (std::strcmp(argv[i], "--out") == 0 && value) {
       out = argv[++i];
-    } else if (std::strcmp(argv[i], "--plans") == 0 && i + 1 < argc) {
+    } else if (std::strcmp(argv[i], "--plans") == 0 && value) {
       plans = argv[++i];
+    } else if (std::strcmp(argv[i], "--map") == 0 && value) {
+      map = argv[++i];
+    } else if (std::strcmp(argv[i], "--queries") == 0 && value) {
+      queries = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--seed") == 0 && value) {
+      seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
     } else {
-      std::fprintf(stderr, "usage: bench_controllers [--out DIR] [--plans FILE]\n");
+      std::fprintf(stderr, "usage: bench_controllers [--out DIR] [--map M.yaml] [--queries N] [--seed S] "
+                           "[--plans FILE]\n");
       return 2;
     }
   }
+  if (map.empty()) {
+    for (const std::string& m : {std::string(TB3_FSR_REPO_DIR) + "/maps/bookstore.yaml",
+                                std::string(TB3_FSR_REPO_DIR) + "/../shared/maps/bookstore_gmapping.yaml"})
+      if (fileExists(m)) {
+        map = m;
+        break;
+      }
+  }
   std::vector<Route> route_set;
+  Costmap costmap;
   try {
-    route_set = plans.empty() ? routes() : loadPlans(plans);
+    if (!plans.empty()) {
+      route_set = loadPlans(plans);
+    } else {
+      route_set = routes();
+      if (!map.empty() && queries > 0) {
+        costmap = Costmap(loadMap(map), CostmapParams{});
+        const std::string label = map.substr(map.find_last_of('/') + 1, 9);
+        const std::vector<Route> planned = plannedRoutes(costmap, label, queries, seed);
+        route_set.insert(route_set.end(), planned.begin(), planned.end());
+        std::printf("bench_controllers: %zu planned routes on %s (seed %u)\n", planned.size(), map.c_str(), seed);
+      } else {
+        std::printf("bench_controllers: no map, fixed routes only\n");
+      }
+    }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_controllers: %s: %s\n", plans.c_str(), e.what());
+    std::fprintf(stderr, "bench_controllers: %s\n", e.what());
     return 1;
   }
   if (route_set.empty()) {
@@ -163,7 +236,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(csv,
                "controller,route,state,time_s,lower_bound_s,ratio,final_position_mm,final_heading_deg,"
-               "max_cross_track_m,v_sign_changes,limited_share\n");
+               "max_cross_track_m,v_sign_changes,limited_share,min_clearance_m\n");
   std::fprintf(reg, "gains,bearing_rad,heading_rad,time_rho_5mm_s,time_5mm_1deg_s\n");
 
   const Variant variants[] = {{"posture_seed", false, kSeedPostureGains, false},
@@ -171,17 +244,22 @@ int main(int argc, char** argv) {
                               {"iofl", true, PostureGains{}, true}};
   bool targets_met = true;
   std::printf("bench_controllers: closed loop, unicycle model, exact arcs, %g Hz, Burger limits\n", 1.0 / kDt);
-  std::printf("  %-14s %-15s %-13s %7s %6s %6s %7s %7s %7s %5s %6s\n", "controller", "route", "state", "time",
-              "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "lim%");
+  std::printf("  %-14s %-15s %-13s %7s %6s %6s %7s %7s %7s %5s %6s %6s\n", "controller", "route", "state", "time",
+              "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "lim%", "clr_m");
   for (const Variant& v : variants) {
     std::vector<double> ratios;
     for (const Route& r : route_set) {
       auto controller = makeController(v);
       std::ofstream series(out + "/series_" + v.name + "_" + r.name + ".csv");
       series << "t,x,y,theta,v,omega,x_d,y_d,theta_d,b_x,b_y,b_ref_x,b_ref_y,state\n";
+      double clearance = std::nan("");  // m, wheel-axle centre to the nearest obstacle cell (planned routes)
       const ClosedLoopResult res =
           runClosedLoop(*controller, r.plan, r.plan.front(), kDt, 900.0, [&](const ClosedLoopStep& s) {
             const ControlReference& ref = s.output.reference;
+            if (r.costmap) {
+              const double c = r.costmap->clearance(r.costmap->cellOf(position(s.pose)));
+              clearance = std::isnan(clearance) ? c : std::min(clearance, c);
+            }
             series << s.time << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ','
                    << s.output.command.v << ',' << s.output.command.omega << ',' << ref.desired.x << ','
                    << ref.desired.y << ',' << ref.desired.theta << ',' << ref.b_point.x << ',' << ref.b_point.y
@@ -195,13 +273,14 @@ int main(int argc, char** argv) {
       if (v.judged && (!reached || res.final_position_error > 0.005 || std::abs(res.final_heading_error) > kDeg ||
           (v.tracking && ratio > 2.0) || !res.limits_held))
         targets_met = false;
-      std::printf("  %-14s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %5d %5.1f%%\n", v.name, r.name.c_str(),
-                  toString(res.state), res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
-                  res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes, limited);
-      std::fprintf(csv, "%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%.4f\n", v.name, r.name.c_str(), toString(res.state),
-                   res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
-                   res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes,
-                   limited / 100.0);
+      std::printf("  %-14s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %5d %5.1f%% %6.3f\n", v.name,
+                  r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
+                  res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
+                  res.velocity_sign_changes, limited, clearance);
+      std::fprintf(csv, "%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%.4f,%.4f\n", v.name, r.name.c_str(),
+                   toString(res.state), res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
+                   res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes, limited / 100.0,
+                   clearance);
     }
     std::printf("  %-14s median time / lower bound %.2f, worst %.2f\n", v.name, median(ratios),
                 *std::max_element(ratios.begin(), ratios.end()));
@@ -219,6 +298,7 @@ int main(int argc, char** argv) {
     if (r.plan.size() < 4) continue;
     const std::string cmd = "/usr/bin/python3 '" TB3_FSR_SCRIPTS_DIR "/plot_bench_controllers.py' '" + out +
                             "' '" + r.name + "'";
+    std::fflush(stdout);
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_controllers: the plot failed\n");
     break;
   }
