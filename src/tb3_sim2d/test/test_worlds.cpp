@@ -75,6 +75,19 @@ TEST(PrimitiveWorld, RotatedRectangleAndPolygon) {
   EXPECT_THROW(w.addPolygon({{{0, 0}}}), std::invalid_argument);
 }
 
+TEST(PrimitiveWorld, OutlinesForDrawing) {
+  PrimitiveWorld w;
+  w.addPolygon(rectanglePolygon({1.0, 2.0}, 2.0, 1.0, 0.0));
+  w.addCircle({{-1.0, 0.0}, 0.5});
+  const auto lines = w.outlines(8);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].size(), 4u);
+  ASSERT_EQ(lines[1].size(), 8u);
+  for (const auto& p : lines[1]) EXPECT_NEAR(std::hypot(p.x + 1.0, p.y), 0.5, 1e-12);
+  EXPECT_NEAR(lines[0][0].x, 2.0, 1e-12);
+  EXPECT_NEAR(lines[0][0].y, 2.5, 1e-12);
+}
+
 TEST(PrimitiveWorld, DiscCollision) {
   PrimitiveWorld w;
   w.addPolygon(wallPolygon({2.05, -2.0}, {2.05, 2.0}, 0.1));
@@ -159,6 +172,35 @@ TEST(WorldFile, LoadsOurWorldsWithFreeStarts) {
     const double expected = 3.0 / std::max(std::abs(std::cos(a)), std::abs(std::sin(a)));
     EXPECT_NEAR(room.world->castRay({0, 0}, a, 10.0), expected, 1e-9) << a;
   }
+}
+
+TEST(WorldFile, ScanFansAgreeWithSingleRays) {
+  // castRays bins the shapes by beam; every beam must match the brute-force single ray, including
+  // fans that start anywhere and wrap past a full turn.
+  const WorldFile f = loadWorld(std::string(TB3_SIM2D_WORLDS_DIR) + "/bookstore.yaml");
+  const double inc = 2 * M_PI / 360;
+  for (const auto& p : std::vector<tb3_fsr::Point2D>{{0, 0}, {-5.0, 4.0}, {5.0, -1.0}, {1.5, 6.8}, {-7.3, 0.0}}) {
+    for (double first : {0.0, 2.5, -3.0}) {
+      const auto fan = f.world->castRays(p, first, inc, 400, kRange);
+      for (int i = 0; i < 400; ++i) {
+        const double single = f.world->castRay(p, first + i * inc, kRange);
+        if (std::isinf(single)) EXPECT_TRUE(std::isinf(fan[i])) << p.x << " " << p.y << " beam " << i;
+        else EXPECT_NEAR(fan[i], single, 1e-9) << p.x << " " << p.y << " beam " << i;
+      }
+    }
+  }
+}
+
+TEST(WorldFile, NarrowCorridorIsPassableAndNarrow) {
+  const WorldFile f = loadWorld(std::string(TB3_SIM2D_WORLDS_DIR) + "/narrow_corridor.yaml");
+  const double r = tb3_fsr::burger::kRadius;
+  // Along the corridor's centre line, from the left room round the bend into the bottom room.
+  for (double x = -3.0; x <= 2.4; x += 0.05) EXPECT_FALSE(f.world->discCollides({x, 0.0}, r)) << x;
+  for (double y = 0.0; y >= -5.0; y -= 0.05) EXPECT_FALSE(f.world->discCollides({2.4, y}, r)) << y;
+  EXPECT_NEAR(f.world->castRay({0.0, 0.0}, M_PI / 2, kRange), 0.2, 1e-9);
+  EXPECT_NEAR(f.world->castRay({0.0, 0.0}, -M_PI / 2, kRange), 0.2, 1e-9);
+  EXPECT_NEAR(f.world->castRay({2.4, -2.0}, 0.0, kRange), 0.2, 1e-9);
+  EXPECT_TRUE(f.world->discCollides({0.0, 0.2 - r + 0.01}, r));
 }
 
 TEST(WorldFile, BookstoreMatchesTheGmappingMap) {

@@ -6,12 +6,14 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <thread>
 
 #include "tb3_fsr/conversions.h"
+#include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/world_file.h"
 
 namespace tb3_sim2d {
@@ -124,23 +126,28 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ROS_WARN("sim2d: real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
     factor = 1.0;
   }
-  pacer_ = std::make_unique<StepPacer>(config.step, factor);
+  real_time_factor_ = factor;
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
 
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 10);
+  // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 100);
   scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
-  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 10);
+  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 100);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("sim/footprint", 2);
-  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   initial_pose_sub_ = nh.subscribe("initialpose", 2, &Sim2dNode::onInitialPose, this);
   reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
 
+  world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world", 1, true);
+
   publishStatic();
-  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s", world.name.c_str(),
-           world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y, start.theta, config.step,
-           publish_clock_ ? ("simulated time x" + std::to_string(factor)).c_str() : "wall-clock time");
+  publishWorld();
+  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, real-time factor %.3g%s",
+           world.name.c_str(), world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y,
+           start.theta, config.step, publish_clock_ ? "simulated" : "wall-clock", factor,
+           factor == 0.0 ? " (as fast as possible)" : "");
 }
 
 ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
@@ -186,6 +193,36 @@ void Sim2dNode::publishStatic() {
   static_tf_.sendTransform(
       {transform(t, frames_.base, frames_.base_link, {}, base_link_height_),
        transform(t, frames_.base_link, frames_.laser, sim_->config().laser.mount, laser_height_)});
+}
+
+void Sim2dNode::publishWorld() {
+  // The shapes of a primitive world for RViz (a bitmap world is its own picture: serve it as a map).
+  const auto* primitives = dynamic_cast<const PrimitiveWorld*>(&sim_->world());
+  if (!primitives) return;
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp();
+  m.header.frame_id = frames_.map;
+  m.ns = "world";
+  m.type = visualization_msgs::Marker::LINE_LIST;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = 0.02;
+  m.color.r = m.color.g = m.color.b = 0.2;
+  m.color.a = 1.0;
+  for (const auto& outline : primitives->outlines()) {
+    const std::size_t n = outline.size();
+    for (std::size_t i = 0; i < (n == 2 ? 1 : n); ++i) {
+      for (const auto& p : {outline[i], outline[(i + 1) % n]}) {
+        geometry_msgs::Point q;
+        q.x = p.x;
+        q.y = p.y;
+        m.points.push_back(q);
+      }
+    }
+  }
+  visualization_msgs::MarkerArray array;
+  array.markers.push_back(m);
+  world_pub_.publish(array);
 }
 
 void Sim2dNode::publishStep(bool scan_due) {
@@ -269,12 +306,16 @@ void Sim2dNode::publishStep(bool scan_due) {
 }
 
 void Sim2dNode::run(uint64_t max_steps) {
+  // On the wall clock the stamps must keep up with everyone's clock: catch up on lags of up to a second.
+  StepPacer pacer(sim_->config().step, real_time_factor_, StepPacer::Clock::now(),
+                  publish_clock_ ? std::chrono::milliseconds(10) : std::chrono::milliseconds(1000));
+  if (!publish_clock_) time_offset_ = ros::Time(ros::WallTime::now().toSec()) - ros::Duration(sim_->time());
   while (ros::ok() && (max_steps == 0 || sim_->steps() < max_steps)) {
-    std::this_thread::sleep_until(pacer_->nextDeadline());
+    std::this_thread::sleep_until(pacer.nextDeadline());
     ros::spinOnce();  // commands, teleports and resets apply before the step
     const bool scan_due = sim_->step();
     publishStep(scan_due);
-    pacer_->advance();
+    pacer.advance();
   }
 }
 
