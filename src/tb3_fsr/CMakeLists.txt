@@ -18,7 +18,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg)
-file(GLOB TB3_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
+file(GLOB TB3_SRV_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
 if(TB3_SRV_FILES)
   add_service_files(DIRECTORY srv FILES ${TB3_SRV_FILES})
 endif()
@@ -61,7 +61,8 @@ install(TARGETS tb3_fsr_core tb3_fsr_ros map_server
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- Areas of the package, one file each (libraries, nodes, tools and their tests).
-file(GLOB TB3_AREAS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
+# CONFIGURE_DEPENDS: a fragment added later (e.g. by a merge) reconfigures the build by itself.
+file(GLOB TB3_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
 list(SORT TB3_AREAS)
 foreach(area ${TB3_AREAS})
   include(${area})
