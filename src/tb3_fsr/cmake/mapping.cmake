@@ -1,0 +1,5 @@
+# --- Map building: the rospy mapper and route driver, the map dump tool their Python side loads maps with,
+# the mapping benchmark and the mapping tests.
+add_executable(dump_map src/tools/dump_map.cpp)
+target_link_libraries(dump_map tb3_fsr_core)
+install(TARGETS dump_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
