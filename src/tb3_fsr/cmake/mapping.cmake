@@ -3,3 +3,8 @@
 add_executable(dump_map src/tools/dump_map.cpp)
 target_link_libraries(dump_map tb3_fsr_core)
 install(TARGETS dump_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+catkin_install_python(PROGRAMS
+  scripts/mapper
+  scripts/route_driver
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
