@@ -65,3 +65,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/hz.test)
   add_rostest(test/node.test)
 endif()
+
+# --- rasterize_world: the world's obstacles on a grid (tb3_fsr's mapping benchmark and tests compare built
+# maps with it).
+add_executable(rasterize_world src/tools/rasterize_world.cpp)
+target_link_libraries(rasterize_world tb3_sim2d_core)
+install(TARGETS rasterize_world RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -8,3 +8,9 @@ catkin_install_python(PROGRAMS
   scripts/mapper
   scripts/route_driver
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/mapping_small_world.test)
+  add_rostest(test/mapping_small_world_noisy.test)
+endif()

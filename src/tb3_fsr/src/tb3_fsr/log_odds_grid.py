@@ -148,19 +148,27 @@ class LogOddsGrid:
         # A cleared beam (no return) also frees its end cell.
         free_x = np.concatenate([free_x, ex[~beams.hit]])
         free_y = np.concatenate([free_y, ey[~beams.hit]])
-        hit_all = ey[beams.hit] * self.width + ex[beams.hit]
-        hit_idx = np.unique(hit_all)
-        free_idx = np.setdiff1d(np.unique(free_y * self.width + free_x), hit_idx, assume_unique=True)
-        flat = self.log_odds.reshape(-1)
-        flat[free_idx] = np.maximum(flat[free_idx] + self._l_miss, self._l_min)
-        flat[hit_idx] = np.minimum(flat[hit_idx] + self._l_hit, self._l_max)
+        # Work on the scan's bounding window: per-cell flags there instead of sorting indices.
+        c0, r0 = min(sx, ex.min()), min(sy, ey.min())
+        shape = (max(sy, ey.max()) + 1 - r0, max(sx, ex.max()) + 1 - c0)
+        window = np.s_[r0:r0 + shape[0], c0:c0 + shape[1]]
+        size = shape[0] * shape[1]
+        hx, hy = ex[beams.hit], ey[beams.hit]
+        local_hit = (hy - r0) * shape[1] + (hx - c0)
+        hits = np.bincount(local_hit, minlength=size).reshape(shape)
+        hit = hits > 0
+        free = np.zeros(size, dtype=bool)
+        free[(free_y - r0) * shape[1] + (free_x - c0)] = True
+        free = free.reshape(shape) & ~hit
+        view = self.log_odds[window]
+        view[free] = np.maximum(view[free] + self._l_miss, self._l_min)
+        view[hit] = np.minimum(view[hit] + self._l_hit, self._l_max)
         # Positions relative to the cell corner keep the sums small and exact in float64.
-        size, shape = self.log_odds.size, self.log_odds.shape
-        corner_x = (ex[beams.hit] + self.offset[0]) * self.resolution
-        corner_y = (ey[beams.hit] + self.offset[1]) * self.resolution
-        self.hit_count += np.bincount(hit_all, minlength=size).reshape(shape)
-        self.hit_sum_x += np.bincount(hit_all, beams.end_x[beams.hit] - corner_x, minlength=size).reshape(shape)
-        self.hit_sum_y += np.bincount(hit_all, beams.end_y[beams.hit] - corner_y, minlength=size).reshape(shape)
+        corner_x = (hx + self.offset[0]) * self.resolution
+        corner_y = (hy + self.offset[1]) * self.resolution
+        self.hit_count[window] += hits
+        self.hit_sum_x[window] += np.bincount(local_hit, beams.end_x[beams.hit] - corner_x, minlength=size).reshape(shape)
+        self.hit_sum_y[window] += np.bincount(local_hit, beams.end_y[beams.hit] - corner_y, minlength=size).reshape(shape)
 
     def surface_points(self, xmin, ymin, xmax, ymax):
         """Mean return position (world) of each occupied cell within the box, shape (M, 2)."""
@@ -170,7 +178,7 @@ class LogOddsGrid:
         if c1 <= c0 or r1 <= r0:
             return np.zeros((0, 2))
         window = np.s_[r0:r1, c0:c1]
-        rows, cols = np.nonzero(self.occupied_mask()[window] & (self.hit_count[window] > 0))
+        rows, cols = np.nonzero((self.log_odds[window] > self.l_occupied) & (self.hit_count[window] > 0))
         rows += r0
         cols += c0
         count = self.hit_count[rows, cols]

@@ -69,7 +69,20 @@ def common_lattice(truth, built, fill_truth=0, fill_built=-1):
     return embed(truth, ot, fill_truth), embed(built, ob, fill_built), lo
 
 
-def evaluate(truth, built, start_xy):
+@dataclass
+class Comparison:
+    """Both maps on the common lattice, the truth's cell classes and the built map's misses."""
+    truth: np.ndarray          # int8 cells
+    built: np.ndarray          # int8 cells
+    surface: np.ndarray        # bool masks
+    reachable: np.ndarray
+    visible: np.ndarray
+    missed: np.ndarray         # visible surface with no built occupied cell within one cell
+    stray: np.ndarray          # built occupied cells farther than one cell from any surface
+    quality: MapQuality
+
+
+def compare(truth, built, start_xy):
     """Scores `built` against `truth` (both GridMap); start_xy is the robot's start in the world."""
     truth_cells, built_cells, lo = common_lattice(truth, built)
     obstacle = truth_cells == 100
@@ -81,22 +94,31 @@ def evaluate(truth, built, start_xy):
         raise ValueError("start %s is not in free space of the world" % (tuple(start_xy),))
     labels, _ = ndimage.label(free, FOUR)
     reachable = labels == labels[tuple(start)]
+    if reachable[[0, -1], :].any() or reachable[:, [0, -1]].any():
+        raise ValueError("the free space around the start reaches the edge of the truth grid: the world is not "
+                         "closed or the grid does not cover it")
     visible = surface & ndimage.binary_dilation(reachable, FOUR)
 
     built_occ = built_cells == 100
     built_free = built_cells == 0
-    near_surface = ndimage.binary_dilation(surface, EIGHT)
-    near_built = ndimage.binary_dilation(built_occ, EIGHT)
+    missed = visible & ~ndimage.binary_dilation(built_occ, EIGHT)
+    stray = built_occ & ~ndimage.binary_dilation(surface, EIGHT)
 
     n_occ = int(built_occ.sum())
     n_visible = int(visible.sum())
     n_reachable = int(reachable.sum())
-    return MapQuality(
-        precision=float((built_occ & near_surface).sum()) / n_occ if n_occ else 0.0,
-        recall=float((visible & near_built).sum()) / n_visible if n_visible else 0.0,
+    quality = MapQuality(
+        precision=float(n_occ - stray.sum()) / n_occ if n_occ else 0.0,
+        recall=float(n_visible - missed.sum()) / n_visible if n_visible else 0.0,
         known_free=float((reachable & built_free).sum()) / n_reachable if n_reachable else 0.0,
         built_occupied=n_occ, visible_surface=n_visible, reachable_free=n_reachable,
         false_free=int((obstacle & built_free).sum()))
+    return Comparison(truth=truth_cells, built=built_cells, surface=surface, reachable=reachable, visible=visible,
+                      missed=missed, stray=stray, quality=quality)
+
+
+def evaluate(truth, built, start_xy):
+    return compare(truth, built, start_xy).quality
 
 
 def truth_from_mask(obstacle, resolution, origin_xy):

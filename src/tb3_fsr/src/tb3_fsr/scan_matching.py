@@ -47,17 +47,25 @@ class MatchResult:
     reason: str = ""
 
 
-def surface_normals(points, tree, neighbours, radius, max_flatness):
-    """Unit normals of surface points from the principal axes of their nearest neighbours; usable is False
-    where too few neighbours lie within the radius or they spread as much across as along (a corner)."""
-    k = min(neighbours, len(points))
+def transform(points, pose):
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.stack([pose[0] + c * points[:, 0] - s * points[:, 1], pose[1] + s * points[:, 0] + c * points[:, 1]],
+                    axis=1)
+
+
+def surface_normals(points, surface, tree, neighbours, radius, max_flatness):
+    """Unit normals at `points` of the surface (the points in `tree`) from the principal axes of their nearest
+    surface neighbours; usable is False where too few neighbours lie within the radius or they spread as much
+    across as along (a corner)."""
+    k = min(neighbours, len(surface))
     dist, idx = tree.query(points, k=k, distance_upper_bound=radius)
+    dist, idx = dist.reshape(len(points), k), idx.reshape(len(points), k)
     near = np.isfinite(dist)
     idx = np.where(near, idx, 0)
     count = near.sum(axis=1)
-    nb = points[idx] * near[..., None]
+    nb = surface[idx] * near[..., None]
     mean = nb.sum(axis=1) / np.maximum(count, 1)[:, None]
-    dev = (points[idx] - mean[:, None, :]) * near[..., None]
+    dev = (surface[idx] - mean[:, None, :]) * near[..., None]
     cxx = (dev[..., 0] ** 2).sum(axis=1)
     cyy = (dev[..., 1] ** 2).sum(axis=1)
     cxy = (dev[..., 0] * dev[..., 1]).sum(axis=1)
@@ -87,17 +95,24 @@ class ScanMatcher:
         if surface.shape[0] < p.min_inliers:
             return MatchResult(tuple(guess), False, 0, float("nan"), "too little map around the guess")
         tree = cKDTree(surface)
-        normals, usable = surface_normals(surface, tree, p.normal_neighbours, p.normal_radius, p.max_flatness)
+        px, py = points[:, 0], points[:, 1]
+        # Normals only where returns can land within the accepted correction.
+        reach, _ = cKDTree(transform(points, guess)).query(surface, distance_upper_bound=p.max_distance +
+                                                           p.max_correction_xy)
+        candidates = np.nonzero(np.isfinite(reach))[0]
+        normals = np.zeros_like(surface)
+        usable = np.zeros(surface.shape[0], dtype=bool)
+        normals[candidates], usable[candidates] = surface_normals(
+            surface[candidates], surface, tree, p.normal_neighbours, p.normal_radius, p.max_flatness)
 
         prior = np.array([1.0 / p.prior_xy ** 2, 1.0 / p.prior_xy ** 2, 1.0 / p.prior_yaw ** 2])
         guess_v = np.asarray(guess, dtype=np.float64)
         pose = guess_v.copy()
-        px, py = points[:, 0], points[:, 1]
         inliers = 0
         residual = np.zeros(0)
         for _ in range(p.max_iterations):
             c, s = math.cos(pose[2]), math.sin(pose[2])
-            world = np.stack([pose[0] + c * px - s * py, pose[1] + s * px + c * py], axis=1)
+            world = transform(points, pose)
             dist, idx = tree.query(world, distance_upper_bound=p.max_distance)
             inl = np.isfinite(dist)
             inl[inl] = usable[idx[inl]]
