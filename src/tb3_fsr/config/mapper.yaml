@@ -25,11 +25,12 @@ matcher:
   max_distance: 0.2       # m, returns farther from the map are new space, left out
   min_inliers: 60
   min_inlier_ratio: 0.5
+  min_map_points: 150     # surface points near the robot before matching starts (odometry alone until then)
   normal_neighbours: 6
   normal_radius: 0.2      # m
   max_flatness: 0.3
-  prior_xy: 0.05          # m, odometry's standard deviation over one scan (0.2 s)
-  prior_yaw: 0.05         # rad
+  prior_xy: 0.02          # m, odometry's standard deviation over one scan (0.2 s), generously
+  prior_yaw: 0.02         # rad
   max_correction_xy: 0.3  # m
   max_correction_yaw: 0.3  # rad
   convergence: 0.0001

@@ -42,10 +42,20 @@ class LogOddsParams:
 
 @dataclass
 class ScanBeams:
-    """The usable beams of one scan: end points in the world and whether each ends at a return."""
+    """The usable beams of one scan: end points and whether each ends at a return."""
     end_x: np.ndarray
     end_y: np.ndarray
     hit: np.ndarray  # bool: True at a return, False for a beam cleared to the maximum range
+
+    def returns(self):
+        """End points of the beams that returned, shape (N, 2)."""
+        return np.stack([self.end_x[self.hit], self.end_y[self.hit]], axis=1)
+
+    def moved(self, pose):
+        """The beams seen from pose (x, y, yaw) instead of from the frame they are given in."""
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        return ScanBeams(end_x=pose[0] + c * self.end_x - s * self.end_y,
+                         end_y=pose[1] + s * self.end_x + c * self.end_y, hit=self.hit)
 
 
 def beams_from_scan(sensor_pose, ranges, angle_min, angle_increment, range_min, range_max):

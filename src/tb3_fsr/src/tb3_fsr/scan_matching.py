@@ -20,11 +20,12 @@ class MatcherParams:
     max_distance: float = 0.2       # m, returns farther from the map are unexplored space, left out
     min_inliers: int = 60           # returns that must match for a correction
     min_inlier_ratio: float = 0.5   # of the usable returns
+    min_map_points: int = 150       # a younger map is left to odometry: matches against it are unreliable
     normal_neighbours: int = 6      # map points that give a surface point its normal
     normal_radius: float = 0.2      # m, farther neighbours do not count
     max_flatness: float = 0.3       # smaller / larger principal spread above this: no usable normal
-    prior_xy: float = 0.05          # m, odometry's standard deviation over one scan
-    prior_yaw: float = 0.05         # rad
+    prior_xy: float = 0.02          # m, odometry's standard deviation over one scan
+    prior_yaw: float = 0.02         # rad
     max_correction_xy: float = 0.3  # m, larger corrections are rejected as mismatches
     max_correction_yaw: float = 0.3  # rad
     convergence: float = 1e-4       # m (and rad): stop when a step is smaller
@@ -34,8 +35,9 @@ class MatcherParams:
                      "prior_yaw", "max_correction_xy", "max_correction_yaw", "convergence"):
             if not getattr(self, name) > 0.0:
                 raise ValueError("scan matcher parameter %s must be positive, got %r" % (name, getattr(self, name)))
-        if self.max_iterations < 1 or self.min_inliers < 3 or self.normal_neighbours < 3:
-            raise ValueError("scan matcher needs max_iterations >= 1, min_inliers >= 3, normal_neighbours >= 3")
+        if self.max_iterations < 1 or self.min_inliers < 3 or self.normal_neighbours < 3 or self.min_map_points < 3:
+            raise ValueError("scan matcher needs max_iterations >= 1, min_inliers, min_map_points and "
+                             "normal_neighbours >= 3")
 
 
 @dataclass
@@ -92,7 +94,7 @@ class ScanMatcher:
         surface = np.asarray(surface, dtype=np.float64).reshape(-1, 2)
         if points.shape[0] < p.min_inliers:
             return MatchResult(tuple(guess), False, 0, float("nan"), "too few returns")
-        if surface.shape[0] < p.min_inliers:
+        if surface.shape[0] < p.min_map_points:
             return MatchResult(tuple(guess), False, 0, float("nan"), "too little map around the guess")
         tree = cKDTree(surface)
         px, py = points[:, 0], points[:, 1]

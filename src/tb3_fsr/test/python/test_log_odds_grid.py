@@ -108,3 +108,14 @@ def test_bad_parameters_are_refused(field, value):
 def test_bad_resolution_is_refused():
     with pytest.raises(ValueError, match="resolution"):
         LogOddsGrid(0.0)
+
+
+def test_beams_in_the_sensor_frame_moved_to_the_pose_match_beams_at_the_pose():
+    pose = (1.3, -0.7, 2.1)
+    local = beams_from_scan((0.0, 0.0, 0.0), RANGES, 0.0, math.pi / 4, RANGE_MIN, RANGE_MAX)
+    direct = beams_from_scan(pose, RANGES, 0.0, math.pi / 4, RANGE_MIN, RANGE_MAX)
+    moved = local.moved(pose)
+    np.testing.assert_allclose(moved.end_x, direct.end_x, atol=1e-12)
+    np.testing.assert_allclose(moved.end_y, direct.end_y, atol=1e-12)
+    np.testing.assert_array_equal(moved.hit, direct.hit)
+    np.testing.assert_allclose(local.returns(), [[0.4, 0.0], [0.3, -0.3]], atol=1e-12)

@@ -17,9 +17,7 @@ LOOP = [(-2.0, -1.5), (2.0, -1.5), (2.2, 1.5), (-2.0, 1.5), (-2.2, -1.5), (2.0, 
 
 
 def returns(ranges):
-    hit = np.isfinite(ranges)
-    angles = np.arange(BEAMS)[hit] * INCREMENT
-    return np.stack([ranges[hit] * np.cos(angles), ranges[hit] * np.sin(angles)], axis=1)
+    return beams_from_scan((0.0, 0.0, 0.0), ranges, 0.0, INCREMENT, RANGE_MIN, RANGE_MAX).returns()
 
 
 def integrate(grid, pose, ranges):
