@@ -32,6 +32,10 @@ class PrimitiveWorld : public World {
 
   std::size_t size() const { return shapes_.size(); }
 
+  // The shapes' outlines as closed polylines (circles as regular polygons of `circle_sides` sides), for
+  // drawing the world (RViz markers).
+  std::vector<std::vector<Point2D>> outlines(int circle_sides = 32) const;
+
   double castRay(const Point2D& origin, double angle, double max_range) const override;
   std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
                                double max_range) const override;
@@ -43,12 +47,16 @@ class PrimitiveWorld : public World {
     std::vector<Point2D> points;  // polygon vertices (empty for a circle)
     Point2D centre;               // circle centre, or the centre of the polygon's bounding circle
     double radius = 0.0;          // circle radius, or the polygon's bounding radius
+    bool convex = false;          // polygons: convex (their angular extent comes from the vertices)
   };
 
-  // Distance along the unit ray to the shape (0 inside, +inf on a miss).
-  static double rayShape(const Shape& s, const Point2D& origin, double dx, double dy);
-  double castAmong(const std::vector<const Shape*>& shapes, const Point2D& origin, double angle,
-                   double max_range) const;
+  // The directions [lo, lo + width] (rad) in which a ray from `origin` can meet the shape; false when
+  // every direction can (the origin lies inside the shape or its extent is unknown).
+  static bool angularExtent(const Shape& s, const Point2D& origin, double& lo, double& width);
+
+  static bool contains(const Shape& s, const Point2D& p);
+  // Distance along the unit ray from an origin outside the shape to its boundary (+inf on a miss).
+  static double rayBoundary(const Shape& s, const Point2D& origin, double dx, double dy);
 
   std::vector<Shape> shapes_;
 };

@@ -38,19 +38,20 @@ class Sim2dNode {
 
   ros::Time stamp() const;
   void publishStatic();
+  void publishWorld();
   void publishStep(bool scan_due);
 
   std::unique_ptr<Simulator> sim_;
-  std::unique_ptr<StepPacer> pacer_;
   Frames frames_;
   bool publish_map_odom_ = true;
   bool publish_clock_ = false;
+  double real_time_factor_ = 1.0;
   ros::Time time_offset_;  // stamp of simulated time 0 (0 with use_sim_time, the wall start otherwise)
   double base_link_height_ = 0.010;
   double laser_height_ = 0.172;
   uint64_t steps_per_marker_ = 10;
 
-  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_;
+  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_;
   ros::Subscriber cmd_sub_, initial_pose_sub_;
   ros::ServiceServer reset_srv_;
   tf2_ros::TransformBroadcaster tf_;
