@@ -9,7 +9,8 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
 
-from tb3_fsr.pose2d import compose, normalize_angle, quaternion_from_yaw, yaw_of
+from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
+from tb3_fsr.planar import compose, normalize_angle
 
 ODOM_BASE = (0.7, 0.3, -1.2)  # where odometry says the robot is
 

@@ -15,7 +15,8 @@ from std_msgs.msg import Bool
 
 from tb3_fsr.burger import load_burger
 from tb3_fsr.msg import ControllerStatus, PlannerStatus
-from tb3_fsr.pose2d import normalize_angle, quaternion_from_yaw, yaw_of
+from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
+from tb3_fsr.planar import normalize_angle
 
 
 class MissionTest(unittest.TestCase):

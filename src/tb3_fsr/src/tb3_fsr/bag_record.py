@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import rosbag
 
-from tb3_fsr.pose2d import yaw_of
+from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",

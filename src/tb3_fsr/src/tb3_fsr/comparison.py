@@ -6,6 +6,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from tb3_fsr.map_file import load_map  # noqa: E402
+from tb3_fsr.run_plots import draw_map, known_extent  # noqa: E402
+
 
 @dataclass
 class ConnectionSet:
@@ -92,27 +95,14 @@ def table_markdown(sets, args):
     return "\n".join(lines) + "\n"
 
 
-def _map_image(map_yaml):
-    """(pixels, extent) of a map_server map, drawn as the picture it is (row 0 at the top)."""
-    import os
-    import yaml
-    with open(map_yaml) as f:
-        meta = yaml.safe_load(f)
-    pixels = plt.imread(os.path.join(os.path.dirname(os.path.abspath(map_yaml)), meta["image"]))
-    if pixels.ndim == 3:
-        pixels = pixels[..., :3].mean(axis=2)
-    h, w = pixels.shape
-    r = float(meta["resolution"])
-    x0, y0 = float(meta["origin"][0]), float(meta["origin"][1])
-    return pixels, (x0, x0 + w * r, y0, y0 + h * r)
-
-
 def plot_comparison(map_yaml, sets, args, path):
-    img, extent = _map_image(map_yaml)
+    grid = load_map(map_yaml)  # the core's loader, through dump_map
+    cells, origin = grid.cells.astype(np.int16), grid.origin[:2]
+    x0, x1, y0, y1 = known_extent(cells, grid.resolution, origin)
     fig, axes = plt.subplots(1, len(sets), figsize=(6.5 * len(sets), 6.8))
     colors = ("tab:red", "tab:blue")
     for ax, s, color in zip(axes, sets, colors):
-        ax.imshow(img, cmap="gray", extent=extent, interpolation="nearest")
+        draw_map(ax, cells, grid.resolution, origin)
         for _, r in s.ok:
             p = np.array(r["path"], dtype=float)
             ax.plot(p[:, 0], p[:, 1], color=color, alpha=0.35, linewidth=1.1)
@@ -127,6 +117,8 @@ def plot_comparison(map_yaml, sets, args, path):
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
         ax.set_aspect("equal")
         ax.legend(loc="lower left", fontsize=8)
     fig.suptitle("BiRRT + A*: single versus multiple connection (%d seeds)" % len(sets[0].seeds))

@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from tb3_fsr.pose2d import normalize_angle, yaw_of
+from tb3_fsr.orientation import yaw_of
+from tb3_fsr.planar import normalize_angle
 
 GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4

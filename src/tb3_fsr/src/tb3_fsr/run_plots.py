@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-from tb3_fsr.pose2d import yaw_of  # noqa: E402
+from tb3_fsr.orientation import yaw_of  # noqa: E402
 from tb3_fsr.run_metrics import Run  # noqa: E402
 
 FIGURES = ("fig_x", "fig_y", "fig_error", "fig_velocity", "top_view")
@@ -88,40 +88,44 @@ def _velocity_figure(run, burger):
     return fig
 
 
-def _grid_extent(grid):
-    i = grid.info
-    x0, y0 = i.origin.position.x, i.origin.position.y
-    return x0, x0 + i.width * i.resolution, y0, y0 + i.height * i.resolution
+def _cells(grid):
+    """(cells as OccupancyGrid values, row 0 at the bottom; resolution; origin x, y) of a grid message."""
+    cells = np.asarray(grid.data, dtype=np.int16).reshape(grid.info.height, grid.info.width)
+    return cells, grid.info.resolution, (grid.info.origin.position.x, grid.info.origin.position.y)
 
 
-def _grid_array(grid):
-    return np.asarray(grid.data, dtype=np.int16).reshape(grid.info.height, grid.info.width)
+def grid_extent(cells, resolution, origin):
+    return origin[0], origin[0] + cells.shape[1] * resolution, origin[1], origin[1] + cells.shape[0] * resolution
 
 
-def _known_extent(grid, margin=0.5):
-    """(x0, x1, y0, y1) around the known cells of the grid (all of it when nothing is known)."""
-    rows, cols = np.nonzero(_grid_array(grid) >= 0)
+def known_extent(cells, resolution, origin, margin=0.5):
+    """(x0, x1, y0, y1) around the known cells (the whole grid when nothing is known)."""
+    rows, cols = np.nonzero(cells >= 0)
     if not len(rows):
-        return _grid_extent(grid)
-    r, (x0, _, y0, _) = grid.info.resolution, _grid_extent(grid)
-    return (x0 + cols.min() * r - margin, x0 + (cols.max() + 1) * r + margin,
-            y0 + rows.min() * r - margin, y0 + (rows.max() + 1) * r + margin)
+        return grid_extent(cells, resolution, origin)
+    return (origin[0] + cols.min() * resolution - margin, origin[0] + (cols.max() + 1) * resolution + margin,
+            origin[1] + rows.min() * resolution - margin, origin[1] + (rows.max() + 1) * resolution + margin)
+
+
+def draw_map(ax, cells, resolution, origin):
+    """Occupancy grid values as RViz shows a map: free white, occupied black, unknown grey."""
+    img = np.full(cells.shape, 0.75)
+    img[cells == 0] = 1.0
+    img[cells > 50] = 0.0
+    ax.imshow(img, cmap="gray", vmin=0, vmax=1, origin="lower", extent=grid_extent(cells, resolution, origin),
+              interpolation="nearest", zorder=0)
 
 
 def _draw_grids(ax, rec):
     if rec.grid is not None:
-        data = _grid_array(rec.grid)
-        img = np.full(data.shape, 0.75)          # unknown: grey
-        img[data == 0] = 1.0                     # free: white
-        img[data > 50] = 0.0                     # occupied: black
-        ax.imshow(img, cmap="gray", vmin=0, vmax=1, origin="lower", extent=_grid_extent(rec.grid),
-                  interpolation="nearest", zorder=0)
+        draw_map(ax, *_cells(rec.grid))
     if rec.costmap is not None:
-        data = _grid_array(rec.costmap)
-        over = np.zeros(data.shape + (4,))
-        over[data > 0] = (0.2, 0.4, 1.0, 0.25)   # inflated: translucent blue
-        over[data >= 99] = (0.1, 0.2, 0.8, 0.45)  # lethal (grown obstacles)
-        ax.imshow(over, origin="lower", extent=_grid_extent(rec.costmap), interpolation="nearest", zorder=1)
+        cells, resolution, origin = _cells(rec.costmap)
+        over = np.zeros(cells.shape + (4,))
+        over[cells > 0] = (0.2, 0.4, 1.0, 0.25)   # inflated: translucent blue
+        over[cells >= 99] = (0.1, 0.2, 0.8, 0.45)  # lethal (grown obstacles)
+        ax.imshow(over, origin="lower", extent=grid_extent(cells, resolution, origin), interpolation="nearest",
+                  zorder=1)
 
 
 def _marker_points(m):
@@ -174,7 +178,7 @@ def _top_view(run, burger):
     if driven is not None:
         ax.plot(driven[:, 0], driven[:, 1], color="tab:blue", linewidth=1.2, label=label, zorder=3)
     if rec.grid is not None:
-        x0, x1, y0, y1 = _known_extent(rec.grid)
+        x0, x1, y0, y1 = known_extent(*_cells(rec.grid))
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
     else:

@@ -20,7 +20,7 @@ from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
 from tb3_fsr.burger import load_burger  # noqa: E402
-from tb3_fsr.pose2d import normalize_angle  # noqa: E402
+from tb3_fsr.planar import normalize_angle  # noqa: E402
 
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "analyze_bag")
 BURGER = load_burger()
