@@ -47,6 +47,7 @@
     <param name="goal_yaw" value="$(arg goal_yaw)"/>
     <param name="timeout" value="$(arg timeout)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param if="$(arg record)" name="recorder" value="/recorder"/>
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
