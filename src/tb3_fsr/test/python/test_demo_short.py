@@ -8,6 +8,8 @@ import subprocess
 
 import pytest
 
+from tb3_fsr.burger import load_burger
+
 WS = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
 FIELDS = ("controller", "goal_reached", "path_length_m", "planning_time_ms", "time_to_goal_s",
           "lower_bound_time_s", "final_position_error_m", "final_heading_error_rad", "max_abs_v",
@@ -45,5 +47,9 @@ def test_demo_short(tmp_path):
     assert m["collisions"] == 0 and m["cmd_vel_within_limits"] is True
     assert m["path_length_m"] > 1.0 and m["planning_time_ms"] > 0.0
     assert 0.0 < m["lower_bound_time_s"] < m["time_to_goal_s"]
-    assert 0.0 < m["max_abs_v"] <= 0.22 and m["max_wheel_speed"] <= 0.2272 + 1e-9
+    # Within the limits up to the core's tolerance (withinLimits: 1e-9; the limiter's scaling rounds).
+    burger = load_burger()
+    assert 0.0 < m["max_abs_v"] <= burger.max_linear + 1e-9
+    assert m["max_abs_omega"] <= burger.max_angular + 1e-9
+    assert m["max_wheel_speed"] <= burger.max_wheel_rim + 1e-9
     assert m["wall_time_s"] > 0.0
