@@ -59,9 +59,9 @@ def _coordinate_figure(run, ref, axis, symbol):
 
 def _error_figure(run, ref):
     fig, ax = plt.subplots(figsize=(7, 3.6))
-    ax.plot(ref[:, 0], ref[:, 9], color="tab:red", label="Cartesian error |p - p_d|")
     if run.controller() == TRACKING:
-        ax.plot(ref[:, 0], ref[:, 10], color="tab:blue", label="B-point error |y - y_d|")
+        ax.plot(ref[:, 0], ref[:, 10], color="tab:blue", linewidth=0.8, label="B-point error |y - y_d|")
+    ax.plot(ref[:, 0], ref[:, 9], color="tab:red", linewidth=1.0, label="Cartesian error |p - p_d|")
     ax.set_xlabel("time since the plan arrived [s]")
     ax.set_ylabel("error [m]")
     ax.set_title(_title(run, "Cartesian error"))
