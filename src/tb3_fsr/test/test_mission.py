@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal on
-/move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the planner and controller outcomes, the final ground-truth error
-(<= ~final_position_tolerance, <= ~final_heading_tolerance), no contact, and every /cmd_vel within the
-Burger's limits (config/burger.yaml)."""
+/move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the
+planner and controller outcomes, a plan that turns, the final ground-truth error (<= ~final_position_tolerance,
+<= ~final_heading_tolerance_deg), no contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
 import math
 import time
 import unittest
