@@ -51,6 +51,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_planning PRIVATE
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
   target_link_libraries(test_planning tb3_fsr_ompl tb3_fsr_core GTest::gtest_main)
-  # Map independent: the lead adds a run on maps/bookstore.yaml (the launch file's default) once it exists.
+  add_rostest(test/planner.test)  # the bookstore map (maps/bookstore.yaml)
   add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml)
 endif()
