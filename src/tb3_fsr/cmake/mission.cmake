@@ -18,6 +18,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/map_odom_publisher.test)
+  add_rostest(test/mission_markers.test)
   # End to end: needs the simulator, the planner and the controllers (separate areas, merged one by one).
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../tb3_sim2d/package.xml AND
      EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/planning.cmake AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/control.cmake)
