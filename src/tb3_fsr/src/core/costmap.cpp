@@ -1,6 +1,7 @@
 #include "tb3_fsr/costmap.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -96,16 +97,24 @@ bool Costmap::isFootprintFree(const Point2D& p) const {
 }
 
 // Visits, in order from a to b, every cell the segment touches (a supercover traversal): at a cell
-// corner both side cells are visited before the diagonal one. Stops early when test(cell) is false.
+// corner both side cells are visited before the diagonal one. Cells outside the map fail; test(index)
+// decides for the others, and the walk stops at the first failure. The cell index is stepped along with
+// the cell, and only the coordinate that moves is bounds-checked.
 template <typename CellTest>
 bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) const {
   const double ux = (a.x - grid_.origin.x) / grid_.resolution, uy = (a.y - grid_.origin.y) / grid_.resolution;
   const double vx = (b.x - grid_.origin.x) / grid_.resolution, vy = (b.y - grid_.origin.y) / grid_.resolution;
   Cell c{static_cast<int>(std::floor(ux)), static_cast<int>(std::floor(uy))};
   const Cell end{static_cast<int>(std::floor(vx)), static_cast<int>(std::floor(vy))};
-  if (!test(c)) return false;
+  if (!grid_.contains(c)) return false;
+  const auto w = static_cast<unsigned>(grid_.width), h = static_cast<unsigned>(grid_.height);
+  const auto inX = [w](int x) { return static_cast<unsigned>(x) < w; };
+  const auto inY = [h](int y) { return static_cast<unsigned>(y) < h; };
+  ptrdiff_t i = static_cast<ptrdiff_t>(c.y) * grid_.width + c.x;
+  if (!test(i)) return false;
   const double dx = vx - ux, dy = vy - uy;
   const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const ptrdiff_t di = sx, dj = sy * static_cast<ptrdiff_t>(grid_.width);
   const double inf = std::numeric_limits<double>::infinity();
   // Parameter t in [0, 1] along the segment at which the next vertical / horizontal cell boundary is crossed.
   const double t_dx = dx != 0.0 ? std::abs(1.0 / dx) : inf;
@@ -118,33 +127,38 @@ bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) cons
     if (std::min(t_x, t_y) > 1.0) break;  // b lies exactly on a boundary already reached
     if (std::abs(t_x - t_y) < kEps) {
       // Through a corner: both side cells are touched.
-      if (!test(Cell{c.x + sx, c.y}) || !test(Cell{c.x, c.y + sy})) return false;
+      if (!inX(c.x + sx) || !inY(c.y + sy) || !test(i + di) || !test(i + dj)) return false;
       c.x += sx, c.y += sy;
+      i += di + dj;
       t_x += t_dx, t_y += t_dy;
     } else if (t_x < t_y) {
       c.x += sx;
+      if (!inX(c.x)) return false;
+      i += di;
       t_x += t_dx;
     } else {
       c.y += sy;
+      if (!inY(c.y)) return false;
+      i += dj;
       t_y += t_dy;
     }
-    if (!test(c)) return false;
+    if (!test(i)) return false;
   }
   return true;
 }
 
 bool Costmap::isSegmentFree(const Point2D& a, const Point2D& b) const {
-  return traverse(a, b, [this](const Cell& c) { return isFree(c); });
+  return traverse(a, b, [this](ptrdiff_t i) { return blocked_[i] == 0; });
 }
 
 bool Costmap::isEscapeSegmentFree(const Point2D& start, const Point2D& b) const {
   bool escaping = true;
-  return traverse(start, b, [this, &escaping](const Cell& c) {
-    if (isFree(c)) {
+  return traverse(start, b, [this, &escaping](ptrdiff_t i) {
+    if (blocked_[i] == 0) {
       escaping = false;
       return true;
     }
-    return escaping && grid_.contains(c) && !isLethal(c) && clearance(c) >= params_.footprint_radius;
+    return escaping && lethal_[i] == 0 && clearance_[i] >= params_.footprint_radius;
   });
 }
 
