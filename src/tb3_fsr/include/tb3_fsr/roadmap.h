@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "tb3_fsr/pose.h"
@@ -24,6 +25,10 @@ class Roadmap {
     double length;
     bool checked;  // known collision-free
   };
+
+  // Capacity for `vertices` vertices / for `degree` edges at vertex v (no reallocation while adding).
+  void reserve(int vertices);
+  void reserveEdges(int v, size_t degree) { adjacency_.at(v).reserve(degree); }
 
   int addVertex(const Point2D& p);
   // Adds an undirected edge weighted by the Euclidean distance of its ends.

@@ -4,6 +4,11 @@
 
 namespace tb3_fsr {
 
+void Roadmap::reserve(int vertices) {
+  vertices_.reserve(vertices);
+  adjacency_.reserve(vertices);
+}
+
 int Roadmap::addVertex(const Point2D& p) {
   vertices_.push_back(p);
   adjacency_.emplace_back();
