@@ -121,26 +121,28 @@ bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) cons
   const double t_dy = dy != 0.0 ? std::abs(1.0 / dy) : inf;
   double t_x = dx != 0.0 ? ((sx > 0 ? std::floor(ux) + 1.0 - ux : ux - std::floor(ux)) * t_dx) : inf;
   double t_y = dy != 0.0 ? ((sy > 0 ? std::floor(uy) + 1.0 - uy : uy - std::floor(uy)) * t_dy) : inf;
-  // Bound the walk by the cell count so floating-point ties can never loop forever.
-  const int max_steps = std::abs(end.x - c.x) + std::abs(end.y - c.y) + 2;
-  for (int step = 0; step < max_steps && (c.x != end.x || c.y != end.y); ++step) {
+  // One step per cell boundary between the end cells (two at a corner), which also bounds the walk when
+  // floating-point ties blur the order of the crossings.
+  for (int left = std::abs(end.x - c.x) + std::abs(end.y - c.y); left > 0; --left) {
     if (std::min(t_x, t_y) > 1.0) break;  // b lies exactly on a boundary already reached
-    if (std::abs(t_x - t_y) < kEps) {
+    const double gap = t_x - t_y;
+    if (gap < -kEps) {
+      c.x += sx;
+      if (!inX(c.x)) return false;
+      i += di;
+      t_x += t_dx;
+    } else if (gap > kEps) {
+      c.y += sy;
+      if (!inY(c.y)) return false;
+      i += dj;
+      t_y += t_dy;
+    } else {
       // Through a corner: both side cells are touched.
       if (!inX(c.x + sx) || !inY(c.y + sy) || !test(i + di) || !test(i + dj)) return false;
       c.x += sx, c.y += sy;
       i += di + dj;
       t_x += t_dx, t_y += t_dy;
-    } else if (t_x < t_y) {
-      c.x += sx;
-      if (!inX(c.x)) return false;
-      i += di;
-      t_x += t_dx;
-    } else {
-      c.y += sy;
-      if (!inY(c.y)) return false;
-      i += dj;
-      t_y += t_dy;
+      --left;
     }
     if (!test(i)) return false;
   }
@@ -148,7 +150,8 @@ bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) cons
 }
 
 bool Costmap::isSegmentFree(const Point2D& a, const Point2D& b) const {
-  return traverse(a, b, [this](ptrdiff_t i) { return blocked_[i] == 0; });
+  // A blocked end cell (an extension into an obstacle, a shortcut across one) fails without the walk.
+  return isFree(b) && traverse(a, b, [this](ptrdiff_t i) { return blocked_[i] == 0; });
 }
 
 bool Costmap::isEscapeSegmentFree(const Point2D& start, const Point2D& b) const {
