@@ -41,14 +41,26 @@ std::vector<Point2D> farthestVisible(const std::vector<Point2D>& path, const Mot
   return out;
 }
 
-// From each kept point, forward while the next point is in sight (string pulling on a dense route).
+// From each kept point, on to a point in sight whose successor is not (string pulling on a dense route).
+// Galloping: strides double while the points ahead are in sight and halve when one is not, so a long
+// visible stretch costs a few checks instead of one per point.
 std::vector<Point2D> pullForward(const std::vector<Point2D>& path, const MotionCheck& check) {
   std::vector<Point2D> out{path.front()};
   size_t i = 0;
   const size_t last = path.size() - 1;
   while (i < last) {
-    size_t j = i + 1;
-    while (j < last && check.isValid(path[i], path[j + 1])) ++j;
+    size_t j = i + 1, stride = 1;  // path[j] is in sight: it lies on an already checked segment
+    while (j < last) {
+      const size_t k = std::min(last, j + stride);
+      if (check.isValid(path[i], path[k])) {
+        j = k;
+        stride *= 2;
+      } else if (stride > 1) {
+        stride /= 2;
+      } else {
+        break;
+      }
+    }
     out.push_back(path[j]);
     i = j;
   }
