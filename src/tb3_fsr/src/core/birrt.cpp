@@ -81,7 +81,9 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
   BiRRTResult r;
   addNode(r.start_tree, start, -1);
   addNode(r.goal_tree, goal, -1);
-  auto expired = [&] { return std::chrono::steady_clock::now() > deadline; };
+  // The clock is read every 16th iteration: a read costs about as much as an extension.
+  int iteration = 0;
+  auto expired = [&] { return ++iteration % 16 == 0 && std::chrono::steady_clock::now() > deadline; };
 
   // Phase 1: both trees to tree_size nodes.
   int added = -1;
