@@ -16,7 +16,7 @@ std::vector<std::vector<double>> floydWarshall(const Roadmap& g) {
   std::vector<std::vector<double>> d(n, std::vector<double>(n, inf));
   for (int i = 0; i < n; ++i) {
     d[i][i] = 0.0;
-    for (const Roadmap::Edge& e : g.edges(i)) d[i][e.to] = std::min(d[i][e.to], e.length);
+    g.forEachEdge(i, [&](const Roadmap::Edge& e) { d[i][e.to] = std::min(d[i][e.to], e.length); });
   }
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < n; ++i)
@@ -28,9 +28,9 @@ double routeCost(const Roadmap& g, const std::vector<int>& route) {
   double cost = 0.0;
   for (size_t i = 1; i < route.size(); ++i) {
     double best = std::numeric_limits<double>::infinity();
-    for (const Roadmap::Edge& e : g.edges(route[i - 1])) {
+    g.forEachEdge(route[i - 1], [&](const Roadmap::Edge& e) {
       if (e.to == route[i]) best = std::min(best, e.length);
-    }
+    });
     cost += best;  // infinite when consecutive vertices are not joined
   }
   return cost;
@@ -72,7 +72,9 @@ TEST(AStar, EqualsBruteForceOnRandomGraphs) {
 }
 
 TEST(AStar, CandidateEdgesCountOnlyWhenValid) {
-  // Candidate edges with a random verdict: the search equals brute force on the valid edges alone.
+  // Links (candidate edges) with a random verdict per pair: the search equals brute force on the added
+  // edges and the valid links alone.
+  constexpr double kRadius = 3.0;
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 30; ++trial) {
     std::uniform_real_distribution<double> coord(0.0, 10.0);
@@ -82,20 +84,27 @@ TEST(AStar, CandidateEdgesCountOnlyWhenValid) {
       candidates.addVertex(p);
       valid_only.addVertex(p);
     }
-    std::set<std::pair<int, int>> invalid, used;
-    for (int k = 0; k < 50; ++k) {
+    std::set<std::pair<int, int>> added;
+    for (int k = 0; k < 17; ++k) {
       const int a = static_cast<int>(rng() % 20), b = static_cast<int>(rng() % 20);
-      // One edge per pair: the verdict is per pair.
-      if (a == b || !used.insert({std::min(a, b), std::max(a, b)}).second) continue;
-      if (k % 3 == 0) {
-        candidates.addEdge(a, b);  // checked
-        valid_only.addEdge(a, b);
-      } else {
-        candidates.addCandidateEdge(a, b);
+      if (a == b || !added.insert({std::min(a, b), std::max(a, b)}).second) continue;
+      candidates.addEdge(a, b);  // checked
+      valid_only.addEdge(a, b);
+    }
+    std::set<std::pair<int, int>> invalid;
+    int links = 0;
+    for (int a = 0; a < 20; ++a) {
+      for (int b = a + 1; b < 20; ++b) {
+        if (added.count({a, b}) || distance(candidates.vertex(a), candidates.vertex(b)) > kRadius) continue;
+        ++links;
         if (rng() % 2) valid_only.addEdge(a, b);
-        else invalid.insert({std::min(a, b), std::max(a, b)});
+        else invalid.insert({a, b});
       }
     }
+    candidates.link(kRadius);
+    int link_entries = 0;
+    for (int v = 0; v < 20; ++v) candidates.forEachEdge(v, [&](const Roadmap::Edge& e) { link_entries += e.checked ? 0 : 1; });
+    ASSERT_EQ(link_entries, 2 * links);  // every close pair not already joined, seen from both ends
     auto edge_valid = [&](int a, int b) { return invalid.count({std::min(a, b), std::max(a, b)}) == 0; };
     const auto d = floydWarshall(valid_only);
     for (int t = 1; t < 20; ++t) {

@@ -131,19 +131,22 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
   // The seed's roadmap holds every tree edge and every connection edge.
   const Roadmap seed_graph = buildRoadmap(r, 0.0);
   size_t edges = 0;
-  for (int v = 0; v < seed_graph.size(); ++v) edges += seed_graph.edges(v).size();
-  EXPECT_EQ(edges / 2, r.nodeCount() - 2 + r.connections.size());
   for (int v = 0; v < seed_graph.size(); ++v) {
-    for (const Roadmap::Edge& e : seed_graph.edges(v)) EXPECT_TRUE(e.checked);
+    seed_graph.forEachEdge(v, [&](const Roadmap::Edge& e) {
+      EXPECT_TRUE(e.checked);
+      ++edges;
+    });
   }
+  EXPECT_EQ(edges / 2, r.nodeCount() - 2 + r.connections.size());
   // Links are candidates: A* with the check returns a route of valid edges only.
-  Roadmap linked = buildRoadmap(r, 1.6);
+  const Roadmap linked = buildRoadmap(r, 1.6);
   size_t linked_edges = 0, invalid_candidates = 0;
   for (int v = 0; v < linked.size(); ++v) {
-    for (const Roadmap::Edge& e : linked.edges(v)) {
+    linked.forEachEdge(v, [&](const Roadmap::Edge& e) {
       if (!e.checked && !check.isValid(linked.vertex(v), linked.vertex(e.to))) ++invalid_candidates;
-    }
-    linked_edges += linked.edges(v).size();
+      EXPECT_LE(e.length, 1.6 + 1e-9);
+      ++linked_edges;
+    });
   }
   EXPECT_GT(linked_edges, edges);
   EXPECT_GT(invalid_candidates, 0u);  // the maze's walls cut some links

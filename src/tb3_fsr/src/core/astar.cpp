@@ -32,16 +32,16 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic,
     closed[best] = 1;
     ++result.expanded;
     if (best == goal) break;
-    for (const Roadmap::Edge& e : graph.edges(best)) {
+    graph.forEachEdge(best, [&](const Roadmap::Edge& e) {
       const double candidate = g[best] + e.length;
       if (candidate < g[e.to]) {
-        if (!e.checked && edge_valid && !edge_valid(best, e.to)) continue;
+        if (!e.checked && edge_valid && !edge_valid(best, e.to)) return;
         g[e.to] = candidate;
         parent[e.to] = best;  // re-parenting: a cheaper way in
         closed[e.to] = 0;     // with a consistent h never needed; keeps the search exact otherwise
         open.push({candidate + h(e.to), e.to});
       }
-    }
+    });
   }
   if (g[goal] == inf) return result;
   result.found = true;

@@ -1,7 +1,5 @@
 #include "tb3_fsr/birrt.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -115,57 +113,24 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
   return r;
 }
 
-namespace {
-
-struct Link {
-  int a, b;
-  bool checked;
-};
-
-// Joined by a tree edge or a connection edge (roadmap ids: the goal tree's nodes follow the start tree's).
-bool joined(const BiRRTResult& r, int u, int v) {
-  const int offset = static_cast<int>(r.start_tree.nodes.size());
-  if (u > v) std::swap(u, v);
-  if (v < offset) return r.start_tree.parent[u] == v || r.start_tree.parent[v] == u;
-  if (u >= offset) return r.goal_tree.parent[u - offset] == v - offset || r.goal_tree.parent[v - offset] == u - offset;
-  return std::find(r.connections.begin(), r.connections.end(), std::make_pair(u, v - offset)) != r.connections.end();
-}
-
-}  // namespace
-
 Roadmap buildRoadmap(const BiRRTResult& r, double link_radius) {
-  const int offset = static_cast<int>(r.start_tree.nodes.size());
-  const int n = offset + static_cast<int>(r.goal_tree.nodes.size());
-  std::vector<Point2D> points(r.start_tree.nodes);
-  points.insert(points.end(), r.goal_tree.nodes.begin(), r.goal_tree.nodes.end());
-  // Every edge is listed before the graph is built, so that each adjacency list is allocated once.
-  std::vector<Link> links;
-  links.reserve(static_cast<size_t>(n) * 8);
-  for (int i = 1; i < offset; ++i) links.push_back({i, r.start_tree.parent[i], true});
-  for (int i = offset + 1; i < n; ++i) links.push_back({i, offset + r.goal_tree.parent[i - offset], true});
-  for (const auto& c : r.connections) links.push_back({c.first, offset + c.second, true});
-  if (link_radius > 0.0) {
-    // Sweep over the nodes sorted by x: only pairs closer than the radius in x are compared.
-    std::vector<std::pair<double, int>> order(n);
-    for (int v = 0; v < n; ++v) order[v] = {points[v].x, v};
-    std::sort(order.begin(), order.end());
-    const double radius2 = link_radius * link_radius;
-    for (size_t i = 0; i < order.size(); ++i) {
-      const Point2D& a = points[order[i].second];
-      for (size_t j = i + 1; j < order.size() && order[j].first - a.x <= link_radius; ++j) {
-        const int u = order[i].second, v = order[j].second;
-        const double dx = points[v].x - a.x, dy = points[v].y - a.y;
-        if (dx * dx + dy * dy > radius2 || joined(r, u, v)) continue;
-        links.push_back({u, v, false});
-      }
-    }
-  }
-  std::vector<size_t> degree(n, 0);
-  for (const Link& l : links) ++degree[l.a], ++degree[l.b];
   Roadmap graph;
-  graph.reserve(n);
-  for (int v = 0; v < n; ++v) graph.reserveEdges(graph.addVertex(points[v]), degree[v]);
-  for (const Link& l : links) l.checked ? graph.addEdge(l.a, l.b) : graph.addCandidateEdge(l.a, l.b);
+  graph.reserve(static_cast<int>(r.nodeCount()));
+  for (const Point2D& p : r.start_tree.nodes) graph.addVertex(p);
+  const int offset = graph.size();
+  for (const Point2D& p : r.goal_tree.nodes) graph.addVertex(p);
+  // Degrees first, so that each adjacency list is allocated once.
+  std::vector<size_t> degree(graph.size(), 0);
+  for (size_t i = 1; i < r.start_tree.nodes.size(); ++i) ++degree[i], ++degree[r.start_tree.parent[i]];
+  for (size_t i = 1; i < r.goal_tree.nodes.size(); ++i) ++degree[offset + i], ++degree[offset + r.goal_tree.parent[i]];
+  for (const auto& c : r.connections) ++degree[c.first], ++degree[offset + c.second];
+  for (int v = 0; v < graph.size(); ++v) graph.reserveEdges(v, degree[v]);
+  for (size_t i = 1; i < r.start_tree.nodes.size(); ++i) graph.addEdge(static_cast<int>(i), r.start_tree.parent[i]);
+  for (size_t i = 1; i < r.goal_tree.nodes.size(); ++i) {
+    graph.addEdge(offset + static_cast<int>(i), offset + r.goal_tree.parent[i]);
+  }
+  for (const auto& c : r.connections) graph.addEdge(c.first, offset + c.second);
+  graph.link(link_radius);
   return graph;
 }
 
