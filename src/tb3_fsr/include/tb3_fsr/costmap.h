@@ -67,8 +67,8 @@ class Costmap {
   OccupancyGrid toOccupancyGrid() const;
 
  private:
-  template <typename CellTest>
-  bool traverse(const Point2D& a, const Point2D& b, CellTest&& test) const;
+  template <typename CellTest, typename EndTest>
+  bool traverse(const Point2D& a, const Point2D& b, CellTest&& test, EndTest&& end_test) const;
   void labelComponents();
 
   OccupancyGrid grid_;

@@ -44,7 +44,7 @@ int addNode(RRTTree& tree, const Point2D& p, int parent) {
 ExtendStatus extend(RRTTree& tree, const Point2D& q, double step, const MotionCheck& check, int* added) {
   const int near = nearest(tree, q);
   const Point2D from = tree.nodes[near];
-  const double d = distance(from, q);
+  const double d = planarDistance(from, q);
   if (d < 1e-9) return ExtendStatus::kTrapped;  // q is already a node: nothing new
   const bool reaches = d <= step;
   const Point2D q_new = reaches ? q : Point2D{from.x + (q.x - from.x) * step / d, from.y + (q.y - from.y) * step / d};
@@ -59,7 +59,7 @@ int connect(RRTTree& tree, const Point2D& target, double max_edge, const MotionC
   int from = nearest(tree, target);
   while (true) {
     const Point2D p = tree.nodes[from];
-    const double d = distance(p, target);
+    const double d = planarDistance(p, target);
     if (d <= max_edge) return check.isValid(p, target) ? from : -1;
     const Point2D q{p.x + (target.x - p.x) * max_edge / d, p.y + (target.y - p.y) * max_edge / d};
     if (!check.isValid(p, q) || std::chrono::steady_clock::now() > deadline) return -1;

@@ -99,14 +99,16 @@ bool Costmap::isFootprintFree(const Point2D& p) const {
 // Visits, in order from a to b, every cell the segment touches (a supercover traversal): at a cell
 // corner both side cells are visited before the diagonal one. Cells outside the map fail; test(index)
 // decides for the others, and the walk stops at the first failure. The cell index is stepped along with
-// the cell, and only the coordinate that moves is bounds-checked.
-template <typename CellTest>
-bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) const {
+// the cell, and only the coordinate that moves is bounds-checked. The end cell must pass end_test (a
+// necessary condition of test) before the walk, so that a blocked end (an extension into an obstacle, a
+// shortcut across one) fails at once.
+template <typename CellTest, typename EndTest>
+bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test, EndTest&& end_test) const {
   const double ux = (a.x - grid_.origin.x) / grid_.resolution, uy = (a.y - grid_.origin.y) / grid_.resolution;
   const double vx = (b.x - grid_.origin.x) / grid_.resolution, vy = (b.y - grid_.origin.y) / grid_.resolution;
   Cell c{static_cast<int>(std::floor(ux)), static_cast<int>(std::floor(uy))};
   const Cell end{static_cast<int>(std::floor(vx)), static_cast<int>(std::floor(vy))};
-  if (!grid_.contains(c)) return false;
+  if (!grid_.contains(c) || !grid_.contains(end) || !end_test(grid_.index(end))) return false;
   const auto w = static_cast<unsigned>(grid_.width), h = static_cast<unsigned>(grid_.height);
   const auto inX = [w](int x) { return static_cast<unsigned>(x) < w; };
   const auto inY = [h](int y) { return static_cast<unsigned>(y) < h; };
@@ -150,19 +152,23 @@ bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) cons
 }
 
 bool Costmap::isSegmentFree(const Point2D& a, const Point2D& b) const {
-  // A blocked end cell (an extension into an obstacle, a shortcut across one) fails without the walk.
-  return isFree(b) && traverse(a, b, [this](ptrdiff_t i) { return blocked_[i] == 0; });
+  const auto free = [this](ptrdiff_t i) { return blocked_[i] == 0; };
+  return traverse(a, b, free, free);
 }
 
 bool Costmap::isEscapeSegmentFree(const Point2D& start, const Point2D& b) const {
+  const auto escapable = [this](ptrdiff_t i) { return lethal_[i] == 0 && clearance_[i] >= params_.footprint_radius; };
   bool escaping = true;
-  return traverse(start, b, [this, &escaping](ptrdiff_t i) {
-    if (blocked_[i] == 0) {
-      escaping = false;
-      return true;
-    }
-    return escaping && lethal_[i] == 0 && clearance_[i] >= params_.footprint_radius;
-  });
+  return traverse(
+      start, b,
+      [this, &escaping, &escapable](ptrdiff_t i) {
+        if (blocked_[i] == 0) {
+          escaping = false;
+          return true;
+        }
+        return escaping && escapable(i);
+      },
+      [this, &escapable](ptrdiff_t i) { return blocked_[i] == 0 || escapable(i); });
 }
 
 std::vector<int> Costmap::startComponents(const Point2D& start) const {
