@@ -1,8 +1,8 @@
 #include "tb3_fsr/costmap.h"
 
 #include <algorithm>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <deque>
 #include <limits>
 #include <stdexcept>
