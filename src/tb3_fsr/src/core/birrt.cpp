@@ -1,8 +1,5 @@
 #include "tb3_fsr/birrt.h"
 
-#include <algorithm>
-#include <cmath>
-#include <numeric>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -47,7 +44,7 @@ int addNode(RRTTree& tree, const Point2D& p, int parent) {
 ExtendStatus extend(RRTTree& tree, const Point2D& q, double step, const MotionCheck& check, int* added) {
   const int near = nearest(tree, q);
   const Point2D from = tree.nodes[near];
-  const double d = distance(from, q);
+  const double d = planarDistance(from, q);
   if (d < 1e-9) return ExtendStatus::kTrapped;  // q is already a node: nothing new
   const bool reaches = d <= step;
   const Point2D q_new = reaches ? q : Point2D{from.x + (q.x - from.x) * step / d, from.y + (q.y - from.y) * step / d};
@@ -62,7 +59,7 @@ int connect(RRTTree& tree, const Point2D& target, double max_edge, const MotionC
   int from = nearest(tree, target);
   while (true) {
     const Point2D p = tree.nodes[from];
-    const double d = distance(p, target);
+    const double d = planarDistance(p, target);
     if (d <= max_edge) return check.isValid(p, target) ? from : -1;
     const Point2D q{p.x + (target.x - p.x) * max_edge / d, p.y + (target.y - p.y) * max_edge / d};
     if (!check.isValid(p, q) || std::chrono::steady_clock::now() > deadline) return -1;
@@ -82,7 +79,9 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
   BiRRTResult r;
   addNode(r.start_tree, start, -1);
   addNode(r.goal_tree, goal, -1);
-  auto expired = [&] { return std::chrono::steady_clock::now() > deadline; };
+  // The clock is read every 16th iteration: a read costs about as much as an extension.
+  int iteration = 0;
+  auto expired = [&] { return ++iteration % 16 == 0 && std::chrono::steady_clock::now() > deadline; };
 
   // Phase 1: both trees to tree_size nodes.
   int added = -1;
@@ -116,33 +115,22 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
 
 Roadmap buildRoadmap(const BiRRTResult& r, double link_radius) {
   Roadmap graph;
+  graph.reserve(static_cast<int>(r.nodeCount()));
   for (const Point2D& p : r.start_tree.nodes) graph.addVertex(p);
   const int offset = graph.size();
   for (const Point2D& p : r.goal_tree.nodes) graph.addVertex(p);
+  // Degrees first, so that each adjacency list is allocated once.
+  std::vector<size_t> degree(graph.size(), 0);
+  for (size_t i = 1; i < r.start_tree.nodes.size(); ++i) ++degree[i], ++degree[r.start_tree.parent[i]];
+  for (size_t i = 1; i < r.goal_tree.nodes.size(); ++i) ++degree[offset + i], ++degree[offset + r.goal_tree.parent[i]];
+  for (const auto& c : r.connections) ++degree[c.first], ++degree[offset + c.second];
+  for (int v = 0; v < graph.size(); ++v) graph.reserveEdges(v, degree[v]);
   for (size_t i = 1; i < r.start_tree.nodes.size(); ++i) graph.addEdge(static_cast<int>(i), r.start_tree.parent[i]);
   for (size_t i = 1; i < r.goal_tree.nodes.size(); ++i) {
     graph.addEdge(offset + static_cast<int>(i), offset + r.goal_tree.parent[i]);
   }
   for (const auto& c : r.connections) graph.addEdge(c.first, offset + c.second);
-  if (link_radius > 0.0) {
-    // Sweep over the nodes sorted by x: only pairs closer than the radius in x are compared.
-    std::vector<int> order(graph.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return graph.vertex(a).x < graph.vertex(b).x; });
-    std::vector<std::vector<int>> linked(graph.size());
-    for (int v = 0; v < graph.size(); ++v) {
-      for (const Roadmap::Edge& e : graph.edges(v)) linked[v].push_back(e.to);
-    }
-    for (size_t i = 0; i < order.size(); ++i) {
-      const Point2D& a = graph.vertex(order[i]);
-      for (size_t j = i + 1; j < order.size() && graph.vertex(order[j]).x - a.x <= link_radius; ++j) {
-        const int u = order[i], v = order[j];
-        if (planarDistance(a, graph.vertex(v)) > link_radius) continue;
-        if (std::find(linked[u].begin(), linked[u].end(), v) != linked[u].end()) continue;
-        graph.addCandidateEdge(u, v);
-      }
-    }
-  }
+  graph.link(link_radius);
   return graph;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <deque>
 #include <limits>
 #include <stdexcept>
@@ -96,56 +97,78 @@ bool Costmap::isFootprintFree(const Point2D& p) const {
 }
 
 // Visits, in order from a to b, every cell the segment touches (a supercover traversal): at a cell
-// corner both side cells are visited before the diagonal one. Stops early when test(cell) is false.
-template <typename CellTest>
-bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test) const {
+// corner both side cells are visited before the diagonal one. Cells outside the map fail; test(index)
+// decides for the others, and the walk stops at the first failure. The cell index is stepped along with
+// the cell, and only the coordinate that moves is bounds-checked. The end cell must pass end_test (a
+// necessary condition of test) before the walk, so that a blocked end (an extension into an obstacle, a
+// shortcut across one) fails at once.
+template <typename CellTest, typename EndTest>
+bool Costmap::traverse(const Point2D& a, const Point2D& b, CellTest&& test, EndTest&& end_test) const {
   const double ux = (a.x - grid_.origin.x) / grid_.resolution, uy = (a.y - grid_.origin.y) / grid_.resolution;
   const double vx = (b.x - grid_.origin.x) / grid_.resolution, vy = (b.y - grid_.origin.y) / grid_.resolution;
   Cell c{static_cast<int>(std::floor(ux)), static_cast<int>(std::floor(uy))};
   const Cell end{static_cast<int>(std::floor(vx)), static_cast<int>(std::floor(vy))};
-  if (!test(c)) return false;
+  if (!grid_.contains(c) || !grid_.contains(end) || !end_test(grid_.index(end))) return false;
+  const auto w = static_cast<unsigned>(grid_.width), h = static_cast<unsigned>(grid_.height);
+  const auto inX = [w](int x) { return static_cast<unsigned>(x) < w; };
+  const auto inY = [h](int y) { return static_cast<unsigned>(y) < h; };
+  ptrdiff_t i = static_cast<ptrdiff_t>(c.y) * grid_.width + c.x;
+  if (!test(i)) return false;
   const double dx = vx - ux, dy = vy - uy;
   const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const ptrdiff_t di = sx, dj = sy * static_cast<ptrdiff_t>(grid_.width);
   const double inf = std::numeric_limits<double>::infinity();
   // Parameter t in [0, 1] along the segment at which the next vertical / horizontal cell boundary is crossed.
   const double t_dx = dx != 0.0 ? std::abs(1.0 / dx) : inf;
   const double t_dy = dy != 0.0 ? std::abs(1.0 / dy) : inf;
   double t_x = dx != 0.0 ? ((sx > 0 ? std::floor(ux) + 1.0 - ux : ux - std::floor(ux)) * t_dx) : inf;
   double t_y = dy != 0.0 ? ((sy > 0 ? std::floor(uy) + 1.0 - uy : uy - std::floor(uy)) * t_dy) : inf;
-  // Bound the walk by the cell count so floating-point ties can never loop forever.
-  const int max_steps = std::abs(end.x - c.x) + std::abs(end.y - c.y) + 2;
-  for (int step = 0; step < max_steps && (c.x != end.x || c.y != end.y); ++step) {
+  // One step per cell boundary between the end cells (two at a corner), which also bounds the walk when
+  // floating-point ties blur the order of the crossings.
+  for (int left = std::abs(end.x - c.x) + std::abs(end.y - c.y); left > 0; --left) {
     if (std::min(t_x, t_y) > 1.0) break;  // b lies exactly on a boundary already reached
-    if (std::abs(t_x - t_y) < kEps) {
-      // Through a corner: both side cells are touched.
-      if (!test(Cell{c.x + sx, c.y}) || !test(Cell{c.x, c.y + sy})) return false;
-      c.x += sx, c.y += sy;
-      t_x += t_dx, t_y += t_dy;
-    } else if (t_x < t_y) {
+    const double gap = t_x - t_y;
+    if (gap < -kEps) {
       c.x += sx;
+      if (!inX(c.x)) return false;
+      i += di;
       t_x += t_dx;
-    } else {
+    } else if (gap > kEps) {
       c.y += sy;
+      if (!inY(c.y)) return false;
+      i += dj;
       t_y += t_dy;
+    } else {
+      // Through a corner: both side cells are touched.
+      if (!inX(c.x + sx) || !inY(c.y + sy) || !test(i + di) || !test(i + dj)) return false;
+      c.x += sx, c.y += sy;
+      i += di + dj;
+      t_x += t_dx, t_y += t_dy;
+      --left;
     }
-    if (!test(c)) return false;
+    if (!test(i)) return false;
   }
   return true;
 }
 
 bool Costmap::isSegmentFree(const Point2D& a, const Point2D& b) const {
-  return traverse(a, b, [this](const Cell& c) { return isFree(c); });
+  const auto free = [this](ptrdiff_t i) { return blocked_[i] == 0; };
+  return traverse(a, b, free, free);
 }
 
 bool Costmap::isEscapeSegmentFree(const Point2D& start, const Point2D& b) const {
+  const auto escapable = [this](ptrdiff_t i) { return lethal_[i] == 0 && clearance_[i] >= params_.footprint_radius; };
   bool escaping = true;
-  return traverse(start, b, [this, &escaping](const Cell& c) {
-    if (isFree(c)) {
-      escaping = false;
-      return true;
-    }
-    return escaping && grid_.contains(c) && !isLethal(c) && clearance(c) >= params_.footprint_radius;
-  });
+  return traverse(
+      start, b,
+      [this, &escaping, &escapable](ptrdiff_t i) {
+        if (blocked_[i] == 0) {
+          escaping = false;
+          return true;
+        }
+        return escaping && escapable(i);
+      },
+      [this, &escapable](ptrdiff_t i) { return blocked_[i] == 0 || escapable(i); });
 }
 
 std::vector<int> Costmap::startComponents(const Point2D& start) const {
