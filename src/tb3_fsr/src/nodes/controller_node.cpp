@@ -20,13 +20,6 @@ double positiveParam(const ros::NodeHandle& nh, const std::string& name, double 
   return value;
 }
 
-geometry_msgs::Point toPoint(const Point2D& p) {
-  geometry_msgs::Point msg;
-  msg.x = p.x;
-  msg.y = p.y;
-  return msg;
-}
-
 }  // namespace
 
 PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& d) {
@@ -208,8 +201,8 @@ void ControllerNode::publishReference(const ControlOutput& out, const ros::Time&
   msg.controller = controller_->name();
   msg.pose = toPose2DMsg(r.pose);
   msg.desired = toPose2DMsg(r.desired);
-  msg.b_point = toPoint(r.b_point);
-  msg.b_reference = toPoint(r.b_reference);
+  msg.b_point = toPointMsg(r.b_point);
+  msg.b_reference = toPointMsg(r.b_reference);
   msg.b_reference_velocity.x = r.b_reference_velocity.x;
   msg.b_reference_velocity.y = r.b_reference_velocity.y;
   msg.rho = r.polar.rho;

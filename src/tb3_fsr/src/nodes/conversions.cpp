@@ -40,6 +40,13 @@ geometry_msgs::Pose2D toPose2DMsg(const Pose2D& p) {
   return msg;
 }
 
+geometry_msgs::Point toPointMsg(const Point2D& p) {
+  geometry_msgs::Point msg;
+  msg.x = p.x;
+  msg.y = p.y;
+  return msg;
+}
+
 OccupancyGrid fromMsg(const nav_msgs::OccupancyGrid& msg) {
   OccupancyGrid grid;
   grid.width = static_cast<int>(msg.info.width);

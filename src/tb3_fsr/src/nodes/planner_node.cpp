@@ -38,13 +38,6 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
   return m;
 }
 
-geometry_msgs::Point pointMsg(const Point2D& p) {
-  geometry_msgs::Point msg;
-  msg.x = p.x;
-  msg.y = p.y;
-  return msg;
-}
-
 }  // namespace
 
 class PlannerNode {
@@ -217,14 +210,14 @@ class PlannerNode {
     auto segments = [&](const std::string& ns, const std::vector<Segment>& edges, float red, float green, float blue) {
       if (edges.empty()) return;
       visualization_msgs::Marker m = lineMarker(ns, visualization_msgs::Marker::LINE_LIST, 0.02, red, green, blue);
-      for (const Segment& e : edges) m.points.push_back(pointMsg(e.first)), m.points.push_back(pointMsg(e.second));
+      for (const Segment& e : edges) m.points.push_back(toPointMsg(e.first)), m.points.push_back(toPointMsg(e.second));
       array.markers.push_back(m);
     };
     auto strip = [&](const std::string& ns, const std::vector<Point2D>& points, double width, float red, float green,
                      float blue) {
       if (points.size() < 2) return;
       visualization_msgs::Marker m = lineMarker(ns, visualization_msgs::Marker::LINE_STRIP, width, red, green, blue);
-      for (const Point2D& p : points) m.points.push_back(pointMsg(p));
+      for (const Point2D& p : points) m.points.push_back(toPointMsg(p));
       array.markers.push_back(m);
     };
     segments("start_tree", r.debug.start_tree, 0.1f, 0.7f, 0.1f);
