@@ -13,7 +13,7 @@ allow_unknown: false           # unknown cells block (a goal there is GOAL_OCCUP
 tree_size: 50                  # nodes per tree before the connection phase
 step: 0.8                      # m, edge length while growing
 max_connect_edge: 0.8          # m, longest edge of the greedy connection
-connections: 3                 # 1 = the seed's single connection; K = multiple connections (3: bench_planner)
+connections: 8                 # 1 = the seed's single connection; K = multiple connections (8: bench_planner, equal length to RRTConnect)
 roadmap_link_radius: 1.6       # m, also join tree nodes this close before A* (0 = the seed's roadmap)
 shortcut: true                 # collision-checked shortcutting of the A* route
 shortcut_spacing: 0.1          # m, resampling of the route before it is pulled tight

@@ -19,7 +19,7 @@ struct BiRRTParams {
   int tree_size = 50;
   double step = 0.8;              // m
   double max_connect_edge = 0.8;  // m
-  int connections = 3;  // the multiple-connection default chosen with bench_planner
+  int connections = 8;  // the multiple-connection default chosen with bench_planner
   uint64_t seed = 1;
 };
 
