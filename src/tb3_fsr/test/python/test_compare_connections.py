@@ -13,6 +13,13 @@ SCRIPT = os.path.join(WS, "src", "tb3_fsr", "scripts", "compare_connections")
 MAP = os.path.join(WS, "maps", "bookstore.yaml")
 
 
+def planner_connections():
+    """K of the planner node's config: compare_connections' default must be the same setting."""
+    import yaml
+    with open(os.path.join(WS, "src", "tb3_fsr", "config", "planner.yaml")) as f:
+        return int(yaml.safe_load(f)["connections"])
+
+
 def built(name):
     from catkin.find_in_workspaces import find_in_workspaces
     return bool(find_in_workspaces(["libexec"], project="tb3_fsr", path=name))
@@ -31,14 +38,15 @@ def run(*args):
 
 def test_few_seeds_both_settings(tmp_path, tools):
     out, docs = tmp_path / "out", tmp_path / "docs"
+    k = planner_connections()
     r = run("--map", MAP, "--seeds", "3", "--out", str(out), "--docs", str(docs))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "path length [m]" in r.stdout and "time to goal [s]" in r.stdout and "paired by seed" in r.stdout
     for folder in (out, docs):
         assert (folder / "connections.png").stat().st_size > 20000
-        assert "| time to goal [s] | 3 |" in (folder / "connections.md").read_text()
+        assert "| time to goal [s] | %d |" % k in (folder / "connections.md").read_text()
     sets = json.loads((out / "connections.json").read_text())
-    assert [s["connections"] for s in sets] == [1, 3]
+    assert [s["connections"] for s in sets] == [1, k]
     for s in sets:
         assert s["seeds"] == [1, 2, 3]
         assert all(p["status"] == "ok" and p["length"] > 15.0 for p in s["plans"])
