@@ -35,6 +35,7 @@ include_directories(include ${EIGEN3_INCLUDE_DIRS})
 
 # --- Shared ROS-free core: Burger constants, poses, kinematics, limits, grids, the map_server loader.
 add_library(tb3_fsr_core
+  src/core/file_error.cpp
   src/core/pose.cpp
   src/core/kinematics.cpp
   src/core/limits.cpp

@@ -2,9 +2,9 @@
 // the map server node, the planner CLI and the simulator's bitmap worlds.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
+#include "tb3_fsr/file_error.h"
 #include "tb3_fsr/occupancy_grid.h"
 
 namespace tb3_fsr {
@@ -23,15 +23,9 @@ struct MapMetadata {
 };
 
 // Raised for any problem with a map: names the file and, where there is one, the field.
-class MapLoadError : public std::runtime_error {
+class MapLoadError : public FileError {
  public:
-  MapLoadError(const std::string& file, const std::string& field, const std::string& what);
-  const std::string& file() const { return file_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_;
-  std::string field_;
+  using FileError::FileError;
 };
 
 // Parses and validates the YAML only (required: image, resolution > 0, origin [x, y, yaw], negate,

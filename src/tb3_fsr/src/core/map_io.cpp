@@ -8,11 +8,6 @@
 
 namespace tb3_fsr {
 
-MapLoadError::MapLoadError(const std::string& file, const std::string& field, const std::string& what)
-    : std::runtime_error(file + (field.empty() ? "" : ": field '" + field + "'") + ": " + what),
-      file_(file),
-      field_(field) {}
-
 namespace {
 
 std::string folderOf(const std::string& path) {

@@ -4,24 +4,19 @@
 
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
+#include "tb3_fsr/file_error.h"
 #include "tb3_fsr/pose.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {
 
 // Raised for any problem with a world file: names the file and, where there is one, the entry.
-class WorldLoadError : public std::runtime_error {
+class WorldLoadError : public tb3_fsr::FileError {
  public:
-  WorldLoadError(const std::string& file, const std::string& field, const std::string& what);
-  const std::string& file() const { return file_; }
-  const std::string& field() const { return field_; }
-
- private:
-  std::string file_;
-  std::string field_;
+  WorldLoadError(const std::string& file, const std::string& entry, const std::string& what)
+      : FileError(file, entry, what, "entry") {}
 };
 
 struct WorldFile {

@@ -12,11 +12,6 @@
 
 namespace tb3_sim2d {
 
-WorldLoadError::WorldLoadError(const std::string& file, const std::string& field, const std::string& what)
-    : std::runtime_error(file + (field.empty() ? "" : ": entry '" + field + "'") + ": " + what),
-      file_(file),
-      field_(field) {}
-
 namespace {
 
 // Reads the values of one YAML file, naming the file and the entry in every error.
