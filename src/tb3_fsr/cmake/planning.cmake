@@ -4,6 +4,7 @@ find_package(ompl REQUIRED)
 
 add_library(tb3_fsr_planning
   src/core/costmap.cpp
+  src/core/nearest_index.cpp
   src/core/roadmap.cpp
   src/core/astar.cpp
   src/core/shortcut.cpp
@@ -12,6 +13,7 @@ add_library(tb3_fsr_planning
   src/core/birrt_planner.cpp
   src/core/grid_search.cpp
   src/core/random_obstacle_map.cpp
+  src/core/benchmark_maps.cpp
 )
 target_include_directories(tb3_fsr_planning PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_planning tb3_fsr_core opencv_core opencv_imgproc)
@@ -29,7 +31,8 @@ add_executable(bench_planner src/tools/bench_planner.cpp)
 target_compile_definitions(bench_planner PRIVATE
   TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
   TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
-target_link_libraries(bench_planner tb3_fsr_ompl tb3_fsr_core)
+target_include_directories(bench_planner PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_planner tb3_fsr_ompl tb3_fsr_core opencv_imgcodecs)
 
 add_executable(planner src/nodes/planner_node.cpp)
 target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)

@@ -13,11 +13,13 @@ struct AStarResult {
   bool found = false;
   std::vector<int> route;  // vertex ids from start to goal (empty when not found)
   double cost = 0.0;
-  int expanded = 0;        // vertices taken from the open list
+  int expanded = 0;        // vertices expanded
+  int edges_checked = 0;   // calls of edge_valid
 };
 
-// Candidate (unchecked) edges are checked with edge_valid(from, to) only when they would improve a
-// vertex's cost, and skipped when invalid; without edge_valid every edge counts as valid.
+// Candidate (unchecked) edges are checked lazily, with edge_valid(from, to), only when the vertex they lead
+// to comes first in the open list through them (as in Lazy Weighted A*): most candidates of a dense roadmap
+// are never checked. Invalid ones are skipped; without edge_valid every edge counts as valid.
 // With use_heuristic false it is Dijkstra (h = 0), for graphs whose weights are not Euclidean lengths.
 AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic = true,
                   const std::function<bool(int, int)>& edge_valid = nullptr);

@@ -34,12 +34,43 @@ struct PlannerParams {
   bool shortcut = true;         // BiRRT: shortcut the A* route
   double shortcut_spacing = 0.1;  // m, resampling of the route before it is pulled tight
   double roadmap_link_radius = 1.6;  // m, BiRRT: also join tree nodes this close (0: the seed's roadmap)
+  int roadmap_link_neighbours = 24;  // BiRRT: the radius shrinks where more nodes than this would lie within it (0: never)
   BiRRTParams birrt;            // its seed is the planners' seed
+  // BiRRT, beyond the seed: after the first `connections` connections, improvement rounds. Each round draws
+  // improve_density samples per m2 of the ellipse where a path shorter than the best can pass (informed
+  // sampling, BiRRT::densify), then searches the roadmap again. They go on while a round shortens the best
+  // path by at least improve_tolerance of its length, at most improve_rounds rounds (0: none, the seed's
+  // pipeline): stopped by cost and count, deterministic for a seed; the time budget is only a safety cap.
+  int improve_rounds = 8;
+  double improve_tolerance = 0.03;
+  double improve_density = 2.0;  // samples per m2
   double anytime_budget = 0.25;  // s, fixed planning time of the anytime OMPL planners (RRT*, PRM*)
   double ompl_range = 0.8;       // m, OMPL's tree step (RRTConnect, RRT*)
+  // OMPL: the BiRRT's post-optimisation of the solution instead of OMPL's simplifySolution (bench_planner
+  // compares the searches with the same post-optimisation).
+  bool ompl_shortcut = false;
   // Fill PlanDebug (for RViz). Off in the benchmark: copying a dense OMPL roadmap out costs more than
   // planning; OMPL's node count is then only known for PRM* (its milestones).
   bool debug = true;
+
+  // The BiRRT grown as the seed grows it: alternating trees, uniform samples, no improvement rounds, a fixed
+  // link radius; it stops after birrt.connections connections.
+  void useSeedGrowth() {
+    birrt.balance = false;
+    birrt.local_share = 0.0;
+    improve_rounds = 0;
+    roadmap_link_neighbours = 0;
+  }
+  // The seed's pipeline as the report ran it: its growth, one connection, the trees' own roadmap, no
+  // shortcutting.
+  static PlannerParams seedReport() {
+    PlannerParams p;
+    p.useSeedGrowth();
+    p.birrt.connections = 1;
+    p.roadmap_link_radius = 0.0;
+    p.shortcut = false;
+    return p;
+  }
 };
 
 using Segment = std::pair<Point2D, Point2D>;
@@ -50,6 +81,8 @@ struct PlanDebug {
   std::vector<Segment> goal_tree;
   std::vector<Segment> connections;
   std::vector<Point2D> route;  // before shortcutting / simplification
+  // BiRRT: the best length after the first connections and after each improvement round (kept without debug).
+  std::vector<double> lengths;
 };
 
 struct PlanResult {

@@ -37,10 +37,12 @@ class Roadmap {
   // Adds an undirected edge with an explicit non-negative weight (used by tests of the search).
   void addEdge(int a, int b, double weight);
   // Joins every two vertices at most `radius` apart that no added edge joins by a candidate edge (its
-  // segment not checked yet). Links are implicit: a bucket grid of `radius` cells finds them when
-  // forEachEdge visits a vertex, so a search pays only for the vertices it expands. Call it after the
-  // last vertex is added.
-  void link(double radius);
+  // segment not checked yet). Links are implicit: a bucket grid finds them when forEachEdge visits a
+  // vertex, so a search pays only for the vertices it expands. With neighbours > 0 the radius shrinks
+  // where vertices crowd: each vertex links within the radius at which about `neighbours` others lie
+  // around it (from the count in its buckets), two vertices being linked when each is within the other's.
+  // Call it after the last vertex is added.
+  void link(double radius, int neighbours = 0);
 
   int size() const { return static_cast<int>(vertices_.size()); }
   const Point2D& vertex(int i) const { return vertices_[i]; }
@@ -52,11 +54,14 @@ class Roadmap {
   void insert(int a, int b, double weight);
   int bucketX(double x) const { return std::clamp(static_cast<int>((x - bucket_origin_.x) / bucket_size_), 0, buckets_x_ - 1); }
   int bucketY(double y) const { return std::clamp(static_cast<int>((y - bucket_origin_.y) / bucket_size_), 0, buckets_y_ - 1); }
+  // Buckets of half the radius: a vertex whose radius shrank scans fewer of them.
+  static constexpr int kBucketsPerRadius = 2;
 
   std::vector<Point2D> vertices_;
   std::vector<std::vector<Edge>> adjacency_;  // added edges
   double link_radius_ = 0.0;
-  double bucket_size_ = 0.0;  // a little over the radius, so rounding never puts linked vertices two buckets apart
+  std::vector<double> radius_;  // per vertex, at most link_radius_
+  double bucket_size_ = 0.0;  // a little over radius / kBucketsPerRadius, so that rounding never misses a bucket
   Point2D bucket_origin_;
   int buckets_x_ = 0, buckets_y_ = 0;
   std::vector<int> bucket_start_;     // per bucket (row-major), its first entry in bucket_vertices_; one more at the end
@@ -69,15 +74,17 @@ void Roadmap::forEachEdge(int v, F&& f) const {
   for (const Edge& e : added) f(e);
   if (link_radius_ <= 0.0) return;
   const Point2D& p = vertices_[v];
-  const double radius2 = link_radius_ * link_radius_;
+  const double rv = radius_[v];
+  const int rings = std::min(kBucketsPerRadius, static_cast<int>(std::ceil(rv / bucket_size_)));
   const int bx = bucketX(p.x), by = bucketY(p.y);
-  for (int y = std::max(0, by - 1); y <= std::min(buckets_y_ - 1, by + 1); ++y) {
-    for (int x = std::max(0, bx - 1); x <= std::min(buckets_x_ - 1, bx + 1); ++x) {
+  for (int y = std::max(0, by - rings); y <= std::min(buckets_y_ - 1, by + rings); ++y) {
+    for (int x = std::max(0, bx - rings); x <= std::min(buckets_x_ - 1, bx + rings); ++x) {
       const int bucket = y * buckets_x_ + x;
       for (int k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
         const int u = bucket_vertices_[k];
         const double dx = vertices_[u].x - p.x, dy = vertices_[u].y - p.y, d2 = dx * dx + dy * dy;
-        if (u == v || d2 > radius2) continue;
+        const double r = std::min(rv, radius_[u]);
+        if (u == v || d2 > r * r) continue;
         if (std::any_of(added.begin(), added.end(), [u](const Edge& e) { return e.to == u; })) continue;
         f(Edge{u, std::sqrt(d2), false});
       }

@@ -1,5 +1,7 @@
 #include "tb3_fsr/birrt_planner.h"
 
+#include <cmath>
+
 #include "tb3_fsr/astar.h"
 #include "tb3_fsr/shortcut.h"
 
@@ -13,34 +15,65 @@ std::vector<Segment> treeSegments(const RRTTree& tree) {
   return out;
 }
 
-}  // namespace
+struct Candidate {
+  std::vector<Point2D> route;  // the A* route on the roadmap
+  std::vector<Point2D> path;   // after shortcutting
+  double length = 0.0;
+};
 
-PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal,
-                               Deadline deadline) {
-  const BiRRTResult trees = growBiRRT(check, start, goal, params().birrt, deadline);
-  PlanResult r;
-  r.nodes = trees.nodeCount();
-  if (params().debug) {
-    r.debug.start_tree = treeSegments(trees.start_tree);
-    r.debug.goal_tree = treeSegments(trees.goal_tree);
-    for (const auto& c : trees.connections) {
-      r.debug.connections.emplace_back(trees.start_tree.nodes[c.first], trees.goal_tree.nodes[c.second]);
-    }
-  }
-  if (trees.connections.empty()) {
-    r.status = PlanStatus::kTimeout;
-    r.message = "the trees did not connect within the time budget";
-    return r;
-  }
-  const Roadmap graph = buildRoadmap(trees, params().roadmap_link_radius);
+// A* on the roadmap of the trees, then the shortcut.
+Candidate bestPath(const BiRRTResult& trees, const MotionCheck& check, const PlannerParams& p) {
+  const Roadmap graph = buildRoadmap(trees, p.roadmap_link_radius, p.roadmap_link_neighbours);
   const int goal_id = static_cast<int>(trees.start_tree.nodes.size());
   const AStarResult search = aStar(graph, 0, goal_id, true, [&](int a, int b) {
     return check.isValid(graph.vertex(a), graph.vertex(b));
   });
-  std::vector<Point2D> route;
-  for (int v : search.route) route.push_back(graph.vertex(v));
-  r.path = params().shortcut ? shortcutPath(route, check, params().shortcut_spacing) : route;
-  if (params().debug) r.debug.route = std::move(route);
+  Candidate c;
+  for (int v : search.route) c.route.push_back(graph.vertex(v));
+  c.path = p.shortcut ? shortcutPath(c.route, check, p.shortcut_spacing) : c.route;
+  c.length = pathLength(c.path);
+  return c;
+}
+
+}  // namespace
+
+PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal,
+                               Deadline deadline) {
+  const PlannerParams& p = params();
+  BiRRT trees(check, start, goal, p.birrt);
+  trees.connect(p.birrt.connections, deadline);
+  PlanResult r;
+  Candidate best;
+  if (!trees.result().connections.empty()) {
+    best = bestPath(trees.result(), check, p);
+    r.debug.lengths.push_back(best.length);
+    // Improvement rounds, each as dense in the (shrinking) ellipse; they end when one gains too little or no
+    // path can be shorter. The deadline only cuts a round short; the best path so far is kept.
+    for (int round = 0; round < p.improve_rounds && trees.restrictSamples(best.length); ++round) {
+      if (!trees.densify(static_cast<long>(std::ceil(p.improve_density * trees.samplingArea())), deadline)) break;
+      Candidate next = bestPath(trees.result(), check, p);
+      const double gain = best.length - next.length;
+      if (gain > 0.0) best = std::move(next);
+      r.debug.lengths.push_back(best.length);
+      if (gain < p.improve_tolerance * best.length) break;
+    }
+  }
+  const BiRRTResult& grown = trees.result();
+  r.nodes = grown.nodeCount();
+  if (p.debug) {
+    r.debug.start_tree = treeSegments(grown.start_tree);
+    r.debug.goal_tree = treeSegments(grown.goal_tree);
+    for (const auto& c : grown.connections) {
+      r.debug.connections.emplace_back(grown.start_tree.nodes[c.first], grown.goal_tree.nodes[c.second]);
+    }
+  }
+  if (grown.connections.empty()) {
+    r.status = PlanStatus::kTimeout;
+    r.message = "the trees did not connect within the time budget";
+    return r;
+  }
+  r.path = std::move(best.path);
+  if (p.debug) r.debug.route = std::move(best.route);
   r.status = PlanStatus::kOk;
   return r;
 }

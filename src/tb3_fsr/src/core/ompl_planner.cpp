@@ -13,6 +13,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "tb3_fsr/shortcut.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -140,8 +142,14 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   if (params().debug) {
     for (const ob::State* st : ss.getSolutionPath().getStates()) r.debug.route.push_back(toPoint(st));
   }
-  ss.simplifySolution();
-  for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
+  if (params().ompl_shortcut) {
+    std::vector<Point2D> route;
+    for (const ob::State* st : ss.getSolutionPath().getStates()) route.push_back(toPoint(st));
+    r.path = shortcutPath(route, check, params().shortcut_spacing);
+  } else {
+    ss.simplifySolution();
+    for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
+  }
   r.status = PlanStatus::kOk;
   return r;
 }

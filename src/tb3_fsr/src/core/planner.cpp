@@ -48,7 +48,14 @@ std::string invalidParams(const PlannerParams& p) {
     return "shortcut_spacing and roadmap_link_radius must be >= 0";
   }
   if (p.birrt.tree_size < 1 || p.birrt.connections < 1) return "tree_size and connections must be >= 1";
+  if (p.roadmap_link_neighbours < 0) return "roadmap_link_neighbours must be >= 0";
+  if (p.improve_rounds < 0 || !(p.improve_tolerance >= 0.0) || !(p.improve_density >= 0.0)) {
+    return "improve_rounds, improve_tolerance and improve_density must be >= 0";
+  }
   if (!(p.birrt.step > 0.0) || !(p.birrt.max_connect_edge > 0.0)) return "step and max_connect_edge must be > 0";
+  if (!(p.birrt.local_share >= 0.0 && p.birrt.local_share <= 1.0) || !(p.birrt.local_margin >= 0.0)) {
+    return "local_share must be in [0, 1] and local_margin >= 0";
+  }
   return "";
 }
 
