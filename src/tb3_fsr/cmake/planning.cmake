@@ -50,6 +50,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_astar.cpp
     test/test_birrt.cpp
     test/test_planner.cpp
+    test/test_nearest_index.cpp
+    test/test_uniform_random.cpp
+    test/test_benchmark_maps.cpp
   )
   target_compile_definitions(test_planning PRIVATE
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")

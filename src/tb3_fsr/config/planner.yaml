@@ -13,12 +13,19 @@ allow_unknown: false           # unknown cells block (a goal there is GOAL_OCCUP
 tree_size: 50                  # nodes per tree before the connection phase
 step: 0.8                      # m, edge length while growing
 max_connect_edge: 0.8          # m, longest edge of the greedy connection
-connections: 8                 # 1 = the seed's single connection; K = multiple connections (8: bench_planner, equal length to RRTConnect)
+connections: 8                 # 1 = the seed's single connection; K = multiple connections before the improvement rounds
+balance: true                  # the smaller tree explores (false = the seed's alternation)
+local_share: 0.5               # share of the exploring tree's samples drawn around it (0 = the seed's uniform samples)
+local_margin: 2.0              # m, around the tree's bounding box
 roadmap_link_radius: 1.6       # m, also join tree nodes this close before A* (0 = the seed's roadmap)
+roadmap_link_neighbours: 24    # the link radius shrinks where more nodes than this would lie within it (0 = never)
+improve_rounds: 8              # informed densification rounds after the first K connections (0 = the seed's pipeline)
+improve_tolerance: 0.03        # a round shortening the path by less than this share ends them
+improve_density: 2.0           # samples per m2 of the ellipse of shorter paths, per round
 shortcut: true                 # collision-checked shortcutting of the A* route
 shortcut_spacing: 0.1          # m, resampling of the route before it is pulled tight
 seed: 1                        # random seed: the same seed gives the same path
 
-time_budget: 1.0               # s per request (TIMEOUT beyond it)
+time_budget: 1.0               # s per request (TIMEOUT beyond it; only a safety cap for the improvement rounds)
 anytime_budget: 0.25           # s, fixed planning time of ompl_rrtstar / ompl_prmstar
 ompl_range: 0.8                # m, OMPL tree step

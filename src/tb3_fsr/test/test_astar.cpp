@@ -118,6 +118,70 @@ TEST(AStar, CandidateEdgesCountOnlyWhenValid) {
   }
 }
 
+TEST(AStar, ChecksOnlyTheCandidatesThatComeFirst) {
+  // A 30 x 30 lattice, 0.5 m apart, joined by links only; a wall of invalid links across x = 7.25 m
+  // with a gap at the top. The search must go round the wall, checking far fewer links than it relaxes.
+  Roadmap g;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 30; ++x) g.addVertex({0.5 * x, 0.5 * y});
+  g.link(1.2);
+  auto crosses = [&](int a, int b) {
+    const Point2D p = g.vertex(a), q = g.vertex(b);
+    return (p.x - 7.25) * (q.x - 7.25) < 0.0 && std::min(p.y, q.y) < 13.0;
+  };
+  int calls = 0, candidates = 0;
+  auto edge_valid = [&](int a, int b) {
+    ++calls;
+    return !crosses(a, b);
+  };
+  Roadmap valid_only;
+  for (int v = 0; v < g.size(); ++v) valid_only.addVertex(g.vertex(v));
+  for (int v = 0; v < g.size(); ++v) {
+    g.forEachEdge(v, [&](const Roadmap::Edge& e) {
+      ++candidates;
+      if (v < e.to && !crosses(v, e.to)) valid_only.addEdge(v, e.to);
+    });
+  }
+  const AStarResult r = aStar(g, 0, 29, true, edge_valid);  // bottom left to bottom right
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.cost, aStar(valid_only, 0, 29).cost, 1e-9);
+  EXPECT_EQ(r.edges_checked, calls);
+  EXPECT_LT(calls, candidates / 4) << calls << " of " << candidates;
+  for (size_t i = 1; i < r.route.size(); ++i) EXPECT_FALSE(crosses(r.route[i - 1], r.route[i]));
+}
+
+TEST(Roadmap, LinksShrinkWhereVerticesCrowdAndStaySymmetric) {
+  // A crowded 4 m square (100 vertices per m2) beside a sparse row (1 m apart): with 12 neighbours the
+  // crowded vertices link within about 0.2 m, the sparse ones within the full radius.
+  Roadmap g;
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> side(0.0, 4.0);
+  constexpr int kCrowd = 1600;
+  for (int i = 0; i < kCrowd; ++i) g.addVertex({side(rng), side(rng)});
+  for (int i = 0; i < 10; ++i) g.addVertex({10.0 + i, 2.0});
+  constexpr double kRadius = 1.5;
+  g.link(kRadius, 12);
+  std::set<std::pair<int, int>> links;
+  size_t crowded_links = 0;
+  for (int v = 0; v < g.size(); ++v) {
+    g.forEachEdge(v, [&](const Roadmap::Edge& e) {
+      EXPECT_FALSE(e.checked);
+      EXPECT_LE(e.length, kRadius + 1e-12);
+      links.insert({v, e.to});
+      if (v < kCrowd) ++crowded_links;
+    });
+  }
+  for (const auto& [a, b] : links) EXPECT_TRUE(links.count({b, a})) << a << " " << b;
+  // Within the full radius each would have about 700.
+  EXPECT_GT(crowded_links / static_cast<double>(kCrowd), 4.0);
+  EXPECT_LT(crowded_links / static_cast<double>(kCrowd), 20.0);
+  for (int v = kCrowd + 1; v < kCrowd + 9; ++v) {
+    int sparse = 0;
+    g.forEachEdge(v, [&](const Roadmap::Edge&) { ++sparse; });
+    EXPECT_EQ(sparse, 2) << v;  // the row neighbours 1 m away
+  }
+}
+
 TEST(AStar, ReparentsWhenACheaperWayArrives) {
   // 0 -> 2 directly costs 10; 0 -> 1 -> 2 costs 2 + 2: vertex 2 is first reached directly and re-parented.
   Roadmap g;

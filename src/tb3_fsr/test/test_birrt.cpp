@@ -2,8 +2,10 @@
 
 #include "planning_test_util.h"
 #include "tb3_fsr/astar.h"
+#include "tb3_fsr/benchmark_maps.h"
 #include "tb3_fsr/birrt_planner.h"
 #include "tb3_fsr/shortcut.h"
+#include "tb3_fsr/uniform_random.h"
 
 namespace tb3_fsr {
 namespace {
@@ -159,6 +161,112 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
     EXPECT_TRUE(check.isValid(linked.vertex(lazy.route[i - 1]), linked.vertex(lazy.route[i])));
   }
   EXPECT_LE(lazy.cost, aStar(seed_graph, 0, goal_id).cost + 1e-9);
+}
+
+// Queries between free points of one free region, at least 5 m apart.
+std::vector<std::pair<Point2D, Point2D>> queries(const Costmap& costmap, int n, uint64_t seed) {
+  UniformRandom rng(seed);
+  const OccupancyGrid& g = costmap.grid();
+  auto randomFree = [&] {
+    while (true) {
+      const Point2D p{rng.uniform(0.0, g.width * g.resolution), rng.uniform(0.0, g.height * g.resolution)};
+      if (costmap.isFree(p)) return p;
+    }
+  };
+  std::vector<std::pair<Point2D, Point2D>> out;
+  while (static_cast<int>(out.size()) < n) {
+    const Point2D s = randomFree(), t = randomFree();
+    if (distance(s, t) >= 5.0 && costmap.component(costmap.cellOf(s)) == costmap.component(costmap.cellOf(t))) out.emplace_back(s, t);
+  }
+  return out;
+}
+
+TEST(BiRRTImprovement, ValidNeverLongerDeterministicAndStoppedByItsCriteria) {
+  // A small office floor: rooms, doors and corridors, where first paths often detour.
+  const Costmap costmap(officeFloorMap({30.0, 16.0, 0.05, 7}), CostmapParams{});
+  const PlannerParams p;
+  PlannerParams first_only = p;
+  first_only.improve_rounds = 0;
+  int improved = 0;
+  for (const auto& [start, goal] : queries(costmap, 6, 3)) {
+    const PlanResult r = BiRRTPlanner(p).plan(costmap, start, goal);
+    expectValidPath(costmap, r, start, goal);
+    const std::vector<double>& lengths = r.debug.lengths;
+    ASSERT_GE(lengths.size(), 1u);
+    const int rounds = static_cast<int>(lengths.size()) - 1;
+    EXPECT_LE(rounds, p.improve_rounds);
+    for (size_t i = 1; i < lengths.size(); ++i) EXPECT_LE(lengths[i], lengths[i - 1]);
+    EXPECT_NEAR(r.length, lengths.back(), 1e-9);
+    // Stopped by a criterion: all rounds run, or the last gained too little, or nothing can be shorter.
+    const bool straight = r.length <= distance(start, goal) * (1.0 + 1e-9);
+    const bool small_gain = rounds > 0 && lengths[rounds - 1] - lengths[rounds] < p.improve_tolerance * r.length;
+    EXPECT_TRUE(rounds == p.improve_rounds || small_gain || straight) << rounds << " rounds";
+    // The rounds start from the path the first connections give.
+    EXPECT_EQ(BiRRTPlanner(first_only).plan(costmap, start, goal).length, lengths.front());
+    if (lengths.back() < lengths.front() * 0.99) ++improved;
+    // Deterministic for the seed, whatever the budget: the clock is only a safety cap.
+    PlannerParams slack = p;
+    slack.time_budget = 20.0;
+    const PlanResult again = BiRRTPlanner(slack).plan(costmap, start, goal);
+    ASSERT_EQ(again.path.size(), r.path.size());
+    for (size_t i = 0; i < r.path.size(); ++i) {
+      EXPECT_EQ(again.path[i].x, r.path[i].x);
+      EXPECT_EQ(again.path[i].y, r.path[i].y);
+    }
+    EXPECT_EQ(again.nodes, r.nodes);
+    EXPECT_EQ(again.debug.lengths, lengths);
+  }
+  EXPECT_GE(improved, 1);  // the rounds do shorten some first paths on this floor
+}
+
+TEST(BiRRTImprovement, DensifySamplesOnlyInsideTheEllipse) {
+  const Costmap costmap(warehouseMap({24.0, 16.0, 0.05, 0.65, 0.95, 2}), CostmapParams{});
+  const auto [start, goal] = queries(costmap, 1, 5).front();
+  const MotionCheck check(costmap, start);
+  BiRRT trees(check, start, goal, BiRRTParams{});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  ASSERT_TRUE(trees.connect(8, deadline));
+  const size_t before = trees.result().nodeCount();
+  const double cost = 1.3 * distance(start, goal);
+  EXPECT_FALSE(trees.restrictSamples(distance(start, goal)));  // the straight line: nothing shorter
+  ASSERT_TRUE(trees.restrictSamples(cost));
+  EXPECT_LT(trees.samplingArea(), M_PI * cost * cost / 4);
+  ASSERT_TRUE(trees.densify(3000, deadline));
+  const BiRRTResult& r = trees.result();
+  EXPECT_GT(r.nodeCount(), before);
+  EXPECT_GT(r.free_samples.size(), 0u);
+  for (const Point2D& q : r.free_samples) {
+    EXPECT_TRUE(costmap.isFree(q));
+    EXPECT_LT(distance(start, q) + distance(q, goal), cost + 1e-9);
+  }
+  // Densifying grows the trees only by valid edges toward the samples, and adds no connection.
+  for (const RRTTree* tree : {&r.start_tree, &r.goal_tree}) {
+    for (size_t i = 1; i < tree->nodes.size(); ++i) EXPECT_TRUE(check.isValid(tree->nodes[tree->parent[i]], tree->nodes[i]));
+  }
+  EXPECT_EQ(r.connections.size(), 8u);
+}
+
+// The report profile on the maze with seed 11, as the planner gave it before issue 16 (commit 46ce999).
+constexpr size_t kSeedNodesMaze11 = 387;
+constexpr double kSeedLengthMaze11 = 25.196826033314235;
+
+TEST(BiRRTImprovement, ReportProfileKeepsTheSeedsPipeline) {
+  const PlannerParams seed = PlannerParams::seedReport();
+  EXPECT_EQ(seed.birrt.connections, 1);
+  EXPECT_EQ(seed.roadmap_link_radius, 0.0);
+  EXPECT_FALSE(seed.shortcut);
+  EXPECT_EQ(seed.improve_rounds, 0);
+  EXPECT_FALSE(seed.birrt.balance);
+  EXPECT_EQ(seed.birrt.local_share, 0.0);
+  // The seed's figures on the maze before this project's improvements (same trees, same A* route).
+  const Costmap costmap(maze(), CostmapParams{});
+  PlannerParams p = seed;
+  p.birrt.seed = 11;
+  const PlanResult r = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.nodes, kSeedNodesMaze11);
+  EXPECT_NEAR(r.length, kSeedLengthMaze11, 1e-9);
+  EXPECT_EQ(r.debug.lengths.size(), 1u);
 }
 
 TEST(Shortcut, NeverLongerAndStillValid) {

@@ -62,6 +62,13 @@ class PlannerNode {
     p.birrt.max_connect_edge = pnh.param("max_connect_edge", p.birrt.max_connect_edge);
     p.birrt.connections = pnh.param("connections", p.birrt.connections);
     p.birrt.seed = static_cast<uint64_t>(pnh.param("seed", static_cast<int>(p.birrt.seed)));
+    p.birrt.balance = pnh.param("balance", p.birrt.balance);
+    p.birrt.local_share = pnh.param("local_share", p.birrt.local_share);
+    p.birrt.local_margin = pnh.param("local_margin", p.birrt.local_margin);
+    p.roadmap_link_neighbours = pnh.param("roadmap_link_neighbours", p.roadmap_link_neighbours);
+    p.improve_rounds = pnh.param("improve_rounds", p.improve_rounds);
+    p.improve_tolerance = pnh.param("improve_tolerance", p.improve_tolerance);
+    p.improve_density = pnh.param("improve_density", p.improve_density);
     if (const std::string why = invalidParams(p); !why.empty()) throw std::invalid_argument(why);
     if (!(costmap_params_.inflation_radius >= 0.0) || !(costmap_params_.footprint_radius >= 0.0)) {
       throw std::invalid_argument("inflation_radius and footprint_radius must be >= 0");

@@ -1,7 +1,8 @@
 // `plan`: plans on a map_server map without a ROS master and prints one JSON object per query.
 //   plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]
-//        [--inflation-radius R] [--connections K] [--no-shortcut] [--time-budget T]
+//        [--inflation-radius R] [--connections K] [--seed-growth] [--no-shortcut] [--time-budget T]
 //        (--start X Y --goal X Y | --queries FILE)
+// --seed-growth: the BiRRT grown as the seed grows it, stopping after K connections (no improvement rounds).
 // FILE holds one "sx sy gx gy" per line ('#' comments and blank lines skipped). Map loading and inflation
 // are timed once on stderr; a map that cannot be loaded prints {"status": "bad_map", ...} and exits 2.
 #include <chrono>
@@ -61,7 +62,7 @@ void printResult(const tb3_fsr::PlanResult& r) {
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "plan: " << why << "\n"
             << "usage: plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]\n"
-            << "            [--inflation-radius R] [--connections K] [--no-shortcut] [--time-budget T]\n"
+            << "            [--inflation-radius R] [--connections K] [--seed-growth] [--no-shortcut] [--time-budget T]\n"
             << "            (--start X Y --goal X Y | --queries FILE)\n";
   std::exit(1);
 }
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
     else if (a == "--connections") need(i, 1, a), params.birrt.connections = static_cast<int>(number(argv[++i], a));
     else if (a == "--time-budget") need(i, 1, a), params.time_budget = number(argv[++i], a);
     else if (a == "--no-shortcut") params.shortcut = false;
+    else if (a == "--seed-growth") params.useSeedGrowth();
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];
     else if (a == "--start") {
       need(i, 2, a);
