@@ -26,48 +26,50 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES tb3_fsr_core tb3_fsr_ros
+  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_control tb3_fsr_tools tb3_fsr_ros
   CATKIN_DEPENDS ${TB3_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3
 )
 
 include_directories(include ${EIGEN3_INCLUDE_DIRS})
 
-# --- Shared ROS-free core: Burger constants, poses, kinematics, limits, grids, the map_server loader.
-add_library(tb3_fsr_core
-  src/core/file_error.cpp
-  src/core/pose.cpp
-  src/core/kinematics.cpp
-  src/core/limits.cpp
-  src/core/occupancy_grid.cpp
-  src/core/map_io.cpp
+# --- common/: the shared ROS-free core (Burger constants, poses, kinematics, limits, grids, the map_server
+# loader, plan conventions).
+add_library(tb3_fsr_common
+  src/core/common/file_error.cpp
+  src/core/common/pose.cpp
+  src/core/common/kinematics.cpp
+  src/core/common/limits.cpp
+  src/core/common/occupancy_grid.cpp
+  src/core/common/map_io.cpp
+  src/core/common/path.cpp
 )
-target_link_libraries(tb3_fsr_core ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs)
-target_include_directories(tb3_fsr_core PRIVATE ${YAML_CPP_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tb3_fsr_common ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs)
+target_include_directories(tb3_fsr_common PRIVATE ${YAML_CPP_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
-# --- ROS glue shared by the nodes (message conversions).
+# --- ROS glue shared by the nodes (message conversions; headers in include/tb3_fsr/ros/).
 add_library(tb3_fsr_ros src/nodes/conversions.cpp)
 target_include_directories(tb3_fsr_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(tb3_fsr_ros tb3_fsr_core ${catkin_LIBRARIES})
+target_link_libraries(tb3_fsr_ros tb3_fsr_common ${catkin_LIBRARIES})
 add_dependencies(tb3_fsr_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(map_server src/nodes/map_server_node.cpp)
 target_link_libraries(map_server tb3_fsr_ros)
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(TARGETS tb3_fsr_core tb3_fsr_ros map_server
+install(TARGETS tb3_fsr_common tb3_fsr_ros map_server
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# --- Areas of the package, one file each (libraries, nodes, tools and their tests).
-# CONFIGURE_DEPENDS: a fragment added later (e.g. by a merge) reconfigures the build by itself.
-file(GLOB TB3_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
-list(SORT TB3_AREAS)
-foreach(area ${TB3_AREAS})
-  include(${area})
-endforeach()
+# --- Areas of the package, one file each (libraries, nodes, tools and their tests), in dependency order:
+# control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both.
+include(cmake/planning.cmake)
+include(cmake/control.cmake)
+include(cmake/tools.cmake)
+include(cmake/mapping.cmake)
+include(cmake/mission.cmake)
 
 # --- Tests of the shared core and the map server.
 if(CATKIN_ENABLE_TESTING)
@@ -83,7 +85,7 @@ if(CATKIN_ENABLE_TESTING)
     TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
   target_include_directories(test_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
-  target_link_libraries(test_core tb3_fsr_core ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs GTest::gtest_main)
+  target_link_libraries(test_core tb3_fsr_common ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs GTest::gtest_main)
 
   add_rostest(test/map_server.test)
   add_rostest(test/map_server_gmapping.test)

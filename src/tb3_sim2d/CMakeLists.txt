@@ -35,7 +35,7 @@ add_library(tb3_sim2d_core
 )
 target_include_directories(tb3_sim2d_core PUBLIC include ${tb3_fsr_INCLUDE_DIRS})
 target_include_directories(tb3_sim2d_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(tb3_sim2d_core tb3_fsr_core ${YAML_CPP_LIBRARIES})
+target_link_libraries(tb3_sim2d_core tb3_fsr_common ${YAML_CPP_LIBRARIES})
 
 # --- The node: messages, parameters, tf and pacing around the core.
 add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp)

@@ -3,33 +3,32 @@
 find_package(ompl REQUIRED)
 
 add_library(tb3_fsr_planning
-  src/core/costmap.cpp
-  src/core/roadmap.cpp
-  src/core/astar.cpp
-  src/core/shortcut.cpp
-  src/core/birrt.cpp
-  src/core/planner.cpp
-  src/core/birrt_planner.cpp
-  src/core/grid_search.cpp
-  src/core/random_obstacle_map.cpp
+  src/core/planning/costmap.cpp
+  src/core/planning/roadmap.cpp
+  src/core/planning/astar.cpp
+  src/core/planning/shortcut.cpp
+  src/core/planning/birrt.cpp
+  src/core/planning/planner.cpp
+  src/core/planning/birrt_planner.cpp
 )
 target_include_directories(tb3_fsr_planning PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(tb3_fsr_planning tb3_fsr_core opencv_core opencv_imgproc)
+target_link_libraries(tb3_fsr_planning tb3_fsr_common opencv_core opencv_imgproc)
 
 # OMPL stays in this library: no planning header includes OMPL.
-add_library(tb3_fsr_ompl src/core/ompl_planner.cpp src/core/planner_factory.cpp)
+add_library(tb3_fsr_ompl src/core/planning/ompl_planner.cpp src/core/planning/planner_factory.cpp)
 target_include_directories(tb3_fsr_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_ompl tb3_fsr_planning ${OMPL_LIBRARIES})
 
 add_executable(tb3_fsr_plan src/tools/plan.cpp)
 set_target_properties(tb3_fsr_plan PROPERTIES OUTPUT_NAME plan)
-target_link_libraries(tb3_fsr_plan tb3_fsr_ompl tb3_fsr_core)
+target_link_libraries(tb3_fsr_plan tb3_fsr_ompl tb3_fsr_common)
 
+# --- Benchmark (run by `./run bench`, never by the tests); tb3_fsr_tools: the reference planner, random maps.
 add_executable(bench_planner src/tools/bench_planner.cpp)
 target_compile_definitions(bench_planner PRIVATE
   TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
   TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
-target_link_libraries(bench_planner tb3_fsr_ompl tb3_fsr_core)
+target_link_libraries(bench_planner tb3_fsr_tools tb3_fsr_ompl)
 
 add_executable(planner src/nodes/planner_node.cpp)
 target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)
@@ -50,7 +49,7 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_compile_definitions(test_planning PRIVATE
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
-  target_link_libraries(test_planning tb3_fsr_ompl tb3_fsr_core GTest::gtest_main)
+  target_link_libraries(test_planning tb3_fsr_tools tb3_fsr_ompl GTest::gtest_main)
   add_rostest(test/planner.test)  # the bookstore map (maps/bookstore.yaml)
   add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml)
 endif()

@@ -1,4 +1,4 @@
-# TurtleBot3 Burger constants; must match include/tb3_fsr/burger.h (checked by test_burger).
+# TurtleBot3 Burger constants; must match include/tb3_fsr/common/burger.h (checked by test_burger).
 robot:
   radius: 0.105            # m, footprint disc
   wheel_separation: 0.160  # m

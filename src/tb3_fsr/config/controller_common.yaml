@@ -13,7 +13,7 @@ goal_tolerance:          # GOAL_REACHED: one zero command, then silence until th
 final_approach_timeout: 60.0  # s of final approach before FAILED with the errors in the message
 
 # Final approach: the book's posture law (Siciliano et al. 11.6.2, WITH k1 in the omega law, which the
-# seed's text drops; see include/tb3_fsr/posture_regulation.h) on the full goal pose. Measured with
+# seed's text drops; see include/tb3_fsr/control/posture_regulation.h) on the full goal pose. Measured with
 # bench_controllers (96 start poses 0.8 m from the goal, exact arcs, Burger limits): these gains reach
 # 5 mm and 1 deg within 13.1 s (median 9.3 s); the seed's (0.2, 1.2, 0.8) need up to 200 s (median 171 s)
 # because the heading settles through the slow root of l^2 + k2 l + k1^2 k3 = 0 (-0.027 1/s).

@@ -5,7 +5,7 @@ gains:
   k2: 2.0                # 1/s, along map y
   b: 0.08                # m, B ahead of the wheel axle, inside the footprint (radius 0.105 m); with T^-1,
                          # |omega| <= |u| / b: 0.2 m/s of B sideways is 2.5 rad/s
-# Time law of y_d(t) (include/tb3_fsr/trajectory.h): B runs along each segment shifted forward by b and on
+# Time law of y_d(t) (include/tb3_fsr/control/trajectory.h): B runs along each segment shifted forward by b and on
 # arcs of radius b around each vertex (a turn on the spot for the axle); every piece is a rest-to-rest
 # trapezoidal profile. Speeds leave room under 0.22 m/s and 2.84 rad/s for the feedback term.
 trajectory:

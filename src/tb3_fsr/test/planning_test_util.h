@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tb3_fsr/costmap.h"
+#include "tb3_fsr/planning/costmap.h"
 
 namespace tb3_fsr::test {
 

@@ -4,7 +4,7 @@
 #include <set>
 #include <random>
 
-#include "tb3_fsr/astar.h"
+#include "tb3_fsr/planning/astar.h"
 
 namespace tb3_fsr {
 namespace {

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "planning_test_util.h"
-#include "tb3_fsr/astar.h"
-#include "tb3_fsr/birrt_planner.h"
-#include "tb3_fsr/shortcut.h"
+#include "tb3_fsr/planning/astar.h"
+#include "tb3_fsr/planning/birrt_planner.h"
+#include "tb3_fsr/planning/shortcut.h"
 
 namespace tb3_fsr {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "tb3_fsr/burger.h"
+#include "tb3_fsr/common/burger.h"
 
 using namespace tb3_fsr;
 

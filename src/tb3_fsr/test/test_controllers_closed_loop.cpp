@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
-#include "tb3_fsr/closed_loop.h"
-#include "tb3_fsr/path.h"
-#include "tb3_fsr/tracking_controller.h"
-#include "tb3_fsr/waypoint_controller.h"
+#include "tb3_fsr/tools/closed_loop.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/control/tracking_controller.h"
+#include "tb3_fsr/control/waypoint_controller.h"
 
 using namespace tb3_fsr;
 

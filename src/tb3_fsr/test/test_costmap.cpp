@@ -4,8 +4,8 @@
 #include <random>
 
 #include "planning_test_util.h"
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/motion_check.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/motion_check.h"
 
 namespace tb3_fsr {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tb3_fsr/io_linearization.h"
-#include "tb3_fsr/limits.h"
+#include "tb3_fsr/control/io_linearization.h"
+#include "tb3_fsr/common/limits.h"
 
 using namespace tb3_fsr;
 

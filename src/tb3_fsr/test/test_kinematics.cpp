@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tb3_fsr/kinematics.h"
+#include "tb3_fsr/common/kinematics.h"
 
 using namespace tb3_fsr;
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tb3_fsr/limits.h"
+#include "tb3_fsr/common/limits.h"
 
 using namespace tb3_fsr;
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "tb3_fsr/map_io.h"
+#include "tb3_fsr/common/map_io.h"
 
 using namespace tb3_fsr;
 

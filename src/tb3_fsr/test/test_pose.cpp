@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tb3_fsr/pose.h"
+#include "tb3_fsr/common/pose.h"
 
 using namespace tb3_fsr;
 

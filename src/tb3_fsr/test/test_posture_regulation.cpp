@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "tb3_fsr/limits.h"
-#include "tb3_fsr/posture_regulation.h"
+#include "tb3_fsr/common/limits.h"
+#include "tb3_fsr/control/posture_regulation.h"
 
 using namespace tb3_fsr;
 

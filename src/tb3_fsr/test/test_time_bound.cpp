@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tb3_fsr/path.h"
-#include "tb3_fsr/time_bound.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/control/time_bound.h"
 
 using namespace tb3_fsr;
 

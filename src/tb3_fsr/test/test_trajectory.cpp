@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "tb3_fsr/path.h"
-#include "tb3_fsr/trajectory.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/control/trajectory.h"
 
 using namespace tb3_fsr;
 

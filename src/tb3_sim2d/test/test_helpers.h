@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tb3_fsr/occupancy_grid.h"
+#include "tb3_fsr/common/occupancy_grid.h"
 
 namespace tb3_sim2d_test {
 

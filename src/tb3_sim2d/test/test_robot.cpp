@@ -5,7 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "tb3_fsr/burger.h"
+#include "tb3_fsr/common/burger.h"
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/robot.h"
 #include "tb3_sim2d/simulator.h"

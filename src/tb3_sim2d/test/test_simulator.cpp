@@ -6,7 +6,7 @@
 #include <limits>
 #include <memory>
 
-#include "tb3_fsr/burger.h"
+#include "tb3_fsr/common/burger.h"
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/simulator.h"
 #include "tb3_sim2d/step_pacer.h"

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "tb3_fsr/burger.h"
-#include "tb3_fsr/map_io.h"
+#include "tb3_fsr/common/burger.h"
+#include "tb3_fsr/common/map_io.h"
 #include "tb3_sim2d/bitmap_world.h"
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/world_file.h"

@@ -1,4 +1,4 @@
-#include "tb3_fsr/controller_node.h"
+#include "controller_node.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 
 #include "tb3_fsr/ControllerReference.h"
 #include "tb3_fsr/ControllerStatus.h"
-#include "tb3_fsr/conversions.h"
+#include "tb3_fsr/ros/conversions.h"
 
 namespace tb3_fsr {
 

@@ -1,4 +1,4 @@
-#include "tb3_fsr/conversions.h"
+#include "tb3_fsr/ros/conversions.h"
 
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>

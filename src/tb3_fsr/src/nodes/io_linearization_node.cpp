@@ -2,8 +2,8 @@
 // then regulates the goal pose with the posture law. Parameters: config/io_linearization.yaml.
 #include <stdexcept>
 
-#include "tb3_fsr/controller_node.h"
-#include "tb3_fsr/tracking_controller.h"
+#include "controller_node.h"
+#include "tb3_fsr/control/tracking_controller.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "io_linearization");

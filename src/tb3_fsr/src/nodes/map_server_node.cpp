@@ -5,8 +5,8 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 
-#include "tb3_fsr/conversions.h"
-#include "tb3_fsr/map_io.h"
+#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/common/map_io.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "map_server");

@@ -18,9 +18,9 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "tb3_fsr/PlannerStatus.h"
-#include "tb3_fsr/conversions.h"
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/planner_factory.h"
+#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace tb3_fsr {
 

@@ -2,8 +2,8 @@
 // regulates the goal pose. Parameters: config/posture_regulation.yaml.
 #include <stdexcept>
 
-#include "tb3_fsr/controller_node.h"
-#include "tb3_fsr/waypoint_controller.h"
+#include "controller_node.h"
+#include "tb3_fsr/control/waypoint_controller.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "posture_regulation");

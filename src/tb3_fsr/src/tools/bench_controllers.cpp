@@ -21,14 +21,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "tb3_fsr/birrt_planner.h"
-#include "tb3_fsr/closed_loop.h"
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/map_io.h"
-#include "tb3_fsr/limits.h"
-#include "tb3_fsr/posture_regulation.h"
-#include "tb3_fsr/tracking_controller.h"
-#include "tb3_fsr/waypoint_controller.h"
+#include "tb3_fsr/planning/birrt_planner.h"
+#include "tb3_fsr/tools/closed_loop.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/limits.h"
+#include "tb3_fsr/control/posture_regulation.h"
+#include "tb3_fsr/control/tracking_controller.h"
+#include "tb3_fsr/control/waypoint_controller.h"
 
 using namespace tb3_fsr;
 

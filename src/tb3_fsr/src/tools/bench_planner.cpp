@@ -15,12 +15,12 @@
 #include <sys/stat.h>
 #include <vector>
 
-#include "tb3_fsr/birrt_planner.h"
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/grid_search.h"
-#include "tb3_fsr/map_io.h"
-#include "tb3_fsr/planner_factory.h"
-#include "tb3_fsr/random_obstacle_map.h"
+#include "tb3_fsr/planning/birrt_planner.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/tools/grid_search.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/random_obstacle_map.h"
 
 namespace {
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "tb3_fsr/closed_loop.h"
-#include "tb3_fsr/tracking_controller.h"
-#include "tb3_fsr/waypoint_controller.h"
+#include "tb3_fsr/tools/closed_loop.h"
+#include "tb3_fsr/control/tracking_controller.h"
+#include "tb3_fsr/control/waypoint_controller.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "tb3_fsr/map_io.h"
+#include "tb3_fsr/common/map_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

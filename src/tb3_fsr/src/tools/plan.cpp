@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/map_io.h"
-#include "tb3_fsr/planner_factory.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tb3_fsr/occupancy_grid.h"
+#include "tb3_fsr/common/occupancy_grid.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {

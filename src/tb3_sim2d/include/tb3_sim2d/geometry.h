@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "tb3_fsr/pose.h"
+#include "tb3_fsr/common/pose.h"
 
 namespace tb3_sim2d {
 

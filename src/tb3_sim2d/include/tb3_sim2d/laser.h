@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "tb3_fsr/pose.h"
+#include "tb3_fsr/common/pose.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {

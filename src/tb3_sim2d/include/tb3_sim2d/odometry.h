@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <random>
 
-#include "tb3_fsr/pose.h"
+#include "tb3_fsr/common/pose.h"
 
 namespace tb3_sim2d {
 

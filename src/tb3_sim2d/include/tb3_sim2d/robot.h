@@ -2,9 +2,9 @@
 // under the Burger's velocity and wheel limits, optional acceleration limits, stopping at contact.
 #pragma once
 
-#include "tb3_fsr/burger.h"
-#include "tb3_fsr/kinematics.h"
-#include "tb3_fsr/limits.h"
+#include "tb3_fsr/common/burger.h"
+#include "tb3_fsr/common/kinematics.h"
+#include "tb3_fsr/common/limits.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "tb3_fsr/file_error.h"
-#include "tb3_fsr/pose.h"
+#include "tb3_fsr/common/file_error.h"
+#include "tb3_fsr/common/pose.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "tb3_fsr/map_io.h"
+#include "tb3_fsr/common/map_io.h"
 #include "tb3_sim2d/bitmap_world.h"
 #include "tb3_sim2d/primitive_world.h"
 

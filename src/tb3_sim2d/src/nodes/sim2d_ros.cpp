@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "tb3_fsr/conversions.h"
+#include "tb3_fsr/ros/conversions.h"
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/world_file.h"
 

@@ -1,0 +1,25 @@
+// Plans as the controllers read them (design.md, /plan): sparse vertices, pose 0 the start, every
+// intermediate pose carrying the yaw of the segment arriving at it, the last the goal yaw.
+#pragma once
+
+#include <vector>
+
+#include "tb3_fsr/common/pose.h"
+
+namespace tb3_fsr {
+
+// The poses a controller drives to: every pose but the start (pose 0), or the only pose of a one-pose plan.
+std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan);
+
+// Positions of `start` followed by the targets: the route the wheel-axle centre is meant to follow.
+std::vector<Point2D> routeFrom(const Pose2D& start, const std::vector<Pose2D>& targets);
+
+double polylineLength(const std::vector<Point2D>& polyline);
+
+// Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
+double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
+
+// Segments shorter than this have no direction: no turn is made or counted for them.
+constexpr double kMinSegmentLength = 1e-6;
+
+}  // namespace tb3_fsr

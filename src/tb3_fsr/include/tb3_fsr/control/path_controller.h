@@ -1,0 +1,137 @@
+// The mission logic both controllers share: take a plan, drive it, finish with posture regulation on the goal,
+// report state. A derived controller supplies only how it drives the route (waypoint posture regulation or
+// I/O linearization tracking); this class owns the final approach, the goal test, the timeout, the velocity
+// limiter on every command, the step counters and the "one zero command, then silence" rule.
+//
+// Final approach (both controllers): when the route is done the robot is near the goal (within the switching
+// tolerance); the book's posture law regulates the full goal pose until the position error <= goal.position
+// and the heading error <= goal.heading (GOAL_REACHED), or until final_approach_timeout (FAILED, with the
+// errors in the message). Starting close keeps the law's manoeuvre small: its paths scale with rho. Once the
+// position is within tolerance, a turn on the spot removes what is left of the heading error: there the law's
+// gamma is the direction of a sub-millimetre residual, and its omega = k2 gamma spins the robot towards it
+// (measured in the simulator: 1.3 deg of extra turn in the one step before the zero command; and with the seed
+// gains rho reaches the 1e-16 m resolution of map coordinates before the slow heading mode settles).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "tb3_fsr/common/kinematics.h"
+#include "tb3_fsr/common/limits.h"
+#include "tb3_fsr/common/pose.h"
+#include "tb3_fsr/control/posture_regulation.h"
+
+namespace tb3_fsr {
+
+// Same numbering as tb3_fsr/ControllerStatus.
+enum class ControllerState { kIdle = 0, kTracking = 1, kFinalApproach = 2, kGoalReached = 3, kFailed = 4 };
+const char* toString(ControllerState state);
+
+struct GoalTolerance {
+  double position = 0.005;          // m
+  double heading = M_PI / 180.0;    // rad
+};
+
+struct PathControllerParams {
+  PostureGains final_gains;             // posture law of the final approach
+  GoalTolerance goal;
+  double turn_gain = 4.0;               // rad/s per rad of heading error, turns on the spot
+  double turn_tolerance = 0.6 * M_PI / 180.0;  // rad, a turn on the spot (at a vertex) ends below this
+  double final_approach_timeout = 60.0; // s of final approach before FAILED
+  double max_time_gap = 0.1;            // s; a longer gap between steps (stale pose) stops the clocks
+  VelocityLimits limits;
+};
+
+// Empty when valid, else what is wrong.
+std::string validate(const PathControllerParams& params);
+
+// What one control step aimed at (tb3_fsr/ControllerReference).
+struct ControlReference {
+  Pose2D pose;                 // robot pose used for this step
+  Pose2D desired;              // desired pose: current waypoint, goal, or the trajectory's axle pose
+  Point2D b_point;             // point B (tracking), the robot position otherwise
+  Point2D b_reference;         // y_d (tracking), the desired position otherwise
+  Point2D b_reference_velocity;
+  PolarError polar;            // with respect to `desired`
+  double position_error = 0.0; // m, |p - p_d|
+  double heading_error = 0.0;  // rad, theta - theta_d
+  double b_error = 0.0;        // m, |y - y_d|
+};
+
+struct ControlOutput {
+  Twist2D command;              // limited and finite; zero when not driving
+  bool publish = false;         // false: stay silent (idle, or after the one zero command)
+  bool limited = false;         // the limiter scaled this command
+  bool pose_invalid = false;    // the pose was not finite: zero command, nothing advanced
+  bool stepped = false;         // a control step ran: `reference` is filled
+  bool state_changed = false;
+  ControllerState state = ControllerState::kIdle;
+  ControlReference reference;
+};
+
+class PathController {
+ public:
+  PathController(std::string name, const PathControllerParams& params);
+  virtual ~PathController() = default;
+
+  // Starts a plan from the robot's pose (time t, s). An empty plan stops (IDLE); a plan with a non-finite
+  // pose fails. Either way the next step sends one zero command.
+  void setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t);
+  // Ends the current plan in FAILED with `reason` (one zero command follows).
+  void fail(const std::string& reason);
+  ControlOutput step(const Pose2D& pose, double t);
+
+  const std::string& name() const { return name_; }
+  ControllerState state() const { return state_; }
+  bool active() const { return state_ == ControllerState::kTracking || state_ == ControllerState::kFinalApproach; }
+  const std::string& message() const { return message_; }
+  std::size_t steps() const { return steps_; }
+  std::size_t limitedSteps() const { return limited_steps_; }
+  double lowerBoundTime() const { return lower_bound_time_; }
+  // Index in the plan of the pose driven to now.
+  std::size_t waypointIndex() const { return waypoint_index_; }
+  const Pose2D& goal() const { return goal_; }
+  // Errors to the goal at the last step (position m, heading rad).
+  double goalPositionError() const { return goal_position_error_; }
+  double goalHeadingError() const { return goal_heading_error_; }
+  const PathControllerParams& params() const { return params_; }
+
+ protected:
+  struct RouteStep {
+    Twist2D command;       // unlimited
+    bool done = false;     // the route is driven: go to the final approach
+    std::string failure;   // non-empty: end in FAILED with this reason
+  };
+  // A new plan: targets = planTargets(plan), never empty.
+  virtual void startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) = 0;
+  // One step along the route; fills the reference; dt is the clock advance.
+  virtual RouteStep driveRoute(const Pose2D& pose, double dt, ControlReference& reference) = 0;
+  // The derived controller's own position in the plan (1-based targets map to plan indices).
+  void setWaypointIndex(std::size_t target_index) { waypoint_index_ = target_index + plan_offset_; }
+  // A turn on the spot that removes heading_error = theta - target heading (unlimited).
+  Twist2D turnTowards(double heading_error) const { return {0.0, -params_.turn_gain * heading_error}; }
+
+ private:
+  void enter(ControllerState state, const std::string& message);
+
+  std::string name_;
+  PathControllerParams params_;
+  ControllerState state_ = ControllerState::kIdle;
+  std::string message_;
+  bool zero_pending_ = false;
+  bool state_changed_ = false;
+  double final_elapsed_ = 0.0;
+  double last_time_ = 0.0;
+  bool have_time_ = false;
+  std::size_t steps_ = 0;
+  std::size_t limited_steps_ = 0;
+  std::size_t waypoint_index_ = 0;
+  std::size_t plan_offset_ = 0;
+  double lower_bound_time_ = 0.0;
+  Pose2D goal_;
+  double goal_position_error_ = 0.0;
+  double goal_heading_error_ = 0.0;
+};
+
+}  // namespace tb3_fsr

@@ -1,0 +1,28 @@
+#include "tb3_fsr/common/limits.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tb3_fsr {
+
+double wheelRimSpeed(const Twist2D& t, const VelocityLimits& l) {
+  return std::abs(t.v) + l.half_wheel_separation * std::abs(t.omega);
+}
+
+bool withinLimits(const Twist2D& t, const VelocityLimits& l, double tol) {
+  return isFinite(t) && std::abs(t.v) <= l.max_linear + tol && std::abs(t.omega) <= l.max_angular + tol &&
+         wheelRimSpeed(t, l) <= l.max_wheel_rim + tol;
+}
+
+LimitedTwist limitTwist(const Twist2D& t, const VelocityLimits& l) {
+  if (!isFinite(t)) return {{0.0, 0.0}, true, 0.0};
+  double scale = 1.0;
+  if (std::abs(t.v) > l.max_linear) scale = std::min(scale, l.max_linear / std::abs(t.v));
+  if (std::abs(t.omega) > l.max_angular) scale = std::min(scale, l.max_angular / std::abs(t.omega));
+  const double rim = wheelRimSpeed(t, l);
+  if (rim > l.max_wheel_rim) scale = std::min(scale, l.max_wheel_rim / rim);
+  if (scale >= 1.0) return {t, false, 1.0};
+  return {{t.v * scale, t.omega * scale}, true, scale};
+}
+
+}  // namespace tb3_fsr

@@ -1,0 +1,38 @@
+#include "tb3_fsr/common/path.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace tb3_fsr {
+
+std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan) {
+  if (plan.size() <= 1) return plan;
+  return std::vector<Pose2D>(plan.begin() + 1, plan.end());
+}
+
+std::vector<Point2D> routeFrom(const Pose2D& start, const std::vector<Pose2D>& targets) {
+  std::vector<Point2D> route{position(start)};
+  for (const Pose2D& t : targets) route.push_back(position(t));
+  return route;
+}
+
+double polylineLength(const std::vector<Point2D>& polyline) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) length += distance(polyline[i - 1], polyline[i]);
+  return length;
+}
+
+double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline) {
+  if (polyline.empty()) return std::numeric_limits<double>::infinity();
+  double best = distance(p, polyline.front());
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const Point2D& a = polyline[i - 1];
+    const Point2D& b = polyline[i];
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double u = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, distance(p, Point2D{a.x + u * dx, a.y + u * dy}));
+  }
+  return best;
+}
+
+}  // namespace tb3_fsr

@@ -1,0 +1,171 @@
+#include "tb3_fsr/control/path_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/control/time_bound.h"
+
+namespace tb3_fsr {
+
+const char* toString(ControllerState s) {
+  switch (s) {
+    case ControllerState::kIdle: return "IDLE";
+    case ControllerState::kTracking: return "TRACKING";
+    case ControllerState::kFinalApproach: return "FINAL_APPROACH";
+    case ControllerState::kGoalReached: return "GOAL_REACHED";
+    case ControllerState::kFailed: return "FAILED";
+  }
+  return "UNKNOWN";
+}
+
+namespace {
+bool positiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
+}  // namespace
+
+std::string validate(const PathControllerParams& p) {
+  if (!isValid(p.final_gains)) return "final posture gains k1, k2, k3 must be finite and > 0";
+  if (!positiveFinite(p.goal.position) || !positiveFinite(p.goal.heading))
+    return "goal tolerances must be finite and > 0";
+  if (!positiveFinite(p.turn_gain)) return "turn_gain must be finite and > 0";
+  if (!positiveFinite(p.turn_tolerance)) return "turn_tolerance must be finite and > 0";
+  if (!positiveFinite(p.final_approach_timeout)) return "final_approach_timeout must be finite and > 0";
+  if (!positiveFinite(p.max_time_gap)) return "max_time_gap must be finite and > 0";
+  const VelocityLimits& l = p.limits;
+  if (!positiveFinite(l.max_linear) || !positiveFinite(l.max_angular) || !positiveFinite(l.max_wheel_rim) ||
+      !positiveFinite(l.half_wheel_separation))
+    return "velocity limits must be finite and > 0";
+  return {};
+}
+
+PathController::PathController(std::string name, const PathControllerParams& params)
+    : name_(std::move(name)), params_(params) {}
+
+void PathController::enter(ControllerState state, const std::string& message) {
+  if (state != state_) state_changed_ = true;
+  state_ = state;
+  message_ = message;
+  if (!active()) zero_pending_ = true;
+}
+
+void PathController::fail(const std::string& reason) { enter(ControllerState::kFailed, reason); }
+
+void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t) {
+  steps_ = 0;
+  limited_steps_ = 0;
+  final_elapsed_ = 0.0;
+  last_time_ = t;
+  have_time_ = std::isfinite(t);
+  lower_bound_time_ = 0.0;
+  waypoint_index_ = 0;
+  if (plan.empty()) {
+    enter(ControllerState::kIdle, "empty plan: stopped");
+    return;
+  }
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (!isFinite(plan[i])) {
+      fail("plan pose " + std::to_string(i) + " is not finite");
+      return;
+    }
+  }
+  if (!isFinite(pose)) {
+    fail("robot pose is not finite when the plan arrived");
+    return;
+  }
+  const std::vector<Pose2D> targets = planTargets(plan);
+  plan_offset_ = plan.size() - targets.size();
+  goal_ = targets.back();
+  lower_bound_time_ = tb3_fsr::lowerBoundTime(pose, targets, params_.limits);
+  goal_position_error_ = distance(pose, goal_);
+  goal_heading_error_ = angleDiff(pose.theta, goal_.theta);
+  startRoute(pose, targets);
+  enter(ControllerState::kTracking, "driving a plan of " + std::to_string(plan.size()) + " poses");
+  setWaypointIndex(0);
+}
+
+ControlOutput PathController::step(const Pose2D& pose, double t) {
+  ControlOutput out;
+  if (!active()) {
+    out.publish = zero_pending_;
+    zero_pending_ = false;
+  } else if (!isFinite(pose) || !std::isfinite(t)) {
+    // Nothing advances on a bad input; the robot is held still.
+    out.pose_invalid = true;
+    out.publish = true;
+  } else {
+    const double dt = have_time_ ? std::clamp(t - last_time_, 0.0, params_.max_time_gap) : 0.0;
+    last_time_ = t;
+    have_time_ = true;
+    ++steps_;
+    out.stepped = true;
+    goal_position_error_ = distance(pose, goal_);
+    goal_heading_error_ = angleDiff(pose.theta, goal_.theta);
+
+    ControlReference& ref = out.reference;
+    ref.pose = pose;
+    ref.b_point = position(pose);
+    Twist2D raw;
+    if (state_ == ControllerState::kTracking) {
+      const RouteStep r = driveRoute(pose, dt, ref);
+      if (!r.failure.empty()) {
+        fail(r.failure);
+      } else if (r.done) {
+        // Tested at once: where tracking already left the robot within tolerance the posture law must not
+        // run, since at a tiny rho it turns towards the residual offset (gamma is its direction).
+        enter(ControllerState::kFinalApproach, "final approach");
+        final_elapsed_ = 0.0;
+        ref = ControlReference{};
+        ref.pose = pose;
+        ref.b_point = position(pose);
+      } else {
+        raw = r.command;
+      }
+    }
+    if (state_ == ControllerState::kFinalApproach) {
+      ref.desired = goal_;
+      ref.b_reference = position(goal_);
+      const bool reached =
+          goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading;
+      if (reached) {
+        char msg[160];
+        std::snprintf(msg, sizeof msg, "goal reached: position error %.4f m, heading error %.3f deg",
+                      goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
+        enter(ControllerState::kGoalReached, msg);
+      } else if (final_elapsed_ + dt > params_.final_approach_timeout) {
+        char msg[200];
+        std::snprintf(msg, sizeof msg,
+                      "final approach timed out after %.1f s: position error %.4f m, heading error %.3f deg",
+                      params_.final_approach_timeout, goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
+        fail(msg);
+      } else {
+        final_elapsed_ += dt;
+        // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at
+        // rho near 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position
+        // is done there; a turn on the spot (v = 0 keeps it) removes the heading error.
+        raw = goal_position_error_ <= params_.goal.position
+                  ? turnTowards(goal_heading_error_)
+                  : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+      }
+    }
+    ref.polar = polarError(pose, ref.desired);
+    ref.position_error = distance(pose, ref.desired);
+    ref.heading_error = angleDiff(pose.theta, ref.desired.theta);
+    if (active()) {
+      // Every command goes through the limiter (a non-finite one becomes zero).
+      const LimitedTwist limited = limitTwist(raw, params_.limits);
+      out.command = limited.twist;
+      out.limited = limited.limited;
+      if (limited.limited) ++limited_steps_;
+    } else {
+      zero_pending_ = false;  // this step's zero command is the one
+    }
+    out.publish = true;
+  }
+  out.state = state_;
+  out.state_changed = state_changed_;
+  state_changed_ = false;
+  return out;
+}
+
+}  // namespace tb3_fsr

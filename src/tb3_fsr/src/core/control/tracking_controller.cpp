@@ -1,0 +1,58 @@
+#include "tb3_fsr/control/tracking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tb3_fsr {
+
+std::string validate(const TrackingParams& p, const VelocityLimits& limits) {
+  if (!isValid(p.gains)) return "tracking gains k1, k2 and the offset b must be finite and > 0";
+  if (!isValid(p.trajectory)) return "trajectory speeds and accelerations must be finite and > 0";
+  if (!std::isfinite(p.switch_distance) || p.switch_distance <= 0.0) return "switch_distance must be > 0";
+  if (!std::isfinite(p.settle_timeout) || p.settle_timeout <= 0.0) return "settle_timeout must be > 0";
+  // B's speed on lines must be drivable, and on arcs omega = speed / b must be within the limits.
+  if (p.trajectory.max_speed > limits.max_linear) return "trajectory max_speed exceeds the robot's max_linear";
+  if (p.trajectory.max_turn_rate > limits.max_angular)
+    return "trajectory max_turn_rate exceeds the robot's max_angular";
+  if (limits.half_wheel_separation * p.trajectory.max_turn_rate > limits.max_wheel_rim)
+    return "trajectory max_turn_rate exceeds the wheel limit";
+  return {};
+}
+
+IoLinearizationController::IoLinearizationController(const PathControllerParams& common,
+                                                     const TrackingParams& params)
+    : PathController("iofl", common), params_(params) {}
+
+void IoLinearizationController::startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) {
+  targets_ = targets;
+  trajectory_ = std::make_unique<OutputTrajectory>(pose, targets, params_.gains.b, params_.trajectory);
+  time_ = 0.0;
+}
+
+PathController::RouteStep IoLinearizationController::driveRoute(const Pose2D& pose, double dt,
+                                                                ControlReference& ref) {
+  RouteStep step;
+  time_ += dt;
+  const TrajectorySample s = trajectory_->sample(time_);
+  setWaypointIndex(trajectory_->targetAt(time_));
+  const Point2D b = outputPoint(pose, params_.gains.b);
+  ref.desired = s.axle;
+  ref.b_point = b;
+  ref.b_reference = s.position;
+  ref.b_reference_velocity = s.velocity;
+  ref.b_error = distance(b, s.position);
+  const double overtime = time_ - trajectory_->duration();
+  if (overtime >= 0.0 && ref.b_error < params_.switch_distance) {
+    step.done = true;
+    return step;
+  }
+  if (overtime > params_.settle_timeout) {
+    step.failure = "point B did not reach the end of the trajectory within " +
+                   std::to_string(params_.settle_timeout) + " s (error " + std::to_string(ref.b_error) + " m)";
+    return step;
+  }
+  step.command = ioLinearizationLaw(pose, s.position, s.velocity, params_.gains);
+  return step;
+}
+
+}  // namespace tb3_fsr

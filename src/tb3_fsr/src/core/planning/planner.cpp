@@ -1,0 +1,95 @@
+#include "tb3_fsr/planning/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "tb3_fsr/planning/shortcut.h"
+
+namespace tb3_fsr {
+
+namespace {
+
+std::string fmt(const char* what, const Point2D& p) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "%s (%.3f, %.3f)", what, p.x, p.y);
+  return buffer;
+}
+
+PlanResult failure(PlanStatus status, const std::string& message) {
+  PlanResult r;
+  r.status = status;
+  r.message = message;
+  return r;
+}
+
+}  // namespace
+
+const char* statusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kStartOccupied: return "start_occupied";
+    case PlanStatus::kGoalOccupied: return "goal_occupied";
+    case PlanStatus::kOutsideMap: return "outside_map";
+    case PlanStatus::kInvalidRequest: return "invalid_request";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kNoMap: return "no_map";
+  }
+  return "unknown";
+}
+
+std::string invalidParams(const PlannerParams& p) {
+  if (!(p.time_budget > 0.0)) return "time_budget must be > 0";
+  if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
+  if (!(p.ompl_range > 0.0)) return "ompl_range must be > 0";
+  if (!(p.shortcut_spacing >= 0.0) || !(p.roadmap_link_radius >= 0.0)) {
+    return "shortcut_spacing and roadmap_link_radius must be >= 0";
+  }
+  if (p.birrt.tree_size < 1 || p.birrt.connections < 1) return "tree_size and connections must be >= 1";
+  if (!(p.birrt.step > 0.0) || !(p.birrt.max_connect_edge > 0.0)) return "step and max_connect_edge must be > 0";
+  return "";
+}
+
+PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal) {
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
+    return failure(PlanStatus::kInvalidRequest, "start and goal coordinates must be finite numbers");
+  }
+  if (costmap.empty()) return failure(PlanStatus::kNoMap, "no map received yet");
+  if (!costmap.contains(start)) return failure(PlanStatus::kOutsideMap, fmt("start outside the map at", start));
+  if (!costmap.contains(goal)) return failure(PlanStatus::kOutsideMap, fmt("goal outside the map at", goal));
+  if (!costmap.isFree(start) && !costmap.isFootprintFree(start)) {
+    return failure(PlanStatus::kStartOccupied, fmt("robot footprint in collision at start", start));
+  }
+  if (!costmap.isFree(goal)) {
+    const char* why = costmap.isUnknown(goal) ? "goal in unknown space at" : "goal in an obstacle or its inflation at";
+    return failure(PlanStatus::kGoalOccupied, fmt(why, goal));
+  }
+  const std::vector<int> reachable = costmap.startComponents(start);
+  if (std::find(reachable.begin(), reachable.end(), costmap.component(costmap.cellOf(goal))) == reachable.end()) {
+    return failure(PlanStatus::kNoPath, "the goal's free region is not connected to the start's");
+  }
+  PlanResult ok;
+  ok.status = PlanStatus::kOk;
+  return ok;
+}
+
+PlanResult Planner::plan(const Costmap& costmap, const Point2D& start, const Point2D& goal) {
+  const auto begin = std::chrono::steady_clock::now();
+  PlanResult r = checkRequest(costmap, start, goal);
+  if (r.ok()) {
+    const auto deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(params_.time_budget));
+    try {
+      r = solve(MotionCheck(costmap, start), start, goal, deadline);
+    } catch (const std::exception& e) {
+      r = failure(PlanStatus::kInvalidRequest, std::string("planner parameters rejected: ") + e.what());
+    }
+    if (r.ok()) r.length = pathLength(r.path);
+  }
+  r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  return r;
+}
+
+}  // namespace tb3_fsr

@@ -1,0 +1,63 @@
+// The ROS front end both controller nodes share (nodes only; the control itself is the ROS-free
+// tb3_fsr_control library). Subscribes /plan and /odom, reads the pose from tf global_frame -> base_frame,
+// runs the controller on a ROS-time timer (simulated time when use_sim_time is set), publishes /cmd_vel while
+// driving, /controller/reference every step and /controller/status on every change and at status_rate.
+// Safety: no pose update for pose_timeout -> zero commands and a warning; NaN anywhere -> zero command and an
+// error; /cmd_vel never carries a NaN.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "tb3_fsr/control/path_controller.h"
+
+namespace tb3_fsr {
+
+// The parameters both controllers read from the private namespace (~robot/ for the limits: burger.yaml).
+// Invalid values throw std::invalid_argument with the parameter's name.
+PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh);
+// Posture gains under `ns` (k1, k2, k3), defaulting to `defaults`.
+PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& defaults);
+
+class ControllerNode {
+ public:
+  ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<PathController> controller);
+
+ private:
+  void onPlan(const nav_msgs::Path::ConstPtr& msg);
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTimer(const ros::TimerEvent& event);
+  // The pose at `now`: tf's latest, advanced by the odometry twist over the tf age. False with a reason when
+  // none is fresh.
+  bool currentPose(const ros::Time& now, Pose2D& pose, std::string& reason);
+  void startPlan(const Pose2D& pose, const ros::Time& now);
+  void publishCommand(const Twist2D& command);
+  void publishReference(const ControlOutput& out, const ros::Time& now);
+  void publishStatus(const ros::Time& now);
+
+  std::unique_ptr<PathController> controller_;
+  std::string global_frame_, base_frame_;
+  double pose_timeout_ = 0.5;
+  ros::Duration status_period_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber plan_sub_, odom_sub_;
+  ros::Publisher cmd_pub_, reference_pub_, status_pub_;
+  ros::Timer timer_;
+
+  nav_msgs::Path::ConstPtr pending_plan_;  // waits for a pose
+  ros::Time plan_stamp_;
+  bool have_plan_ = false;
+  nav_msgs::Odometry::ConstPtr odom_;
+  ros::Time last_status_;
+  bool stale_ = false;
+};
+
+}  // namespace tb3_fsr

@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.16)
+project(tb3_system)
+
+# Everything that needs both tb3_fsr and tb3_sim2d: end-to-end rostests, the map checker, the mapping
+# benchmark and the Python glue that runs the simulator's tools (tb3_system.world_raster).
+find_package(catkin REQUIRED COMPONENTS tb3_fsr tb3_sim2d)
+catkin_python_setup()
+catkin_package(CATKIN_DEPENDS tb3_fsr tb3_sim2d)
+
+catkin_install_python(PROGRAMS scripts/check_map DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# scripts/bench_mapping is not installed: `./run bench` runs the bench_* scripts from the source tree (an
+# installed copy in devel/lib would run twice).
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Simulator + controller on a fixed path.
+  add_rostest(test/controller_sim.test ARGS controller:=posture_regulation)
+  add_rostest(test/controller_sim.test ARGS controller:=io_linearization)
+  # Mapping runs in a small world, exact and noisy odometry.
+  add_rostest(test/mapping_small_world.test)
+  add_rostest(test/mapping_small_world_noisy.test)
+  # Missions through the demo's launch file: simulator, map server, planner, controller.
+  add_rostest(test/mission_posture.test)
+  add_rostest(test/mission_iofl.test)
+endif()

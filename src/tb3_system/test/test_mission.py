@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal on
+/move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the
+planner and controller outcomes, a plan that turns, the final ground-truth error (<= ~final_position_tolerance,
+<= ~final_heading_tolerance_deg), no contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from std_msgs.msg import Bool
+
+from tb3_fsr.burger import load_burger
+from tb3_fsr.msg import ControllerStatus, PlannerStatus
+from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
+from tb3_fsr.planar import normalize_angle
+
+
+class MissionTest(unittest.TestCase):
+    def setUp(self):
+        self.burger = load_burger()
+        self.goal = tuple(float(rospy.get_param("~goal_" + k)) for k in ("x", "y", "yaw"))
+        self.commands, self.contacts, self.planner, self.final = [], 0, None, None
+        self.pose = None
+        rospy.Subscriber("/cmd_vel", Twist, lambda m: self.commands.append((m.linear.x, m.angular.z)),
+                         queue_size=1000)
+        rospy.Subscriber("/collision", Bool, self.on_collision, queue_size=100)
+        rospy.Subscriber("/planner/status", PlannerStatus, self.on_planner, queue_size=10)
+        rospy.Subscriber("/controller/status", ControllerStatus, self.on_controller, queue_size=100)
+        rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=10)
+        self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+
+    def on_collision(self, m):
+        self.contacts += 1 if m.data else 0
+
+    def on_planner(self, s):
+        self.planner = s
+
+    def on_controller(self, s):
+        if self.final is None and s.state in (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED):
+            self.final = s
+
+    def on_pose(self, m):
+        p = m.pose.pose
+        self.pose = (p.position.x, p.position.y, yaw_of(p.orientation))
+
+    def send_goal(self):
+        rospy.wait_for_message("/odom", Odometry, timeout=60.0)
+        rospy.wait_for_message("/costmap", OccupancyGrid, timeout=60.0)  # the planner has the map
+        goal = PoseStamped()
+        goal.header.frame_id, goal.header.stamp = "map", rospy.Time.now()
+        goal.pose.position.x, goal.pose.position.y = self.goal[:2]
+        (goal.pose.orientation.x, goal.pose.orientation.y, goal.pose.orientation.z,
+         goal.pose.orientation.w) = quaternion_from_yaw(self.goal[2])
+        self.goal_pub.publish(goal)
+
+    def test_plan_and_drive_to_goal(self):
+        self.send_goal()
+        deadline = time.monotonic() + float(rospy.get_param("~wall_timeout", 150.0))
+        while self.final is None and time.monotonic() < deadline and not rospy.is_shutdown():
+            if self.planner is not None and self.planner.code != PlannerStatus.OK:
+                break
+            time.sleep(0.05)
+        self.assertIsNotNone(self.planner, "no /planner/status")
+        self.assertEqual(self.planner.code, PlannerStatus.OK, self.planner.message)
+        plan = rospy.wait_for_message("/plan", Path, timeout=5.0)
+        self.assertGreaterEqual(len(plan.poses), 3, "the route should turn past the table legs")
+        self.assertIsNotNone(self.final, "no GOAL_REACHED or FAILED before the wall-clock timeout")
+        self.assertEqual(self.final.state, ControllerStatus.GOAL_REACHED, self.final.message)
+        self.assertEqual(self.final.controller, rospy.get_param("~controller"))
+        time.sleep(0.5)  # let the last ground-truth samples arrive: the robot must stay put
+        self.assertIsNotNone(self.pose, "no /base_pose_ground_truth")
+        err = math.hypot(self.pose[0] - self.goal[0], self.pose[1] - self.goal[1])
+        herr = abs(normalize_angle(self.pose[2] - self.goal[2]))
+        self.assertLessEqual(err, rospy.get_param("~final_position_tolerance", 0.005))
+        self.assertLessEqual(herr, math.radians(rospy.get_param("~final_heading_tolerance_deg", 1.0)))
+        self.assertEqual(self.contacts, 0, "the robot touched an obstacle")
+        self.assertGreater(len(self.commands), 100)
+        b = self.burger
+        for v, w in self.commands:
+            self.assertTrue(math.isfinite(v) and math.isfinite(w))
+            self.assertLessEqual(abs(v), b.max_linear + 1e-9)
+            self.assertLessEqual(abs(w), b.max_angular + 1e-9)
+            self.assertLessEqual(b.wheel_rim_speed(v, w), b.max_wheel_rim + 1e-9)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_mission")
+    rostest.rosrun("tb3_system", "test_mission", MissionTest)
