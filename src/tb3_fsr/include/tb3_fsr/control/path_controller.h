@@ -98,22 +98,36 @@ class PathController {
   const PathControllerParams& params() const { return params_; }
 
  protected:
+  // What a derived controller returns for one step along the route: its command and what it aimed at. The
+  // base adds the pose and the errors to `desired` (ControlReference), limits the command and moves on to the
+  // final approach or FAILED.
   struct RouteStep {
-    Twist2D command;       // unlimited
-    bool done = false;     // the route is driven: go to the final approach
-    std::string failure;   // non-empty: end in FAILED with this reason
+    Twist2D command;              // unlimited
+    bool done = false;            // the route is driven: go to the final approach
+    std::string failure;          // non-empty: end in FAILED with this reason
+    std::size_t target = 0;       // index (in the targets) of the pose driven to now
+    Pose2D desired;               // desired pose of this step
+    Point2D b_point;              // point B (tracking), the robot position otherwise
+    Point2D b_reference;          // y_d (tracking), the desired position otherwise
+    Point2D b_reference_velocity;
+    double b_error = 0.0;         // m, |y - y_d|
   };
   // A new plan: targets = planTargets(plan), never empty.
   virtual void startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) = 0;
-  // One step along the route; fills the reference; dt is the clock advance.
-  virtual RouteStep driveRoute(const Pose2D& pose, double dt, ControlReference& reference) = 0;
-  // The derived controller's own position in the plan (1-based targets map to plan indices).
-  void setWaypointIndex(std::size_t target_index) { waypoint_index_ = target_index + plan_offset_; }
+  // One step along the route; dt is the clock advance.
+  virtual RouteStep driveRoute(const Pose2D& pose, double dt) = 0;
   // A turn on the spot that removes heading_error = theta - target heading (unlimited).
   Twist2D turnTowards(double heading_error) const { return {0.0, -params_.turn_gain * heading_error}; }
 
  private:
   void enter(ControllerState state, const std::string& message);
+  // The clock advance since the last step, at most max_time_gap (0 on the first step of a plan).
+  double advanceClock(double t);
+  // The three parts of a step: along the route (TRACKING), on the goal pose (FINAL_APPROACH), and the
+  // limiter on the command. Each fills its part of `reference`.
+  Twist2D track(const Pose2D& pose, double dt, ControlReference& reference);
+  Twist2D approachGoal(const Pose2D& pose, double dt, ControlReference& reference);
+  void limit(const Twist2D& raw, ControlOutput& out);
 
   std::string name_;
   PathControllerParams params_;

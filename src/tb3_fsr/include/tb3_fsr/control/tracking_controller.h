@@ -33,12 +33,11 @@ class IoLinearizationController : public PathController {
 
  protected:
   void startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) override;
-  RouteStep driveRoute(const Pose2D& pose, double dt, ControlReference& reference) override;
+  RouteStep driveRoute(const Pose2D& pose, double dt) override;
 
  private:
   TrackingParams params_;
   std::unique_ptr<OutputTrajectory> trajectory_;
-  std::vector<Pose2D> targets_;
   double time_ = 0.0;
 };
 

@@ -25,7 +25,7 @@ class WaypointPostureController : public PathController {
 
  protected:
   void startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) override;
-  RouteStep driveRoute(const Pose2D& pose, double dt, ControlReference& reference) override;
+  RouteStep driveRoute(const Pose2D& pose, double dt) override;
 
  private:
   WaypointParams params_;

@@ -81,7 +81,7 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   goal_heading_error_ = angleDiff(pose.theta, goal_.theta);
   startRoute(pose, targets);
   enter(ControllerState::kTracking, "driving a plan of " + std::to_string(plan.size()) + " poses");
-  setWaypointIndex(0);
+  waypoint_index_ = plan_offset_;
 }
 
 ControlOutput PathController::step(const Pose2D& pose, double t) {
@@ -94,9 +94,7 @@ ControlOutput PathController::step(const Pose2D& pose, double t) {
     out.pose_invalid = true;
     out.publish = true;
   } else {
-    const double dt = have_time_ ? std::clamp(t - last_time_, 0.0, params_.max_time_gap) : 0.0;
-    last_time_ = t;
-    have_time_ = true;
+    const double dt = advanceClock(t);
     ++steps_;
     out.stepped = true;
     goal_position_error_ = distance(pose, goal_);
@@ -106,66 +104,85 @@ ControlOutput PathController::step(const Pose2D& pose, double t) {
     ref.pose = pose;
     ref.b_point = position(pose);
     Twist2D raw;
-    if (state_ == ControllerState::kTracking) {
-      const RouteStep r = driveRoute(pose, dt, ref);
-      if (!r.failure.empty()) {
-        fail(r.failure);
-      } else if (r.done) {
-        // Tested at once: where tracking already left the robot within tolerance the posture law must not
-        // run, since at a tiny rho it turns towards the residual offset (gamma is its direction).
-        enter(ControllerState::kFinalApproach, "final approach");
-        final_elapsed_ = 0.0;
-        ref = ControlReference{};
-        ref.pose = pose;
-        ref.b_point = position(pose);
-      } else {
-        raw = r.command;
-      }
-    }
-    if (state_ == ControllerState::kFinalApproach) {
-      ref.desired = goal_;
-      ref.b_reference = position(goal_);
-      const bool reached =
-          goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading;
-      if (reached) {
-        char msg[160];
-        std::snprintf(msg, sizeof msg, "goal reached: position error %.4f m, heading error %.3f deg",
-                      goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
-        enter(ControllerState::kGoalReached, msg);
-      } else if (final_elapsed_ + dt > params_.final_approach_timeout) {
-        char msg[200];
-        std::snprintf(msg, sizeof msg,
-                      "final approach timed out after %.1f s: position error %.4f m, heading error %.3f deg",
-                      params_.final_approach_timeout, goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
-        fail(msg);
-      } else {
-        final_elapsed_ += dt;
-        // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at
-        // rho near 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position
-        // is done there; a turn on the spot (v = 0 keeps it) removes the heading error.
-        raw = goal_position_error_ <= params_.goal.position
-                  ? turnTowards(goal_heading_error_)
-                  : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
-      }
-    }
+    if (state_ == ControllerState::kTracking) raw = track(pose, dt, ref);
+    // Also in the step that ends the route: where tracking already left the robot within tolerance the
+    // posture law must not run, since at a tiny rho it turns towards the residual offset (gamma is its direction).
+    if (state_ == ControllerState::kFinalApproach) raw = approachGoal(pose, dt, ref);
     ref.polar = polarError(pose, ref.desired);
     ref.position_error = distance(pose, ref.desired);
     ref.heading_error = angleDiff(pose.theta, ref.desired.theta);
-    if (active()) {
-      // Every command goes through the limiter (a non-finite one becomes zero).
-      const LimitedTwist limited = limitTwist(raw, params_.limits);
-      out.command = limited.twist;
-      out.limited = limited.limited;
-      if (limited.limited) ++limited_steps_;
-    } else {
-      zero_pending_ = false;  // this step's zero command is the one
-    }
+    limit(raw, out);
     out.publish = true;
   }
   out.state = state_;
   out.state_changed = state_changed_;
   state_changed_ = false;
   return out;
+}
+
+double PathController::advanceClock(double t) {
+  const double dt = have_time_ ? std::clamp(t - last_time_, 0.0, params_.max_time_gap) : 0.0;
+  last_time_ = t;
+  have_time_ = true;
+  return dt;
+}
+
+Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& ref) {
+  const RouteStep r = driveRoute(pose, dt);
+  waypoint_index_ = r.target + plan_offset_;
+  if (r.done && r.failure.empty()) {
+    enter(ControllerState::kFinalApproach, "final approach");
+    final_elapsed_ = 0.0;
+    return {};  // the reference stays the robot's own position until the final approach fills it
+  }
+  ref.desired = r.desired;
+  ref.b_point = r.b_point;
+  ref.b_reference = r.b_reference;
+  ref.b_reference_velocity = r.b_reference_velocity;
+  ref.b_error = r.b_error;
+  if (!r.failure.empty()) {
+    fail(r.failure);
+    return {};
+  }
+  return r.command;
+}
+
+Twist2D PathController::approachGoal(const Pose2D& pose, double dt, ControlReference& ref) {
+  ref.desired = goal_;
+  ref.b_reference = position(goal_);
+  if (goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "goal reached: position error %.4f m, heading error %.3f deg",
+                  goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
+    enter(ControllerState::kGoalReached, msg);
+    return {};
+  }
+  if (final_elapsed_ + dt > params_.final_approach_timeout) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg,
+                  "final approach timed out after %.1f s: position error %.4f m, heading error %.3f deg",
+                  params_.final_approach_timeout, goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
+    fail(msg);
+    return {};
+  }
+  final_elapsed_ += dt;
+  // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at rho near
+  // 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position is done there;
+  // a turn on the spot (v = 0 keeps it) removes the heading error.
+  return goal_position_error_ <= params_.goal.position ? turnTowards(goal_heading_error_)
+                                                       : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+}
+
+void PathController::limit(const Twist2D& raw, ControlOutput& out) {
+  if (!active()) {
+    zero_pending_ = false;  // this step's zero command is the one
+    return;
+  }
+  // Every command goes through the limiter (a non-finite one becomes zero).
+  const LimitedTwist limited = limitTwist(raw, params_.limits);
+  out.command = limited.twist;
+  out.limited = limited.limited;
+  if (limited.limited) ++limited_steps_;
 }
 
 }  // namespace tb3_fsr

@@ -24,31 +24,29 @@ IoLinearizationController::IoLinearizationController(const PathControllerParams&
     : PathController("iofl", common), params_(params) {}
 
 void IoLinearizationController::startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) {
-  targets_ = targets;
   trajectory_ = std::make_unique<OutputTrajectory>(pose, targets, params_.gains.b, params_.trajectory);
   time_ = 0.0;
 }
 
-PathController::RouteStep IoLinearizationController::driveRoute(const Pose2D& pose, double dt,
-                                                                ControlReference& ref) {
+PathController::RouteStep IoLinearizationController::driveRoute(const Pose2D& pose, double dt) {
   RouteStep step;
   time_ += dt;
   const TrajectorySample s = trajectory_->sample(time_);
-  setWaypointIndex(trajectory_->targetAt(time_));
   const Point2D b = outputPoint(pose, params_.gains.b);
-  ref.desired = s.axle;
-  ref.b_point = b;
-  ref.b_reference = s.position;
-  ref.b_reference_velocity = s.velocity;
-  ref.b_error = distance(b, s.position);
+  step.target = trajectory_->targetAt(time_);
+  step.desired = s.axle;
+  step.b_point = b;
+  step.b_reference = s.position;
+  step.b_reference_velocity = s.velocity;
+  step.b_error = distance(b, s.position);
   const double overtime = time_ - trajectory_->duration();
-  if (overtime >= 0.0 && ref.b_error < params_.switch_distance) {
+  if (overtime >= 0.0 && step.b_error < params_.switch_distance) {
     step.done = true;
     return step;
   }
   if (overtime > params_.settle_timeout) {
     step.failure = "point B did not reach the end of the trajectory within " +
-                   std::to_string(params_.settle_timeout) + " s (error " + std::to_string(ref.b_error) + " m)";
+                   std::to_string(params_.settle_timeout) + " s (error " + std::to_string(step.b_error) + " m)";
     return step;
   }
   step.command = ioLinearizationLaw(pose, s.position, s.velocity, params_.gains);

@@ -32,8 +32,7 @@ void WaypointPostureController::startRoute(const Pose2D& pose, const std::vector
   turning_ = true;
 }
 
-PathController::RouteStep WaypointPostureController::driveRoute(const Pose2D& pose, double,
-                                                                ControlReference& ref) {
+PathController::RouteStep WaypointPostureController::driveRoute(const Pose2D& pose, double) {
   RouteStep step;
   // Skip the legs already done (a vertex within the switching tolerance).
   while (leg_ < legs_.size() && distance(pose, legs_[leg_]) < params_.switch_tolerance) {
@@ -42,14 +41,16 @@ PathController::RouteStep WaypointPostureController::driveRoute(const Pose2D& po
   }
   if (leg_ == legs_.size()) {
     step.done = true;
+    step.target = legs_.size() - 1;
     return step;
   }
-  setWaypointIndex(leg_);
   const Pose2D& target = legs_[leg_];
-  ref.desired = target;
-  ref.b_reference = position(target);
+  step.target = leg_;
+  step.desired = target;
+  step.b_point = position(pose);
+  step.b_reference = position(target);
   const PolarError e = polarError(pose, target);
-  ref.b_error = e.rho;
+  step.b_error = e.rho;
   if (turning_) {
     const double bearing = std::atan2(target.y - pose.y, target.x - pose.x);
     const double error = angleDiff(pose.theta, bearing);
