@@ -11,6 +11,9 @@ export MPLCONFIGDIR="$TB3_SCRATCH/matplotlib"
 export MPLBACKEND=Agg
 export XDG_RUNTIME_DIR="$TB3_SCRATCH/xdg"
 export PYTHONDONTWRITEBYTECODE=1
+# The nodes log through named loggers without repeating their name: the console line carries it.
+TB3_ROSCONSOLE_FORMAT='[${severity}] [${time}] [${node}]: ${message}'
+export ROSCONSOLE_FORMAT="${ROSCONSOLE_FORMAT:-$TB3_ROSCONSOLE_FORMAT}"
 mkdir -p "$ROS_LOG_DIR" "$MPLCONFIGDIR" "$XDG_RUNTIME_DIR"
 chmod 700 "$XDG_RUNTIME_DIR"
 

@@ -47,8 +47,8 @@ add_library(tb3_fsr_common
 target_link_libraries(tb3_fsr_common ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs)
 target_include_directories(tb3_fsr_common PRIVATE ${YAML_CPP_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
-# --- ROS glue shared by the nodes (message conversions; headers in include/tb3_fsr/ros/).
-add_library(tb3_fsr_ros src/nodes/conversions.cpp)
+# --- ROS glue shared by the nodes (message conversions, parameter readers; headers in include/tb3_fsr/ros/).
+add_library(tb3_fsr_ros src/nodes/conversions.cpp src/nodes/params.cpp)
 target_include_directories(tb3_fsr_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_ros tb3_fsr_common ${catkin_LIBRARIES})
 add_dependencies(tb3_fsr_ros ${PROJECT_NAME}_generate_messages_cpp)

@@ -64,6 +64,7 @@ TEST(IoLinearization, NonFiniteInputGivesZeroCommand) {
   EXPECT_EQ(a.omega, 0.0);
   EXPECT_EQ(b.v, 0.0);
   EXPECT_EQ(b.omega, 0.0);
-  EXPECT_FALSE(isValid(IoLinearizationGains{1.0, 1.0, 0.0}));
-  EXPECT_FALSE(isValid(IoLinearizationGains{1.0, nan, 0.1}));
+  EXPECT_FALSE(validate(IoLinearizationGains{1.0, 1.0, 0.0}).empty());
+  EXPECT_FALSE(validate(IoLinearizationGains{1.0, nan, 0.1}).empty());
+  EXPECT_TRUE(validate(IoLinearizationGains{}).empty());
 }

@@ -86,8 +86,8 @@ TEST(Planner, EveryTypedErrorWithAMessage) {
   }
   PlannerParams bad;
   bad.birrt.connections = 0;
-  EXPECT_FALSE(invalidParams(bad).empty());
-  EXPECT_TRUE(invalidParams(PlannerParams{}).empty());
+  EXPECT_FALSE(validate(bad).empty());
+  EXPECT_TRUE(validate(PlannerParams{}).empty());
   EXPECT_THROW(makePlanner("dijkstra", PlannerParams{}), std::invalid_argument);
 }
 

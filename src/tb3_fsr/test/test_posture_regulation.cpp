@@ -141,7 +141,7 @@ TEST(PostureRegulation, NonFiniteInputGivesZeroCommand) {
   const LimitedTwist cmd = limitTwist(raw);
   EXPECT_EQ(cmd.twist.v, 0.0);
   EXPECT_EQ(cmd.twist.omega, 0.0);
-  EXPECT_FALSE(isValid(PostureGains{nan, 1.0, 1.0}));
-  EXPECT_FALSE(isValid(PostureGains{1.0, 0.0, 1.0}));
-  EXPECT_TRUE(isValid(kSeedPostureGains));
+  EXPECT_FALSE(validate(PostureGains{nan, 1.0, 1.0}).empty());
+  EXPECT_FALSE(validate(PostureGains{1.0, 0.0, 1.0}).empty());
+  EXPECT_TRUE(validate(kSeedPostureGains).empty());
 }

@@ -90,6 +90,6 @@ TEST(OutputTrajectory, DegenerateRoutes) {
   const OutputTrajectory dup({0.0, 0.0, 0.0}, {{1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 0.0, 0.0}}, 0.08,
                              TrajectoryLimits{});
   EXPECT_EQ(dup.pieceCount(), 2u);
-  EXPECT_FALSE(isValid(TrajectoryLimits{0.2, 0.0, 2.5, 6.0}));
-  EXPECT_TRUE(isValid(TrajectoryLimits{}));
+  EXPECT_FALSE(validate(TrajectoryLimits{0.2, 0.0, 2.5, 6.0}).empty());
+  EXPECT_TRUE(validate(TrajectoryLimits{}).empty());
 }

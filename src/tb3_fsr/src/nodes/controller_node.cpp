@@ -8,50 +8,19 @@
 #include "tb3_fsr/ControllerReference.h"
 #include "tb3_fsr/ControllerStatus.h"
 #include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
 
 namespace tb3_fsr {
 
 namespace {
-
-double positiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double value = nh.param(name, fallback);
-  if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(nh.resolveName(name) + " must be finite and > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
-
+constexpr char kLog[] = "controller";  // the logger of both controller nodes (ROS_*_NAMED)
 }  // namespace
-
-PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& d) {
-  return {positiveParam(pnh, ns + "/k1", d.k1), positiveParam(pnh, ns + "/k2", d.k2),
-          positiveParam(pnh, ns + "/k3", d.k3)};
-}
-
-PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
-  PathControllerParams p;
-  p.final_gains = loadPostureGains(pnh, "final_gains", p.final_gains);
-  p.goal.position = positiveParam(pnh, "goal_tolerance/position", p.goal.position);
-  p.goal.heading = positiveParam(pnh, "goal_tolerance/heading_deg", p.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
-  p.turn_gain = positiveParam(pnh, "turn_gain", p.turn_gain);
-  p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
-  p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
-  p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
-  // The robot's limits: config/burger.yaml loaded under ~robot/ (defaults: the Burger constants).
-  p.limits.max_linear = positiveParam(pnh, "robot/max_linear", p.limits.max_linear);
-  p.limits.max_angular = positiveParam(pnh, "robot/max_angular", p.limits.max_angular);
-  p.limits.max_wheel_rim = positiveParam(pnh, "robot/max_wheel_rim", p.limits.max_wheel_rim);
-  p.limits.half_wheel_separation =
-      positiveParam(pnh, "robot/wheel_separation", 2.0 * p.limits.half_wheel_separation) / 2.0;
-  const std::string error = validate(p);
-  if (!error.empty()) throw std::invalid_argument(error);
-  return p;
-}
 
 ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
                                std::unique_ptr<PathController> controller)
     : controller_(std::move(controller)), tf_listener_(tf_buffer_) {
-  global_frame_ = pnh.param<std::string>("global_frame", "map");
-  base_frame_ = pnh.param<std::string>("base_frame", "base_footprint");
+  global_frame_ = stringParam(pnh, "global_frame", "map");
+  base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
   pose_timeout_ = positiveParam(pnh, "pose_timeout", 0.5);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
   const double rate = positiveParam(pnh, "rate", 100.0);
@@ -65,16 +34,15 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControllerNode::onTimer, this);
   last_status_ = ros::Time::now();
   publishStatus(last_status_);
-  ROS_INFO("%s: %s controller at %.0f Hz, pose from tf %s -> %s, goal tolerance %.4f m / %.2f deg",
-           ros::this_node::getName().c_str(), controller_->name().c_str(), rate, global_frame_.c_str(),
-           base_frame_.c_str(), controller_->params().goal.position,
-           controller_->params().goal.heading * 180.0 / M_PI);
+  ROS_INFO_NAMED(kLog, "%s controller at %.0f Hz, pose from tf %s -> %s, goal tolerance %.4f m / %.2f deg",
+                 controller_->name().c_str(), rate, global_frame_.c_str(), base_frame_.c_str(),
+                 controller_->params().goal.position, controller_->params().goal.heading * 180.0 / M_PI);
 }
 
 void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   const Twist2D twist{msg->twist.twist.linear.x, msg->twist.twist.angular.z};
   if (!isFinite(twist)) {
-    ROS_ERROR_THROTTLE(1.0, "%s: /odom twist is not finite: ignored", ros::this_node::getName().c_str());
+    ROS_ERROR_THROTTLE_NAMED(1.0, kLog, "/odom twist is not finite: ignored");
     return;
   }
   odom_ = msg;
@@ -83,8 +51,7 @@ void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   // Each plan runs once: a latched plan seen again (same stamp) is not restarted. Unstamped plans always run.
   if (have_plan_ && !msg->header.stamp.isZero() && msg->header.stamp == plan_stamp_) {
-    ROS_DEBUG("%s: plan stamped %.3f already executed", ros::this_node::getName().c_str(),
-              msg->header.stamp.toSec());
+    ROS_DEBUG_NAMED(kLog, "plan stamped %.3f already executed", msg->header.stamp.toSec());
     return;
   }
   have_plan_ = true;
@@ -94,14 +61,14 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
     pending_plan_.reset();
     controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
-    ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
+    ROS_ERROR_NAMED(kLog, "%s", controller_->message().c_str());
     publishStatus(now);
     return;
   }
   if (msg->poses.empty()) {
     pending_plan_.reset();
     controller_->setPlan({}, {}, now.toSec());
-    ROS_INFO("%s: empty plan: stopping", ros::this_node::getName().c_str());
+    ROS_INFO_NAMED(kLog, "empty plan: stopping");
     publishStatus(now);
     return;
   }
@@ -110,8 +77,7 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   if (currentPose(now, pose, reason)) {
     startPlan(pose, now);
   } else {
-    ROS_WARN("%s: plan of %zu poses waits for a pose (%s)", ros::this_node::getName().c_str(), msg->poses.size(),
-             reason.c_str());
+    ROS_WARN_NAMED(kLog, "plan of %zu poses waits for a pose (%s)", msg->poses.size(), reason.c_str());
   }
 }
 
@@ -121,11 +87,11 @@ void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
   pending_plan_.reset();
   controller_->setPlan(plan, pose, now.toSec());
   if (controller_->state() == ControllerState::kFailed) {
-    ROS_ERROR("%s: plan rejected: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
+    ROS_ERROR_NAMED(kLog, "plan rejected: %s", controller_->message().c_str());
   } else {
-    ROS_INFO("%s: plan of %zu poses to (%.3f, %.3f, %.1f deg); lower bound of the time to goal %.1f s",
-             ros::this_node::getName().c_str(), plan.size(), controller_->goal().x, controller_->goal().y,
-             controller_->goal().theta * 180.0 / M_PI, controller_->lowerBoundTime());
+    ROS_INFO_NAMED(kLog, "plan of %zu poses to (%.3f, %.3f, %.1f deg); lower bound of the time to goal %.1f s",
+                   plan.size(), controller_->goal().x, controller_->goal().y,
+                   controller_->goal().theta * 180.0 / M_PI, controller_->lowerBoundTime());
   }
   publishStatus(now);
 }
@@ -160,21 +126,21 @@ void ControllerNode::onTimer(const ros::TimerEvent&) {
   if (controller_->active() && !have_pose) {
     // Hold the robot; the controller's clocks stop (max_time_gap) until the pose is back.
     if (!stale_)
-      ROS_WARN("%s: %s: zero command", ros::this_node::getName().c_str(), reason.c_str());
+      ROS_WARN_NAMED(kLog, "%s: zero command", reason.c_str());
     else
-      ROS_WARN_THROTTLE(5.0, "%s: still no pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
+      ROS_WARN_THROTTLE_NAMED(5.0, kLog, "still no pose (%s)", reason.c_str());
     stale_ = true;
     publishCommand({});
   } else {
-    if (stale_ && have_pose) ROS_INFO("%s: pose is back", ros::this_node::getName().c_str());
+    if (stale_ && have_pose) ROS_INFO_NAMED(kLog, "pose is back");
     stale_ = false;
     const ControlOutput out = controller_->step(pose, now.toSec());
     if (out.pose_invalid)
-      ROS_ERROR_THROTTLE(1.0, "%s: pose is not finite: zero command", ros::this_node::getName().c_str());
+      ROS_ERROR_THROTTLE_NAMED(1.0, kLog, "pose is not finite: zero command");
     if (out.publish) publishCommand(out.command);
     if (out.stepped) publishReference(out, now);
     if (out.state_changed) {
-      ROS_INFO("%s: %s: %s", ros::this_node::getName().c_str(), toString(out.state), controller_->message().c_str());
+      ROS_INFO_NAMED(kLog, "%s: %s", toString(out.state), controller_->message().c_str());
       publishStatus(now);
       return;
     }
@@ -188,7 +154,7 @@ void ControllerNode::publishCommand(const Twist2D& command) {
     msg.linear.x = command.v;
     msg.angular.z = command.omega;
   } else {
-    ROS_ERROR("%s: non-finite command replaced by zero", ros::this_node::getName().c_str());
+    ROS_ERROR_NAMED(kLog, "non-finite command replaced by zero");
   }
   cmd_pub_.publish(msg);
 }

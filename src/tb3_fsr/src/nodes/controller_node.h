@@ -19,14 +19,9 @@
 
 namespace tb3_fsr {
 
-// The parameters both controllers read from the private namespace (~robot/ for the limits: burger.yaml).
-// Invalid values throw std::invalid_argument with the parameter's name.
-PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh);
-// Posture gains under `ns` (k1, k2, k3), defaulting to `defaults`.
-PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& defaults);
-
 class ControllerNode {
  public:
+  // Reads the node's own parameters (frames, rates, pose_timeout); throws ParamError.
   ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<PathController> controller);
 
  private:

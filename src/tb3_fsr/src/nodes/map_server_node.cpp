@@ -5,15 +5,20 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 
-#include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
+
+namespace {
+constexpr char kLog[] = "map_server";
+}  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "map_server");
   std::vector<std::string> args;
   ros::removeROSArgs(argc, argv, args);
   if (args.size() != 2) {
-    ROS_FATAL("usage: map_server MAP.yaml");
+    ROS_FATAL_NAMED(kLog, "usage: map_server MAP.yaml");
     return 2;
   }
   // Load before contacting the master, so a bad map fails at once and publishes nothing.
@@ -21,13 +26,17 @@ int main(int argc, char** argv) {
   try {
     map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1]));
   } catch (const tb3_fsr::MapLoadError& e) {
-    ROS_FATAL("map_server: %s", e.what());
+    ROS_FATAL_NAMED(kLog, "%s", e.what());
     return 1;
   }
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  const std::string frame_id = pnh.param<std::string>("frame_id", "map");
-  map.header.frame_id = frame_id;
+  try {
+    map.header.frame_id = tb3_fsr::stringParam(pnh, "frame_id", "map");
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED(kLog, "invalid parameter: %s", e.what());
+    return 1;
+  }
   map.header.stamp = ros::Time::now();
   map.info.map_load_time = map.header.stamp;
 
@@ -40,8 +49,8 @@ int main(int argc, char** argv) {
       });
   meta_pub.publish(map.info);
   map_pub.publish(map);
-  ROS_INFO("map_server: %s: %ux%u cells at %.3f m/cell, origin (%.3f, %.3f)", args[1].c_str(), map.info.width,
-           map.info.height, map.info.resolution, map.info.origin.position.x, map.info.origin.position.y);
+  ROS_INFO_NAMED(kLog, "%s: %ux%u cells at %.3f m/cell, origin (%.3f, %.3f)", args[1].c_str(), map.info.width,
+                 map.info.height, map.info.resolution, map.info.origin.position.x, map.info.origin.position.y);
   ros::spin();
   return 0;
 }

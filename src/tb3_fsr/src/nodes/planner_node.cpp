@@ -17,14 +17,18 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "planner_params.h"
 #include "tb3_fsr/PlannerStatus.h"
-#include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
 
 namespace tb3_fsr {
 
 namespace {
+
+constexpr char kLog[] = "planner";
 
 visualization_msgs::Marker lineMarker(const std::string& ns, int type, double width, float r, float g, float b) {
   visualization_msgs::Marker m;
@@ -43,30 +47,17 @@ visualization_msgs::Marker lineMarker(const std::string& ns, int type, double wi
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), tf_listener_(tf_buffer_) {
-    planner_name_ = pnh.param<std::string>("planner", "birrt");
-    global_frame_ = pnh.param<std::string>("global_frame", "map");
-    robot_frame_ = pnh.param<std::string>("robot_frame", "base_footprint");
-    tf_timeout_ = pnh.param("tf_timeout", 0.5);
-    costmap_params_.inflation_radius = pnh.param("inflation_radius", costmap_params_.inflation_radius);
-    costmap_params_.footprint_radius = pnh.param("footprint_radius", costmap_params_.footprint_radius);
-    costmap_params_.allow_unknown = pnh.param("allow_unknown", costmap_params_.allow_unknown);
-    PlannerParams p;
-    p.time_budget = pnh.param("time_budget", p.time_budget);
-    p.shortcut = pnh.param("shortcut", p.shortcut);
-    p.shortcut_spacing = pnh.param("shortcut_spacing", p.shortcut_spacing);
-    p.roadmap_link_radius = pnh.param("roadmap_link_radius", p.roadmap_link_radius);
-    p.anytime_budget = pnh.param("anytime_budget", p.anytime_budget);
-    p.ompl_range = pnh.param("ompl_range", p.ompl_range);
-    p.birrt.tree_size = pnh.param("tree_size", p.birrt.tree_size);
-    p.birrt.step = pnh.param("step", p.birrt.step);
-    p.birrt.max_connect_edge = pnh.param("max_connect_edge", p.birrt.max_connect_edge);
-    p.birrt.connections = pnh.param("connections", p.birrt.connections);
-    p.birrt.seed = static_cast<uint64_t>(pnh.param("seed", static_cast<int>(p.birrt.seed)));
-    if (const std::string why = invalidParams(p); !why.empty()) throw std::invalid_argument(why);
-    if (!(costmap_params_.inflation_radius >= 0.0) || !(costmap_params_.footprint_radius >= 0.0)) {
-      throw std::invalid_argument("inflation_radius and footprint_radius must be >= 0");
+    planner_name_ = stringParam(pnh, "planner", "birrt");
+    global_frame_ = stringParam(pnh, "global_frame", "map");
+    robot_frame_ = stringParam(pnh, "robot_frame", "base_footprint");
+    tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
+    costmap_params_ = loadCostmapParams(pnh);
+    const PlannerParams p = loadPlannerParams(pnh);
+    try {
+      planner_ = makePlanner(planner_name_, p);
+    } catch (const std::invalid_argument& e) {
+      throw ParamError(pnh.resolveName("planner") + ": " + e.what());
     }
-    planner_ = makePlanner(planner_name_, p);
 
     plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
     costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
@@ -75,9 +66,9 @@ class PlannerNode {
     map_sub_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
     goal_sub_ = nh.subscribe("move_base_simple/goal", 10, &PlannerNode::onGoal, this);
     service_ = pnh.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
-    ROS_INFO("planner: %s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu", planner_name_.c_str(),
-             costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
-             static_cast<unsigned long long>(p.birrt.seed));
+    ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
+                   planner_name_.c_str(), costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
+                   static_cast<unsigned long long>(p.birrt.seed));
   }
 
  private:
@@ -86,7 +77,7 @@ class PlannerNode {
       costmap_.emplace(fromMsg(msg), costmap_params_);
     } catch (const std::invalid_argument& e) {
       costmap_.reset();
-      ROS_ERROR("planner: map rejected: %s", e.what());
+      ROS_ERROR_NAMED(kLog, "map rejected: %s", e.what());
       return;
     }
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
@@ -94,7 +85,7 @@ class PlannerNode {
     out.header.stamp = ros::Time::now();
     out.info.map_load_time = msg.info.map_load_time;
     costmap_pub_.publish(out);
-    ROS_INFO("planner: costmap %ux%u, %zu free cells", msg.info.width, msg.info.height, costmap_->freeCellCount());
+    ROS_INFO_NAMED(kLog, "costmap %ux%u, %zu free cells", msg.info.width, msg.info.height, costmap_->freeCellCount());
   }
 
   // A pose in the global frame, or an error message.
@@ -177,12 +168,12 @@ class PlannerNode {
       path->poses.push_back(pose);
     }
     publishStatus(r, "", stamp);
-    ROS_INFO("planner: %zu vertices, %.2f m, %.2f ms, %zu nodes", r.path.size(), r.length, r.time_ms, r.nodes);
+    ROS_INFO_NAMED(kLog, "%zu vertices, %.2f m, %.2f ms, %zu nodes", r.path.size(), r.length, r.time_ms, r.nodes);
     return true;
   }
 
   void reject(PlanStatus status, const std::string& message, const PlanResult* r = nullptr) {
-    ROS_ERROR("planner: %s: %s", statusName(status), message.c_str());
+    ROS_ERROR_NAMED(kLog, "%s: %s", statusName(status), message.c_str());
     PlanResult failed;
     if (r != nullptr) failed = *r;
     failed.status = status;
@@ -253,8 +244,8 @@ int main(int argc, char** argv) {
   try {
     tb3_fsr::PlannerNode node(nh, pnh);
     ros::spin();
-  } catch (const std::invalid_argument& e) {
-    ROS_FATAL("planner: bad parameters: %s", e.what());
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED(tb3_fsr::kLog, "invalid parameter: %s", e.what());
     return 1;
   }
   return 0;

@@ -1,9 +1,8 @@
 // posture_regulation: drives /plan vertex by vertex with the book's posture law (waypoint mode), then
 // regulates the goal pose. Parameters: config/posture_regulation.yaml.
-#include <stdexcept>
-
 #include "controller_node.h"
-#include "tb3_fsr/control/waypoint_controller.h"
+#include "controller_params.h"
+#include "tb3_fsr/ros/params.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "posture_regulation");
@@ -11,15 +10,11 @@ int main(int argc, char** argv) {
   ros::Time::waitForValid();  // simulated time: wait for the first /clock
   try {
     const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(pnh);
-    tb3_fsr::WaypointParams params;
-    params.gains = tb3_fsr::loadPostureGains(pnh, "gains", params.gains);
-    params.switch_tolerance = pnh.param("switch_tolerance", params.switch_tolerance);
-    const std::string error = tb3_fsr::validate(params);
-    if (!error.empty()) throw std::invalid_argument(error);
-    tb3_fsr::ControllerNode node(nh, pnh, std::make_unique<tb3_fsr::WaypointPostureController>(common, params));
+    tb3_fsr::ControllerNode node(
+        nh, pnh, std::make_unique<tb3_fsr::WaypointPostureController>(common, tb3_fsr::loadWaypointParams(pnh)));
     ros::spin();
-  } catch (const std::invalid_argument& e) {
-    ROS_FATAL("posture_regulation: invalid parameter: %s", e.what());
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED("controller", "invalid parameter: %s", e.what());
     return 1;
   }
   return 0;

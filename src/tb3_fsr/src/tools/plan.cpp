@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   if (map_file.empty()) usage("--map is required");
   if (queries_file.empty() == !(have_start && have_goal)) usage("give either --start X Y --goal X Y or --queries FILE");
   if (!(costmap_params.inflation_radius >= 0.0)) usage("--inflation-radius must be >= 0");
-  if (const std::string why = tb3_fsr::invalidParams(params); !why.empty()) usage(why);
+  if (const std::string why = tb3_fsr::validate(params); !why.empty()) usage(why);
 
   std::unique_ptr<tb3_fsr::Planner> planner;
   try {

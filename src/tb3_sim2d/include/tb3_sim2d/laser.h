@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -23,6 +24,9 @@ struct LaserConfig {
 
   double angleIncrement() const;  // a full turn / beams
 };
+
+// Empty when valid, else what is wrong.
+std::string validate(const LaserConfig& config);
 
 class Laser {
  public:

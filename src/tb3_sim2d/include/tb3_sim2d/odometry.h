@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include "tb3_fsr/common/pose.h"
 
@@ -20,6 +21,9 @@ struct OdometryNoiseConfig {
   double alpha4 = 0.0;  // m per sqrt(rad) turned
   uint32_t seed = 1;
 };
+
+// Empty when valid, else what is wrong.
+std::string validate(const OdometryNoiseConfig& config);
 
 class Odometry {
  public:

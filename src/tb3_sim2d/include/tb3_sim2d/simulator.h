@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tb3_sim2d/laser.h"
@@ -23,6 +24,9 @@ struct SimulatorConfig {
   LaserConfig laser;
   OdometryNoiseConfig odometry;
 };
+
+// Empty when valid (laser and odometry included), else what is wrong.
+std::string validate(const SimulatorConfig& config);
 
 enum class CommandStatus { kAccepted, kLimited, kRejected };
 

@@ -9,15 +9,20 @@ namespace tb3_sim2d {
 
 double LaserConfig::angleIncrement() const { return 2.0 * M_PI / beams; }
 
+std::string validate(const LaserConfig& config) {
+  if (config.beams <= 0) return "laser: beams must be positive";
+  if (!(config.rate > 0.0) || !std::isfinite(config.rate)) return "laser: rate must be positive";
+  if (!(config.range_min >= 0.0 && config.range_min < config.range_max) || !std::isfinite(config.range_max))
+    return "laser: need 0 <= range_min < range_max (finite)";
+  if (!(config.noise_stddev >= 0.0) || !std::isfinite(config.noise_stddev))
+    return "laser: noise_stddev must be a finite number >= 0";
+  if (!tb3_fsr::isFinite(config.mount)) return "laser: the mount pose must be finite";
+  return {};
+}
+
 Laser::Laser(const LaserConfig& config)
     : config_(config), rng_(config.seed), noise_(0.0, config.noise_stddev > 0.0 ? config.noise_stddev : 1.0) {
-  if (config.beams <= 0) throw std::invalid_argument("laser: beams must be positive");
-  if (!(config.rate > 0.0) || !std::isfinite(config.rate)) throw std::invalid_argument("laser: rate must be positive");
-  if (!(config.range_min >= 0.0 && config.range_min < config.range_max) || !std::isfinite(config.range_max))
-    throw std::invalid_argument("laser: need 0 <= range_min < range_max (finite)");
-  if (!(config.noise_stddev >= 0.0) || !std::isfinite(config.noise_stddev))
-    throw std::invalid_argument("laser: noise_stddev must be a finite number >= 0");
-  if (!tb3_fsr::isFinite(config.mount)) throw std::invalid_argument("laser: the mount pose must be finite");
+  if (const std::string why = validate(config); !why.empty()) throw std::invalid_argument(why);
 }
 
 std::vector<float> Laser::scan(const World& world, const tb3_fsr::Pose2D& robot_pose) {

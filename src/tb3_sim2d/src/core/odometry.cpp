@@ -5,9 +5,14 @@
 
 namespace tb3_sim2d {
 
-Odometry::Odometry(const OdometryNoiseConfig& config) : config_(config), rng_(config.seed) {
+std::string validate(const OdometryNoiseConfig& config) {
   for (double a : {config.alpha1, config.alpha2, config.alpha3, config.alpha4})
-    if (!(a >= 0.0) || !std::isfinite(a)) throw std::invalid_argument("odometry noise: alphas must be finite and >= 0");
+    if (!(a >= 0.0) || !std::isfinite(a)) return "odometry noise: alphas must be finite and >= 0";
+  return {};
+}
+
+Odometry::Odometry(const OdometryNoiseConfig& config) : config_(config), rng_(config.seed) {
+  if (const std::string why = validate(config); !why.empty()) throw std::invalid_argument(why);
 }
 
 void Odometry::update(const tb3_fsr::Pose2D& before, const tb3_fsr::Pose2D& after) {

@@ -6,12 +6,18 @@
 
 namespace tb3_sim2d {
 
+std::string validate(const SimulatorConfig& config) {
+  if (!(config.step > 0.0) || !std::isfinite(config.step)) return "simulator: step must be positive";
+  if (!(config.command_timeout > 0.0)) return "simulator: command_timeout must be positive";
+  if (!(config.robot.radius > 0.0)) return "simulator: robot radius must be positive";
+  if (std::string why = validate(config.laser); !why.empty()) return why;
+  return validate(config.odometry);
+}
+
 Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start)
     : world_(std::move(world)), config_(config), laser_(config.laser), odometry_(config.odometry), start_(start) {
   if (!world_) throw std::invalid_argument("simulator: no world");
-  if (!(config_.step > 0.0) || !std::isfinite(config_.step)) throw std::invalid_argument("simulator: step must be positive");
-  if (!(config_.command_timeout > 0.0)) throw std::invalid_argument("simulator: command_timeout must be positive");
-  if (!(config_.robot.radius > 0.0)) throw std::invalid_argument("simulator: robot radius must be positive");
+  if (const std::string why = validate(config_); !why.empty()) throw std::invalid_argument(why);
   if (!tb3_fsr::isFinite(start)) throw std::invalid_argument("simulator: the start pose must be finite");
   start_.theta = tb3_fsr::normalizeAngle(start_.theta);
   if (world_->discCollides({start_.x, start_.y}, config_.robot.radius))

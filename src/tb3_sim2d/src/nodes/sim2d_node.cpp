@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     tb3_sim2d::Sim2dNode node(nh, pnh);
     node.run();
   } catch (const std::exception& e) {
-    ROS_FATAL("sim2d: %s", e.what());
+    ROS_FATAL_NAMED("sim2d", "%s", e.what());
     return 1;
   }
   return 0;

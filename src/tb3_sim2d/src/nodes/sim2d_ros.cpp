@@ -12,7 +12,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim2d_params.h"
 #include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/world_file.h"
 
@@ -20,31 +22,10 @@ namespace tb3_sim2d {
 
 namespace {
 
-template <typename T>
-T param(ros::NodeHandle& pnh, const std::string& name, const T& fallback) {
-  T value;
-  return pnh.getParam(name, value) ? value : fallback;
-}
+constexpr char kLog[] = "sim2d";
 
-double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  const double v = param(pnh, name, fallback);
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw std::runtime_error("parameter ~" + name + " must be a positive number (got " + std::to_string(v) + ")");
-  return v;
-}
-
-double nonNegative(ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  const double v = param(pnh, name, fallback);
-  if (!(v >= 0.0) || !std::isfinite(v))
-    throw std::runtime_error("parameter ~" + name + " must be a number >= 0 (got " + std::to_string(v) + ")");
-  return v;
-}
-
-uint32_t seed(ros::NodeHandle& pnh, const std::string& name) {
-  const int v = param(pnh, name, 1);
-  if (v < 0) throw std::runtime_error("parameter ~" + name + " must be >= 0");
-  return static_cast<uint32_t>(v);
-}
+using tb3_fsr::finiteParam;
+using tb3_fsr::stringParam;
 
 geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent, const std::string& child,
                                           const tb3_fsr::Pose2D& p, double z = 0.0) {
@@ -59,71 +40,39 @@ geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::str
   return t;
 }
 
-SimulatorConfig readConfig(ros::NodeHandle& pnh) {
-  SimulatorConfig c;
-  c.step = positive(pnh, "step", c.step);
-  c.command_timeout = positive(pnh, "cmd_vel_timeout", c.command_timeout);
-  c.contact_margin = nonNegative(pnh, "contact_margin", c.contact_margin);
-
-  c.robot.radius = positive(pnh, "robot/radius", c.robot.radius);
-  c.robot.limits.max_linear = positive(pnh, "robot/max_linear", c.robot.limits.max_linear);
-  c.robot.limits.max_angular = positive(pnh, "robot/max_angular", c.robot.limits.max_angular);
-  c.robot.limits.max_wheel_rim = positive(pnh, "robot/max_wheel_rim", c.robot.limits.max_wheel_rim);
-  c.robot.limits.half_wheel_separation =
-      positive(pnh, "robot/wheel_separation", 2.0 * c.robot.limits.half_wheel_separation) / 2.0;
-  c.robot.max_linear_accel = nonNegative(pnh, "robot/max_linear_accel", 0.0);
-  c.robot.max_angular_accel = nonNegative(pnh, "robot/max_angular_accel", 0.0);
-
-  c.laser.beams = param(pnh, "laser/beams", c.laser.beams);
-  c.laser.range_min = nonNegative(pnh, "laser/range_min", c.laser.range_min);
-  c.laser.range_max = positive(pnh, "laser/range_max", c.laser.range_max);
-  c.laser.rate = positive(pnh, "laser/rate", c.laser.rate);
-  c.laser.noise_stddev = nonNegative(pnh, "laser/noise_stddev", c.laser.noise_stddev);
-  c.laser.seed = seed(pnh, "laser/seed");
-  c.laser.mount.x = param(pnh, "laser/x", c.laser.mount.x);
-  c.laser.mount.y = param(pnh, "laser/y", c.laser.mount.y);
-
-  c.odometry.enabled = param(pnh, "odom_noise/enabled", false);
-  c.odometry.alpha1 = nonNegative(pnh, "odom_noise/alpha1", 0.0);
-  c.odometry.alpha2 = nonNegative(pnh, "odom_noise/alpha2", 0.0);
-  c.odometry.alpha3 = nonNegative(pnh, "odom_noise/alpha3", 0.0);
-  c.odometry.alpha4 = nonNegative(pnh, "odom_noise/alpha4", 0.0);
-  c.odometry.seed = seed(pnh, "odom_noise/seed");
-  return c;
-}
-
 }  // namespace
 
 Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  std::string world_path;
-  if (!pnh.getParam("world", world_path) || world_path.empty())
-    throw std::runtime_error("parameter ~world (a world YAML or a map_server YAML) is required");
+  const std::string world_path = stringParam(pnh, "world", "");
+  if (world_path.empty())
+    throw tb3_fsr::ParamError("parameter " + pnh.resolveName("world") +
+                              " (a world YAML or a map_server YAML) is required");
   const WorldFile world = loadWorld(world_path);
 
   // The start pose: parameters override the world's hint; without either, the origin.
   tb3_fsr::Pose2D start = world.start.value_or(tb3_fsr::Pose2D{});
-  start.x = param(pnh, "start_x", start.x);
-  start.y = param(pnh, "start_y", start.y);
-  start.theta = param(pnh, "start_yaw", start.theta);
+  start.x = finiteParam(pnh, "start_x", start.x);
+  start.y = finiteParam(pnh, "start_y", start.y);
+  start.theta = finiteParam(pnh, "start_yaw", start.theta);
 
-  const SimulatorConfig config = readConfig(pnh);
+  const SimulatorConfig config = loadSimulatorConfig(pnh);
   sim_ = std::make_unique<Simulator>(world.world, config, start);
 
-  frames_.map = param(pnh, "map_frame", frames_.map);
-  frames_.odom = param(pnh, "odom_frame", frames_.odom);
-  frames_.base = param(pnh, "base_frame", frames_.base);
-  frames_.base_link = param(pnh, "base_link_frame", frames_.base_link);
-  frames_.laser = param(pnh, "laser_frame", frames_.laser);
-  base_link_height_ = param(pnh, "base_link_height", base_link_height_);
-  laser_height_ = param(pnh, "laser/z", laser_height_);
-  publish_map_odom_ = param(pnh, "publish_map_odom", true);
-  steps_per_marker_ = std::max<uint64_t>(
-      1, static_cast<uint64_t>(std::llround(1.0 / (positive(pnh, "marker_rate", 10.0) * config.step))));
+  frames_.map = stringParam(pnh, "map_frame", frames_.map);
+  frames_.odom = stringParam(pnh, "odom_frame", frames_.odom);
+  frames_.base = stringParam(pnh, "base_frame", frames_.base);
+  frames_.base_link = stringParam(pnh, "base_link_frame", frames_.base_link);
+  frames_.laser = stringParam(pnh, "laser_frame", frames_.laser);
+  base_link_height_ = finiteParam(pnh, "base_link_height", base_link_height_);
+  laser_height_ = finiteParam(pnh, "laser/z", laser_height_);
+  publish_map_odom_ = tb3_fsr::boolParam(pnh, "publish_map_odom", true);
+  const double marker_rate = tb3_fsr::positiveParam(pnh, "marker_rate", 10.0);
+  steps_per_marker_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (marker_rate * config.step))));
 
-  publish_clock_ = param(nh, "/use_sim_time", false);
-  double factor = nonNegative(pnh, "real_time_factor", 1.0);
+  publish_clock_ = tb3_fsr::boolParam(nh, "/use_sim_time", false);
+  double factor = tb3_fsr::nonNegativeParam(pnh, "real_time_factor", 1.0);
   if (!publish_clock_ && factor != 1.0) {
-    ROS_WARN("sim2d: real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
+    ROS_WARN_NAMED(kLog, "real_time_factor %.3g needs use_sim_time; running in wall-clock time (factor 1)", factor);
     factor = 1.0;
   }
   real_time_factor_ = factor;
@@ -144,23 +93,22 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   publishStatic();
   publishWorld();
-  ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, real-time factor %.3g%s",
-           world.name.c_str(), world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y,
-           start.theta, config.step, publish_clock_ ? "simulated" : "wall-clock", factor,
-           factor == 0.0 ? " (as fast as possible)" : "");
+  ROS_INFO_NAMED(kLog, "world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, "
+                 "real-time factor %.3g%s", world.name.c_str(), world.bitmap ? "bitmap" : "primitives",
+                 world_path.c_str(), start.x, start.y, start.theta, config.step,
+                 publish_clock_ ? "simulated" : "wall-clock", factor, factor == 0.0 ? " (as fast as possible)" : "");
 }
-
 ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
 
 void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
   switch (sim_->setCommand({msg.linear.x, msg.angular.z})) {
     case CommandStatus::kRejected:
-      ROS_WARN_THROTTLE(1.0, "sim2d: non-finite cmd_vel (v %f, omega %f) rejected: robot stopped", msg.linear.x,
-                        msg.angular.z);
+      ROS_WARN_THROTTLE_NAMED(1.0, kLog, "non-finite cmd_vel (v %f, omega %f) rejected: robot stopped",
+                              msg.linear.x, msg.angular.z);
       break;
     case CommandStatus::kLimited:
-      ROS_DEBUG_THROTTLE(1.0, "sim2d: cmd_vel (v %f, omega %f) scaled back to the Burger's limits", msg.linear.x,
-                         msg.angular.z);
+      ROS_DEBUG_THROTTLE_NAMED(1.0, kLog, "cmd_vel (v %f, omega %f) scaled back to the Burger's limits",
+                               msg.linear.x, msg.angular.z);
       break;
     case CommandStatus::kAccepted:
       break;
@@ -169,22 +117,22 @@ void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
 
 void Sim2dNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   if (!msg.header.frame_id.empty() && msg.header.frame_id != frames_.map) {
-    ROS_WARN("sim2d: initialpose in frame '%s' ignored: expected '%s'", msg.header.frame_id.c_str(),
-             frames_.map.c_str());
+    ROS_WARN_NAMED(kLog, "initialpose in frame '%s' ignored: expected '%s'", msg.header.frame_id.c_str(),
+                   frames_.map.c_str());
     return;
   }
   const tb3_fsr::Pose2D pose = tb3_fsr::toPose2D(msg.pose.pose);
   if (!sim_->teleport(pose)) {
-    ROS_WARN("sim2d: initialpose (%.3f, %.3f, %.3f) ignored: not finite or in collision", pose.x, pose.y,
-             pose.theta);
+    ROS_WARN_NAMED(kLog, "initialpose (%.3f, %.3f, %.3f) ignored: not finite or in collision", pose.x, pose.y,
+                   pose.theta);
     return;
   }
-  ROS_INFO("sim2d: teleported to (%.3f, %.3f, %.3f)", pose.x, pose.y, pose.theta);
+  ROS_INFO_NAMED(kLog, "teleported to (%.3f, %.3f, %.3f)", pose.x, pose.y, pose.theta);
 }
 
 bool Sim2dNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   sim_->reset();
-  ROS_INFO("sim2d: reset to the start pose");
+  ROS_INFO_NAMED(kLog, "reset to the start pose");
   return true;
 }
 

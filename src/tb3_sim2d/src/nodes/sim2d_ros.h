@@ -20,7 +20,8 @@ namespace tb3_sim2d {
 
 class Sim2dNode {
  public:
-  // Throws std::runtime_error (or a load error) with a clear message for bad parameters or worlds.
+  // Throws tb3_fsr::ParamError, a load error or std::invalid_argument with a clear message for bad parameters
+  // or worlds.
   Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
 
   // Steps until shutdown (or until max_steps steps when > 0).

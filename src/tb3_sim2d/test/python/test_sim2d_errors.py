@@ -40,20 +40,23 @@ def master():
     proc.wait(timeout=10)
 
 
-def run(env, tmp_path, *params):
-    out = subprocess.run([NODE, "__name:=sim2d_bad_%d" % free_port()] + list(params), env=env, timeout=20,
+def run(env, tmp_path, name, *params):
+    out = subprocess.run([NODE, "__name:=" + name] + list(params), env=env, timeout=20,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=tmp_path)
     return out.returncode, out.stdout
 
 
 def expect_error(env, tmp_path, text, *params):
-    code, output = run(env, tmp_path, *params)
+    """`text` in the node's output; {node} in it stands for the node's resolved name."""
+    name = "sim2d_bad_%d" % free_port()
+    code, output = run(env, tmp_path, name, *params)
     assert code == 1, output
-    assert text in output, output
+    assert text.format(node="/" + name) in output, output
 
 
 def test_missing_world_parameter(master, tmp_path):
-    expect_error(master, tmp_path, "parameter ~world", "_laser/beams:=360")
+    expect_error(master, tmp_path, "parameter {node}/world (a world YAML or a map_server YAML) is required",
+                 "_laser/beams:=360")
 
 
 def test_absent_world_file(master, tmp_path):
@@ -73,7 +76,8 @@ def test_start_pose_in_collision(master, tmp_path):
 
 def test_bad_parameters(master, tmp_path):
     world = "_world:=%s/empty_room.yaml" % WORLDS
-    expect_error(master, tmp_path, "~step must be a positive number", world, "_step:=-0.01")
-    expect_error(master, tmp_path, "range_min < range_max", world, "_laser/range_min:=5.0")
-    expect_error(master, tmp_path, "beams must be positive", world, "_laser/beams:=0")
-    expect_error(master, tmp_path, "~real_time_factor must be a number >= 0", world, "_real_time_factor:=-2.0")
+    expect_error(master, tmp_path, "{node}/step must be a number > 0 (got -0.01)", world, "_step:=-0.01")
+    expect_error(master, tmp_path, "{node}: laser: need 0 <= range_min < range_max", world, "_laser/range_min:=5.0")
+    expect_error(master, tmp_path, "{node}/laser/beams must be an integer >= 1 (got 0)", world, "_laser/beams:=0")
+    expect_error(master, tmp_path, "{node}/step must be a number", world, "_step:=fast")
+    expect_error(master, tmp_path, "{node}/real_time_factor must be a number >= 0", world, "_real_time_factor:=-2.0")

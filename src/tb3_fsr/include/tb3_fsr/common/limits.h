@@ -2,6 +2,8 @@
 // simulator: |v| <= max_linear, |omega| <= max_angular, |v| + (d/2)|omega| <= max_wheel_rim.
 #pragma once
 
+#include <string>
+
 #include "tb3_fsr/common/burger.h"
 #include "tb3_fsr/common/kinematics.h"
 
@@ -13,6 +15,9 @@ struct VelocityLimits {
   double max_wheel_rim = burger::kMaxWheelRim;
   double half_wheel_separation = burger::kWheelSeparation / 2.0;
 };
+
+// Empty when every limit is finite and > 0, else what is wrong.
+std::string validate(const VelocityLimits& limits);
 
 // Largest rim speed of the two wheels for a command: |v| + (d/2)|omega|.
 double wheelRimSpeed(const Twist2D& twist, const VelocityLimits& limits = {});

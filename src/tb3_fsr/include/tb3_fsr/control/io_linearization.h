@@ -6,6 +6,8 @@
 // Law: u = y_d_dot + K (y_d - y), K = diag(k1, k2) > 0; (v, omega) = T^-1 u, so |omega| <= |u| / b.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "tb3_fsr/common/kinematics.h"
@@ -19,7 +21,8 @@ struct IoLinearizationGains {
   double b = 0.08;  // m, offset of B; inside the footprint (radius 0.105 m)
 };
 
-bool isValid(const IoLinearizationGains& gains);
+// Empty when valid, else what is wrong.
+std::string validate(const IoLinearizationGains& gains);
 
 // Point B of `pose`.
 Point2D outputPoint(const Pose2D& pose, double b);

@@ -11,6 +11,8 @@
 // factor, so V stays non-increasing under the Burger's limits too.
 #pragma once
 
+#include <string>
+
 #include "tb3_fsr/common/kinematics.h"
 #include "tb3_fsr/common/pose.h"
 
@@ -25,8 +27,8 @@ struct PostureGains {
 // The seed's gains ("seed mode"): slow near the goal by design, see docs in config/posture_regulation.yaml.
 constexpr PostureGains kSeedPostureGains{0.2, 1.2, 0.8};
 
-// True when every gain is finite and positive (the Lyapunov argument needs k1, k2, k3 > 0).
-bool isValid(const PostureGains& gains);
+// Empty when every gain is finite and positive (the Lyapunov argument needs k1, k2, k3 > 0), else what is wrong.
+std::string validate(const PostureGains& gains);
 
 struct PolarError {
   double rho = 0.0;

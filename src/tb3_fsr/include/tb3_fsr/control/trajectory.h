@@ -12,6 +12,7 @@
 // goal and posture regulation only removes the residual error.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -26,7 +27,8 @@ struct TrajectoryLimits {
   double max_turn_acceleration = 6.0;   // rad/s^2
 };
 
-bool isValid(const TrajectoryLimits& limits);
+// Empty when valid, else what is wrong.
+std::string validate(const TrajectoryLimits& limits);
 
 struct TrajectorySample {
   Point2D position;   // y_d

@@ -83,7 +83,7 @@ class Planner {
 };
 
 // Empty when the parameters are usable, else what is wrong with them.
-std::string invalidParams(const PlannerParams& params);
+std::string validate(const PlannerParams& params);
 
 // The request checks alone: kOk with an empty message when the planners may run.
 PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal);

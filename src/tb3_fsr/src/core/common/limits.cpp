@@ -5,6 +5,12 @@
 
 namespace tb3_fsr {
 
+std::string validate(const VelocityLimits& l) {
+  for (double x : {l.max_linear, l.max_angular, l.max_wheel_rim, l.half_wheel_separation})
+    if (!std::isfinite(x) || x <= 0.0) return "velocity limits must be finite and > 0";
+  return {};
+}
+
 double wheelRimSpeed(const Twist2D& t, const VelocityLimits& l) {
   return std::abs(t.v) + l.half_wheel_separation * std::abs(t.omega);
 }

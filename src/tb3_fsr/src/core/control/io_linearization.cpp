@@ -4,9 +4,10 @@
 
 namespace tb3_fsr {
 
-bool isValid(const IoLinearizationGains& g) {
-  return std::isfinite(g.k1) && std::isfinite(g.k2) && std::isfinite(g.b) && g.k1 > 0.0 && g.k2 > 0.0 &&
-         g.b > 0.0;
+std::string validate(const IoLinearizationGains& g) {
+  for (double k : {g.k1, g.k2, g.b})
+    if (!std::isfinite(k) || k <= 0.0) return "tracking gains k1, k2 and the offset b must be finite and > 0";
+  return {};
 }
 
 Point2D outputPoint(const Pose2D& pose, double b) {

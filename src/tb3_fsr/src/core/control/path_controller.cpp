@@ -25,18 +25,14 @@ bool positiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
 }  // namespace
 
 std::string validate(const PathControllerParams& p) {
-  if (!isValid(p.final_gains)) return "final posture gains k1, k2, k3 must be finite and > 0";
+  if (std::string why = validate(p.final_gains); !why.empty()) return "final " + why;
   if (!positiveFinite(p.goal.position) || !positiveFinite(p.goal.heading))
     return "goal tolerances must be finite and > 0";
   if (!positiveFinite(p.turn_gain)) return "turn_gain must be finite and > 0";
   if (!positiveFinite(p.turn_tolerance)) return "turn_tolerance must be finite and > 0";
   if (!positiveFinite(p.final_approach_timeout)) return "final_approach_timeout must be finite and > 0";
   if (!positiveFinite(p.max_time_gap)) return "max_time_gap must be finite and > 0";
-  const VelocityLimits& l = p.limits;
-  if (!positiveFinite(l.max_linear) || !positiveFinite(l.max_angular) || !positiveFinite(l.max_wheel_rim) ||
-      !positiveFinite(l.half_wheel_separation))
-    return "velocity limits must be finite and > 0";
-  return {};
+  return validate(p.limits);
 }
 
 PathController::PathController(std::string name, const PathControllerParams& params)

@@ -4,9 +4,10 @@
 
 namespace tb3_fsr {
 
-bool isValid(const PostureGains& g) {
-  return std::isfinite(g.k1) && std::isfinite(g.k2) && std::isfinite(g.k3) && g.k1 > 0.0 && g.k2 > 0.0 &&
-         g.k3 > 0.0;
+std::string validate(const PostureGains& g) {
+  for (double k : {g.k1, g.k2, g.k3})
+    if (!std::isfinite(k) || k <= 0.0) return "posture gains k1, k2, k3 must be finite and > 0";
+  return {};
 }
 
 PolarError polarError(const Pose2D& pose, const Pose2D& desired) {

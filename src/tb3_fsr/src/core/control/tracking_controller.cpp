@@ -6,8 +6,8 @@
 namespace tb3_fsr {
 
 std::string validate(const TrackingParams& p, const VelocityLimits& limits) {
-  if (!isValid(p.gains)) return "tracking gains k1, k2 and the offset b must be finite and > 0";
-  if (!isValid(p.trajectory)) return "trajectory speeds and accelerations must be finite and > 0";
+  if (std::string why = validate(p.gains); !why.empty()) return why;
+  if (std::string why = validate(p.trajectory); !why.empty()) return why;
   if (!std::isfinite(p.switch_distance) || p.switch_distance <= 0.0) return "switch_distance must be > 0";
   if (!std::isfinite(p.settle_timeout) || p.settle_timeout <= 0.0) return "settle_timeout must be > 0";
   // B's speed on lines must be drivable, and on arcs omega = speed / b must be within the limits.

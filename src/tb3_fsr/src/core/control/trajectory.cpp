@@ -6,11 +6,10 @@
 
 namespace tb3_fsr {
 
-bool isValid(const TrajectoryLimits& l) {
-  const double v[] = {l.max_speed, l.max_acceleration, l.max_turn_rate, l.max_turn_acceleration};
-  for (double x : v)
-    if (!std::isfinite(x) || x <= 0.0) return false;
-  return true;
+std::string validate(const TrajectoryLimits& l) {
+  for (double x : {l.max_speed, l.max_acceleration, l.max_turn_rate, l.max_turn_acceleration})
+    if (!std::isfinite(x) || x <= 0.0) return "trajectory speeds and accelerations must be finite and > 0";
+  return {};
 }
 
 OutputTrajectory::OutputTrajectory(const Pose2D& start, const std::vector<Pose2D>& targets, double b,

@@ -7,7 +7,7 @@
 namespace tb3_fsr {
 
 std::string validate(const WaypointParams& p) {
-  if (!isValid(p.gains)) return "posture gains k1, k2, k3 must be finite and > 0";
+  if (std::string why = validate(p.gains); !why.empty()) return why;
   if (!std::isfinite(p.switch_tolerance) || p.switch_tolerance <= 0.0) return "switch_tolerance must be > 0";
   return {};
 }

@@ -40,7 +40,7 @@ const char* statusName(PlanStatus status) {
   return "unknown";
 }
 
-std::string invalidParams(const PlannerParams& p) {
+std::string validate(const PlannerParams& p) {
   if (!(p.time_budget > 0.0)) return "time_budget must be > 0";
   if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
   if (!(p.ompl_range > 0.0)) return "ompl_range must be > 0";

@@ -1,0 +1,52 @@
+#include "controller_params.h"
+
+#include <cmath>
+
+#include "tb3_fsr/ros/params.h"
+
+namespace tb3_fsr {
+
+PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& d) {
+  return {positiveParam(pnh, ns + "/k1", d.k1), positiveParam(pnh, ns + "/k2", d.k2),
+          positiveParam(pnh, ns + "/k3", d.k3)};
+}
+
+PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
+  PathControllerParams p;
+  p.final_gains = loadPostureGains(pnh, "final_gains", p.final_gains);
+  p.goal.position = positiveParam(pnh, "goal_tolerance/position", p.goal.position);
+  p.goal.heading = positiveParam(pnh, "goal_tolerance/heading_deg", p.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
+  p.turn_gain = positiveParam(pnh, "turn_gain", p.turn_gain);
+  p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
+  p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
+  p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
+  p.limits = loadVelocityLimits(pnh, "robot");
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+WaypointParams loadWaypointParams(const ros::NodeHandle& pnh) {
+  WaypointParams p;
+  p.gains = loadPostureGains(pnh, "gains", p.gains);
+  p.switch_tolerance = positiveParam(pnh, "switch_tolerance", p.switch_tolerance);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimits& limits) {
+  TrackingParams p;
+  p.gains.k1 = positiveParam(pnh, "gains/k1", p.gains.k1);
+  p.gains.k2 = positiveParam(pnh, "gains/k2", p.gains.k2);
+  p.gains.b = positiveParam(pnh, "gains/b", p.gains.b);
+  TrajectoryLimits& t = p.trajectory;
+  t.max_speed = positiveParam(pnh, "trajectory/max_speed", t.max_speed);
+  t.max_acceleration = positiveParam(pnh, "trajectory/max_acceleration", t.max_acceleration);
+  t.max_turn_rate = positiveParam(pnh, "trajectory/max_turn_rate", t.max_turn_rate);
+  t.max_turn_acceleration = positiveParam(pnh, "trajectory/max_turn_acceleration", t.max_turn_acceleration);
+  p.switch_distance = positiveParam(pnh, "switch_distance", p.switch_distance);
+  p.settle_timeout = positiveParam(pnh, "settle_timeout", p.settle_timeout);
+  requireValid(pnh, validate(p, limits));
+  return p;
+}
+
+}  // namespace tb3_fsr

@@ -1,0 +1,15 @@
+// The planner node's parameter loaders, one per parameter struct of the planning core, read from the private
+// namespace (config/planner.yaml). Throw ParamError naming the parameter.
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/planner.h"
+
+namespace tb3_fsr {
+
+CostmapParams loadCostmapParams(const ros::NodeHandle& pnh);
+PlannerParams loadPlannerParams(const ros::NodeHandle& pnh);
+
+}  // namespace tb3_fsr
