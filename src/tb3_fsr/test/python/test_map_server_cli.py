@@ -31,7 +31,7 @@ def test_bad_map_exits_with_named_field(tmp_path, name, content, field):
             f.write(content)
     result = run_map_server(path)
     assert result.returncode == 1
-    lines = [line for line in result.stderr.splitlines() if "map_server:" in line]
+    lines = [line for line in result.stderr.splitlines() if "FATAL" in line]
     assert len(lines) == 1, result.stderr
     assert path in lines[0] and "'%s'" % field in lines[0]
 
