@@ -55,10 +55,10 @@ TEST(BiRRT, SolvesTheMaze) {
   const Point2D start{0.5, 0.5}, goal{4.5, 4.5};
   for (bool shortcut : {false, true}) {
     for (int k : {1, 5}) {
-      PlannerParams p;
+      BiRRTPipelineParams p;
       p.shortcut = shortcut;
-      p.birrt.connections = k;
-      BiRRTPlanner planner(p);
+      p.trees.connections = k;
+      BiRRTPlanner planner(PlannerParams{}, p);
       const PlanResult r = planner.plan(costmap, start, goal);
       expectValidPath(costmap, r, start, goal);
       EXPECT_GT(r.length, 4 * 4.0);  // the serpentine crosses the map four times
@@ -71,9 +71,9 @@ TEST(BiRRT, SolvesTheNarrowPassage) {
   const Point2D start{-2.0, -1.0}, goal{2.0, 1.0};
   for (uint64_t seed : {1, 2, 3}) {
     PlannerParams p;
-    p.birrt.seed = seed;
+    p.seed = seed;
     p.time_budget = 2.0;
-    BiRRTPlanner planner(p);
+    BiRRTPlanner planner(p, BiRRTPipelineParams{});
     expectValidPath(costmap, planner.plan(costmap, start, goal), start, goal);
   }
 }
@@ -81,9 +81,9 @@ TEST(BiRRT, SolvesTheNarrowPassage) {
 TEST(BiRRT, SameSeedSamePath) {
   const Costmap costmap(maze(), CostmapParams{});
   PlannerParams p;
-  p.birrt.seed = 11;
-  const PlanResult a = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
-  const PlanResult b = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  p.seed = 11;
+  const PlanResult a = BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  const PlanResult b = BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t i = 0; i < a.path.size(); ++i) {
@@ -92,13 +92,13 @@ TEST(BiRRT, SameSeedSamePath) {
   }
   EXPECT_EQ(a.nodes, b.nodes);
   // One planner object re-seeds for every request.
-  BiRRTPlanner planner(p);
+  BiRRTPlanner planner(p, BiRRTPipelineParams{});
   const PlanResult first = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   const PlanResult second = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   EXPECT_EQ(first.nodes, second.nodes);
   EXPECT_EQ(first.length, second.length);
-  p.birrt.seed = 12;
-  EXPECT_NE(BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5}).nodes, a.nodes);
+  p.seed = 12;
+  EXPECT_NE(BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5}).nodes, a.nodes);
 }
 
 TEST(BiRRT, TreesFollowTheSeedsParameters) {
@@ -108,7 +108,7 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
   BiRRTParams p;
   p.connections = 4;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  const BiRRTResult r = growBiRRT(check, start, goal, p, deadline);
+  const BiRRTResult r = growBiRRT(check, start, goal, p, 1, deadline);
   ASSERT_FALSE(r.timed_out);
   EXPECT_EQ(r.connections.size(), 4u);
   EXPECT_GE(r.start_tree.nodes.size(), 50u);
@@ -163,12 +163,13 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
 
 TEST(Shortcut, NeverLongerAndStillValid) {
   const Costmap costmap(maze(), CostmapParams{});
-  PlannerParams p;
+  BiRRTPipelineParams p;
   p.shortcut = false;
   p.roadmap_link_radius = 0.0;
   for (uint64_t seed = 1; seed <= 5; ++seed) {
-    p.birrt.seed = seed;
-    const PlanResult raw = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+    PlannerParams common;
+    common.seed = seed;
+    const PlanResult raw = BiRRTPlanner(common, p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
     ASSERT_TRUE(raw.ok());
     const MotionCheck check(costmap, raw.path.front());
     for (double spacing : {0.0, 0.1}) {

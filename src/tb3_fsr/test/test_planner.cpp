@@ -31,10 +31,10 @@ OccupancyGrid twoRooms() {
 }
 
 PlanResult plan(const std::string& name, const Costmap& costmap, Point2D s, Point2D g, double budget = 1.0) {
-  PlannerParams p;
-  p.time_budget = budget;
-  p.anytime_budget = 0.05;
-  return makePlanner(name, p)->plan(costmap, s, g);
+  PlannerConfig c;
+  c.common.time_budget = budget;
+  c.ompl.anytime_budget = 0.05;
+  return makePlanner(name, c)->plan(costmap, s, g);
 }
 
 TEST(Planner, StatusCodesMatchPlannerStatusMsg) {
@@ -84,11 +84,17 @@ TEST(Planner, EveryTypedErrorWithAMessage) {
     EXPECT_EQ(timeout.status, PlanStatus::kTimeout) << name << ": " << timeout.message;
     EXPECT_FALSE(timeout.message.empty());
   }
-  PlannerParams bad;
-  bad.birrt.connections = 0;
+  PlannerConfig bad;
+  bad.birrt.trees.connections = 0;
   EXPECT_FALSE(validate(bad).empty());
-  EXPECT_TRUE(validate(PlannerParams{}).empty());
-  EXPECT_THROW(makePlanner("dijkstra", PlannerParams{}), std::invalid_argument);
+  bad = PlannerConfig{};
+  bad.common.time_budget = 0.0;
+  EXPECT_FALSE(validate(bad).empty());
+  bad = PlannerConfig{};
+  bad.ompl.range = -1.0;
+  EXPECT_FALSE(validate(bad).empty());
+  EXPECT_TRUE(validate(PlannerConfig{}).empty());
+  EXPECT_THROW(makePlanner("dijkstra", PlannerConfig{}), std::invalid_argument);
 }
 
 TEST(Planner, AllPlannersGiveCollisionFreePathsWithExactEndpoints) {
@@ -151,7 +157,7 @@ TEST(Planner, PlansOnTheSharedGmappingMap) {
       if (costmap.isFree(c)) return g.cellToWorld(c);
     }
   };
-  auto planner = makePlanner("birrt", PlannerParams{});
+  auto planner = makePlanner("birrt", PlannerConfig{});
   int planned = 0;
   while (planned < 30) {
     const Point2D s = randomFree(), t = randomFree();

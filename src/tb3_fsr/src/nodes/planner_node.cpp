@@ -52,9 +52,9 @@ class PlannerNode {
     robot_frame_ = stringParam(pnh, "robot_frame", "base_footprint");
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
     costmap_params_ = loadCostmapParams(pnh);
-    const PlannerParams p = loadPlannerParams(pnh);
+    const PlannerConfig config = loadPlannerConfig(pnh);
     try {
-      planner_ = makePlanner(planner_name_, p);
+      planner_ = makePlanner(planner_name_, config);
     } catch (const std::invalid_argument& e) {
       throw ParamError(pnh.resolveName("planner") + ": " + e.what());
     }
@@ -67,8 +67,8 @@ class PlannerNode {
     goal_sub_ = nh.subscribe("move_base_simple/goal", 10, &PlannerNode::onGoal, this);
     service_ = pnh.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
     ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
-                   planner_name_.c_str(), costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
-                   static_cast<unsigned long long>(p.birrt.seed));
+                   planner_name_.c_str(), costmap_params_.inflation_radius, config.birrt.trees.connections,
+                   config.common.time_budget, static_cast<unsigned long long>(config.common.seed));
   }
 
  private:

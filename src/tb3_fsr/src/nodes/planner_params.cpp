@@ -15,18 +15,34 @@ CostmapParams loadCostmapParams(const ros::NodeHandle& pnh) {
 PlannerParams loadPlannerParams(const ros::NodeHandle& pnh) {
   PlannerParams p;
   p.time_budget = positiveParam(pnh, "time_budget", p.time_budget);
-  p.shortcut = boolParam(pnh, "shortcut", p.shortcut);
-  p.shortcut_spacing = nonNegativeParam(pnh, "shortcut_spacing", p.shortcut_spacing);
-  p.roadmap_link_radius = nonNegativeParam(pnh, "roadmap_link_radius", p.roadmap_link_radius);
-  p.anytime_budget = positiveParam(pnh, "anytime_budget", p.anytime_budget);
-  p.ompl_range = positiveParam(pnh, "ompl_range", p.ompl_range);
-  p.birrt.tree_size = positiveIntParam(pnh, "tree_size", p.birrt.tree_size);
-  p.birrt.step = positiveParam(pnh, "step", p.birrt.step);
-  p.birrt.max_connect_edge = positiveParam(pnh, "max_connect_edge", p.birrt.max_connect_edge);
-  p.birrt.connections = positiveIntParam(pnh, "connections", p.birrt.connections);
-  p.birrt.seed = seedParam(pnh, "seed", static_cast<uint32_t>(p.birrt.seed));
+  p.seed = seedParam(pnh, "seed", static_cast<uint32_t>(p.seed));
   requireValid(pnh, validate(p));
   return p;
+}
+
+BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh) {
+  BiRRTPipelineParams p;
+  p.trees.tree_size = positiveIntParam(pnh, "tree_size", p.trees.tree_size);
+  p.trees.step = positiveParam(pnh, "step", p.trees.step);
+  p.trees.max_connect_edge = positiveParam(pnh, "max_connect_edge", p.trees.max_connect_edge);
+  p.trees.connections = positiveIntParam(pnh, "connections", p.trees.connections);
+  p.roadmap_link_radius = nonNegativeParam(pnh, "roadmap_link_radius", p.roadmap_link_radius);
+  p.shortcut = boolParam(pnh, "shortcut", p.shortcut);
+  p.shortcut_spacing = nonNegativeParam(pnh, "shortcut_spacing", p.shortcut_spacing);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+OmplParams loadOmplParams(const ros::NodeHandle& pnh) {
+  OmplParams p;
+  p.anytime_budget = positiveParam(pnh, "anytime_budget", p.anytime_budget);
+  p.range = positiveParam(pnh, "ompl_range", p.range);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+PlannerConfig loadPlannerConfig(const ros::NodeHandle& pnh) {
+  return {loadPlannerParams(pnh), loadBiRRTPipelineParams(pnh), loadOmplParams(pnh)};
 }
 
 }  // namespace tb3_fsr

@@ -5,11 +5,15 @@
 #include <ros/node_handle.h>
 
 #include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/planning/planner.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace tb3_fsr {
 
 CostmapParams loadCostmapParams(const ros::NodeHandle& pnh);
 PlannerParams loadPlannerParams(const ros::NodeHandle& pnh);
+BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh);
+OmplParams loadOmplParams(const ros::NodeHandle& pnh);
+// The three above.
+PlannerConfig loadPlannerConfig(const ros::NodeHandle& pnh);
 
 }  // namespace tb3_fsr

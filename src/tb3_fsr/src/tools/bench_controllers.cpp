@@ -107,10 +107,10 @@ std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& labe
     if (distance(start, goal) < 2.0 ||
         costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
       continue;
-    PlannerParams params;
-    params.debug = false;
-    params.birrt.seed = seed + attempt;
-    const PlanResult r = BiRRTPlanner(params).plan(costmap, start, goal);
+    PlannerParams common;
+    common.debug = false;
+    common.seed = seed + attempt;
+    const PlanResult r = BiRRTPlanner(common, BiRRTPipelineParams{}).plan(costmap, start, goal);
     if (!r.ok()) continue;
     Route route = makeRoute(label + "_q" + std::to_string(out.size()), r.path, start_yaw, goal_yaw);
     route.costmap = &costmap;

@@ -35,7 +35,7 @@ struct Query {
 struct Variant {
   std::string label;
   std::string planner;
-  PlannerParams params;
+  PlannerConfig config;
 };
 
 struct Summary {
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
   double anytime_budget = 0.1;
   std::vector<int> ks{1, 2, 3, 5, 8, 12};
   bool random_map = true;
-  double link_radius = PlannerParams{}.roadmap_link_radius;
-  double spacing = PlannerParams{}.shortcut_spacing;
+  double link_radius = BiRRTPipelineParams{}.roadmap_link_radius;
+  double spacing = BiRRTPipelineParams{}.shortcut_spacing;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -130,36 +130,37 @@ int main(int argc, char** argv) {
   }
   std::system(("mkdir -p '" + out_dir + "'").c_str());
 
-  const PlannerParams defaults;
+  const PlannerConfig defaults;
   std::vector<Variant> variants;
   for (int k : ks) {
     Variant v{"birrt_k" + std::to_string(k) + "_shortcut", "birrt", defaults};
-    v.params.birrt.connections = k;
-    v.params.roadmap_link_radius = 0.0;  // the seed's roadmap: trees and connection edges only
+    v.config.birrt.trees.connections = k;
+    v.config.birrt.roadmap_link_radius = 0.0;  // the seed's roadmap: trees and connection edges only
     variants.push_back(v);
   }
   for (int k : ks) {
     Variant v{"birrt_k" + std::to_string(k) + "_link_shortcut", "birrt", defaults};
-    v.params.birrt.connections = k;
-    v.params.roadmap_link_radius = link_radius;
+    v.config.birrt.trees.connections = k;
+    v.config.birrt.roadmap_link_radius = link_radius;
     variants.push_back(v);
   }
-  for (int k : {1, defaults.birrt.connections}) {
+  for (int k : {1, defaults.birrt.trees.connections}) {
     Variant v{"birrt_k" + std::to_string(k), "birrt", defaults};
-    v.params.birrt.connections = k;
-    v.params.shortcut = false;
-    v.params.roadmap_link_radius = 0.0;
+    v.config.birrt.trees.connections = k;
+    v.config.birrt.shortcut = false;
+    v.config.birrt.roadmap_link_radius = 0.0;
     variants.push_back(v);
   }
-  for (const char* p : {"ompl_rrtconnect", "ompl_rrtstar", "ompl_prmstar"}) {
+  for (const std::string& p : plannerNames()) {
+    if (p.rfind("ompl_", 0) != 0) continue;
     Variant v{p, p, defaults};
-    v.params.anytime_budget = anytime_budget;
+    v.config.ompl.anytime_budget = anytime_budget;
     variants.push_back(v);
   }
   for (Variant& v : variants) {
-    v.params.birrt.seed = seed;
-    v.params.debug = false;
-    v.params.shortcut_spacing = spacing;
+    v.config.common.seed = seed;
+    v.config.common.debug = false;
+    v.config.birrt.shortcut_spacing = spacing;
   }
 
   std::vector<std::pair<std::string, OccupancyGrid>> grids;
@@ -188,7 +189,7 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double>(t2 - t1).count());
     std::printf("%-22s %8s %10s %10s %10s %10s\n", "variant", "success", "t_med ms", "t_p90 ms", "len_med", "len_p90");
     for (const Variant& v : variants) {
-      auto planner = makePlanner(v.planner, v.params);
+      auto planner = makePlanner(v.planner, v.config);
       std::vector<double> times, ratios;
       Summary s{map_name, v.label};
       for (size_t i = 0; i < queries.size(); ++i) {
@@ -227,9 +228,9 @@ int main(int argc, char** argv) {
   csv.close();
 
   // Targets of issue 5, on the bookstore map (the first map) and the random 100 m map.
-  std::printf("\n== targets (default BiRRT: K=%d, roadmap links %.2f m, shortcutting)\n", defaults.birrt.connections,
-              link_radius);
-  const std::string best = "birrt_k" + std::to_string(defaults.birrt.connections) + "_link_shortcut";
+  std::printf("\n== targets (default BiRRT: K=%d, roadmap links %.2f m, shortcutting)\n",
+              defaults.birrt.trees.connections, link_radius);
+  const std::string best = "birrt_k" + std::to_string(defaults.birrt.trees.connections) + "_link_shortcut";
   auto find = [&](const std::string& map, const std::string& label) -> const Summary* {
     for (const Summary& s : summaries) if (s.map == map && s.label == label) return &s;
     return nullptr;

@@ -106,7 +106,7 @@ std::vector<Query> readQueries(const std::string& file) {
 
 int main(int argc, char** argv) {
   std::string map_file, planner_name = "birrt", queries_file;
-  tb3_fsr::PlannerParams params;
+  tb3_fsr::PlannerConfig config;
   tb3_fsr::CostmapParams costmap_params;
   bool have_start = false, have_goal = false;
   Point2D start, goal;
@@ -117,11 +117,12 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--map") need(i, 1, a), map_file = argv[++i];
     else if (a == "--planner") need(i, 1, a), planner_name = argv[++i];
-    else if (a == "--seed") need(i, 1, a), params.birrt.seed = static_cast<uint64_t>(number(argv[++i], a));
+    else if (a == "--seed") need(i, 1, a), config.common.seed = static_cast<uint64_t>(number(argv[++i], a));
     else if (a == "--inflation-radius") need(i, 1, a), costmap_params.inflation_radius = number(argv[++i], a);
-    else if (a == "--connections") need(i, 1, a), params.birrt.connections = static_cast<int>(number(argv[++i], a));
-    else if (a == "--time-budget") need(i, 1, a), params.time_budget = number(argv[++i], a);
-    else if (a == "--no-shortcut") params.shortcut = false;
+    else if (a == "--connections")
+      need(i, 1, a), config.birrt.trees.connections = static_cast<int>(number(argv[++i], a));
+    else if (a == "--time-budget") need(i, 1, a), config.common.time_budget = number(argv[++i], a);
+    else if (a == "--no-shortcut") config.birrt.shortcut = false;
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];
     else if (a == "--start") {
       need(i, 2, a);
@@ -142,11 +143,11 @@ int main(int argc, char** argv) {
   if (map_file.empty()) usage("--map is required");
   if (queries_file.empty() == !(have_start && have_goal)) usage("give either --start X Y --goal X Y or --queries FILE");
   if (!(costmap_params.inflation_radius >= 0.0)) usage("--inflation-radius must be >= 0");
-  if (const std::string why = tb3_fsr::validate(params); !why.empty()) usage(why);
+  if (const std::string why = tb3_fsr::validate(config); !why.empty()) usage(why);
 
   std::unique_ptr<tb3_fsr::Planner> planner;
   try {
-    planner = tb3_fsr::makePlanner(planner_name, params);
+    planner = tb3_fsr::makePlanner(planner_name, config);
   } catch (const std::invalid_argument& e) {
     usage(e.what());
   }

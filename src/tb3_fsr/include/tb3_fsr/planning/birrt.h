@@ -5,11 +5,12 @@
 // connection; more: its "multiple connection" improvement) or at the deadline.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "tb3_fsr/planning/deadline.h"
 #include "tb3_fsr/planning/motion_check.h"
 #include "tb3_fsr/planning/roadmap.h"
 
@@ -20,8 +21,10 @@ struct BiRRTParams {
   double step = 0.8;              // m
   double max_connect_edge = 0.8;  // m
   int connections = 8;  // the multiple-connection default chosen with bench_planner
-  uint64_t seed = 1;
 };
+
+// Empty when valid, else what is wrong.
+std::string validate(const BiRRTParams& params);
 
 struct RRTTree {
   std::vector<Point2D> nodes;  // nodes[0] is the root
@@ -37,11 +40,10 @@ struct BiRRTResult {
   size_t nodeCount() const { return start_tree.nodes.size() + goal_tree.nodes.size(); }
 };
 
-using Deadline = std::chrono::steady_clock::time_point;
-
-// Throws std::invalid_argument for non-positive sizes, steps or connection counts.
+// Samples with the seeded mt19937_64 (the same seed gives the same trees). Throws std::invalid_argument for
+// invalid parameters (validate).
 BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Point2D& goal,
-                      const BiRRTParams& params, Deadline deadline);
+                      const BiRRTParams& params, uint64_t seed, Deadline deadline);
 
 // Both trees and all connection edges as one graph: vertex 0 is the start, vertex start_tree.size() the goal.
 // With link_radius > 0 (beyond the seed) any two nodes of either tree closer than it are joined as well

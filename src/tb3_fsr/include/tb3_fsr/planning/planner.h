@@ -1,15 +1,15 @@
 // The planner facade: one interface for the seed's BiRRT pipeline and the OMPL planners, typed errors
-// with the codes of tb3_fsr/PlannerStatus.msg, and the request checks every planner shares.
+// with the codes of tb3_fsr/PlannerStatus.msg, the parameters every planner shares and the request checks.
+// Each planner's own parameters live with it (birrt_planner.h, ompl_planner.h).
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "tb3_fsr/planning/birrt.h"
 #include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/deadline.h"
 #include "tb3_fsr/planning/motion_check.h"
 
 namespace tb3_fsr {
@@ -29,18 +29,17 @@ enum class PlanStatus : uint8_t {
 // "ok", "start_occupied", ... (the CLI's status strings).
 const char* statusName(PlanStatus status);
 
+// What every planner takes.
 struct PlannerParams {
-  double time_budget = 1.0;     // s, per request
-  bool shortcut = true;         // BiRRT: shortcut the A* route
-  double shortcut_spacing = 0.1;  // m, resampling of the route before it is pulled tight
-  double roadmap_link_radius = 1.6;  // m, BiRRT: also join tree nodes this close (0: the seed's roadmap)
-  BiRRTParams birrt;            // its seed is the planners' seed
-  double anytime_budget = 0.25;  // s, fixed planning time of the anytime OMPL planners (RRT*, PRM*)
-  double ompl_range = 0.8;       // m, OMPL's tree step (RRTConnect, RRT*)
+  double time_budget = 1.0;  // s, per request
+  uint64_t seed = 1;         // random numbers: the same seed gives the same path
   // Fill PlanDebug (for RViz). Off in the benchmark: copying a dense OMPL roadmap out costs more than
   // planning; OMPL's node count is then only known for PRM* (its milestones).
   bool debug = true;
 };
+
+// Empty when the parameters are usable, else what is wrong with them.
+std::string validate(const PlannerParams& params);
 
 using Segment = std::pair<Point2D, Point2D>;
 
@@ -67,7 +66,6 @@ class Planner {
  public:
   explicit Planner(const PlannerParams& params) : params_(params) {}
   virtual ~Planner() = default;
-  virtual std::string name() const = 0;
   const PlannerParams& params() const { return params_; }
 
   // Checks the request (typed errors), then plans within the time budget. Never throws for bad input.
@@ -81,9 +79,6 @@ class Planner {
  private:
   PlannerParams params_;
 };
-
-// Empty when the parameters are usable, else what is wrong with them.
-std::string validate(const PlannerParams& params);
 
 // The request checks alone: kOk with an empty message when the planners may run.
 PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal);

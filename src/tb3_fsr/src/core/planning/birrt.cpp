@@ -62,32 +62,36 @@ int connect(RRTTree& tree, const Point2D& target, double max_edge, const MotionC
     const double d = planarDistance(p, target);
     if (d <= max_edge) return check.isValid(p, target) ? from : -1;
     const Point2D q{p.x + (target.x - p.x) * max_edge / d, p.y + (target.y - p.y) * max_edge / d};
-    if (!check.isValid(p, q) || std::chrono::steady_clock::now() > deadline) return -1;
+    if (!check.isValid(p, q) || expired(deadline)) return -1;
     from = addNode(tree, q, from);
   }
 }
 
 }  // namespace
 
+std::string validate(const BiRRTParams& p) {
+  if (p.tree_size < 1 || p.connections < 1) return "tree_size and connections must be >= 1";
+  if (!(p.step > 0.0) || !(p.max_connect_edge > 0.0)) return "step and max_connect_edge must be > 0";
+  return {};
+}
+
 BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Point2D& goal,
-                      const BiRRTParams& params, Deadline deadline) {
-  if (params.tree_size < 1 || !(params.step > 0.0) || !(params.max_connect_edge > 0.0) || params.connections < 1) {
-    throw std::invalid_argument("birrt: tree_size, step, max_connect_edge and connections must be positive");
-  }
+                      const BiRRTParams& params, uint64_t seed, Deadline deadline) {
+  if (const std::string why = validate(params); !why.empty()) throw std::invalid_argument("birrt: " + why);
   const Costmap& costmap = check.costmap();
-  Sampler sampler(params.seed, costmap.freeMin(), costmap.freeMax());
+  Sampler sampler(seed, costmap.freeMin(), costmap.freeMax());
   BiRRTResult r;
   addNode(r.start_tree, start, -1);
   addNode(r.goal_tree, goal, -1);
   // The clock is read every 16th iteration: a read costs about as much as an extension.
   int iteration = 0;
-  auto expired = [&] { return ++iteration % 16 == 0 && std::chrono::steady_clock::now() > deadline; };
+  auto timeUp = [&] { return ++iteration % 16 == 0 && expired(deadline); };
 
   // Phase 1: both trees to tree_size nodes.
   int added = -1;
   for (RRTTree* tree : {&r.start_tree, &r.goal_tree}) {
     while (static_cast<int>(tree->nodes.size()) < params.tree_size) {
-      if (expired()) {
+      if (timeUp()) {
         r.timed_out = true;
         return r;
       }
@@ -98,7 +102,7 @@ BiRRTResult growBiRRT(const MotionCheck& check, const Point2D& start, const Poin
   // Phase 2: alternate which tree explores and which one connects greedily.
   bool start_explores = true;
   while (static_cast<int>(r.connections.size()) < params.connections) {
-    if (expired()) {
+    if (timeUp()) {
       r.timed_out = true;
       break;
     }

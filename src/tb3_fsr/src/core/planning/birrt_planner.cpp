@@ -15,9 +15,16 @@ std::vector<Segment> treeSegments(const RRTTree& tree) {
 
 }  // namespace
 
+std::string validate(const BiRRTPipelineParams& p) {
+  if (!(p.shortcut_spacing >= 0.0) || !(p.roadmap_link_radius >= 0.0)) {
+    return "shortcut_spacing and roadmap_link_radius must be >= 0";
+  }
+  return validate(p.trees);
+}
+
 PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal,
                                Deadline deadline) {
-  const BiRRTResult trees = growBiRRT(check, start, goal, params().birrt, deadline);
+  const BiRRTResult trees = growBiRRT(check, start, goal, pipeline_.trees, params().seed, deadline);
   PlanResult r;
   r.nodes = trees.nodeCount();
   if (params().debug) {
@@ -32,14 +39,14 @@ PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, c
     r.message = "the trees did not connect within the time budget";
     return r;
   }
-  const Roadmap graph = buildRoadmap(trees, params().roadmap_link_radius);
+  const Roadmap graph = buildRoadmap(trees, pipeline_.roadmap_link_radius);
   const int goal_id = static_cast<int>(trees.start_tree.nodes.size());
   const AStarResult search = aStar(graph, 0, goal_id, true, [&](int a, int b) {
     return check.isValid(graph.vertex(a), graph.vertex(b));
   });
   std::vector<Point2D> route;
   for (int v : search.route) route.push_back(graph.vertex(v));
-  r.path = params().shortcut ? shortcutPath(route, check, params().shortcut_spacing) : route;
+  r.path = pipeline_.shortcut ? shortcutPath(route, check, pipeline_.shortcut_spacing) : route;
   if (params().debug) r.debug.route = std::move(route);
   r.status = PlanStatus::kOk;
   return r;

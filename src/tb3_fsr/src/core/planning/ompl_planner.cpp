@@ -57,21 +57,19 @@ class GridMotionValidator : public ob::MotionValidator {
 
 }  // namespace
 
-OmplPlanner::OmplPlanner(Kind kind, const PlannerParams& params) : Planner(params), kind_(kind) {
-  static std::once_flag once;
-  std::call_once(once, [&params] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(params.birrt.seed));
-  });
+std::string validate(const OmplParams& p) {
+  if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
+  if (!(p.range > 0.0)) return "ompl_range must be > 0";
+  return {};
 }
 
-std::string OmplPlanner::name() const {
-  switch (kind_) {
-    case Kind::kRRTConnect: return "ompl_rrtconnect";
-    case Kind::kRRTStar: return "ompl_rrtstar";
-    case Kind::kPRMStar: return "ompl_prmstar";
-  }
-  return "ompl";
+OmplPlanner::OmplPlanner(Kind kind, const PlannerParams& common, const OmplParams& params)
+    : Planner(common), kind_(kind), ompl_(params) {
+  static std::once_flag once;
+  std::call_once(once, [&common] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(common.seed));
+  });
 }
 
 PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal, Deadline deadline) {
@@ -97,14 +95,14 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   switch (kind_) {
     case Kind::kRRTConnect: {
       auto p = std::make_shared<og::RRTConnect>(si);
-      p->setRange(params().ompl_range);
+      p->setRange(ompl_.range);
       ss.setPlanner(p);
       anytime = false;
       break;
     }
     case Kind::kRRTStar: {
       auto p = std::make_shared<og::RRTstar>(si);
-      p->setRange(params().ompl_range);
+      p->setRange(ompl_.range);
       ss.setPlanner(p);
       break;
     }
@@ -113,9 +111,9 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
       break;
   }
   ss.setup();
-  const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+  const double left = secondsLeft(deadline);
   // Anytime planners improve until their fixed budget; RRTConnect stops at its first solution.
-  const double budget = anytime ? std::min(left, params().anytime_budget) : left;
+  const double budget = anytime ? std::min(left, ompl_.anytime_budget) : left;
   const ob::PlannerStatus solved = ss.solve(std::max(budget, 0.0));
 
   PlanResult r;

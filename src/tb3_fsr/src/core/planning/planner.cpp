@@ -42,14 +42,7 @@ const char* statusName(PlanStatus status) {
 
 std::string validate(const PlannerParams& p) {
   if (!(p.time_budget > 0.0)) return "time_budget must be > 0";
-  if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
-  if (!(p.ompl_range > 0.0)) return "ompl_range must be > 0";
-  if (!(p.shortcut_spacing >= 0.0) || !(p.roadmap_link_radius >= 0.0)) {
-    return "shortcut_spacing and roadmap_link_radius must be >= 0";
-  }
-  if (p.birrt.tree_size < 1 || p.birrt.connections < 1) return "tree_size and connections must be >= 1";
-  if (!(p.birrt.step > 0.0) || !(p.birrt.max_connect_edge > 0.0)) return "step and max_connect_edge must be > 0";
-  return "";
+  return {};
 }
 
 PlanResult checkRequest(const Costmap& costmap, const Point2D& start, const Point2D& goal) {
@@ -79,10 +72,8 @@ PlanResult Planner::plan(const Costmap& costmap, const Point2D& start, const Poi
   const auto begin = std::chrono::steady_clock::now();
   PlanResult r = checkRequest(costmap, start, goal);
   if (r.ok()) {
-    const auto deadline = begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                      std::chrono::duration<double>(params_.time_budget));
     try {
-      r = solve(MotionCheck(costmap, start), start, goal, deadline);
+      r = solve(MotionCheck(costmap, start), start, goal, deadlineAfter(begin, params_.time_budget));
     } catch (const std::exception& e) {
       r = failure(PlanStatus::kInvalidRequest, std::string("planner parameters rejected: ") + e.what());
     }
