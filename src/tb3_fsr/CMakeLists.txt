@@ -77,6 +77,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/test_burger.cpp
     test/test_pose.cpp
+    test/test_path.cpp
     test/test_kinematics.cpp
     test/test_limits.cpp
     test/test_map_io.cpp

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 
-#include "tb3_fsr/tools/closed_loop.h"
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/tools/closed_loop.h"
 
 using namespace tb3_fsr;
 
@@ -17,20 +17,10 @@ namespace {
 constexpr double kDt = 0.01;
 constexpr double kDeg = M_PI / 180.0;
 
-// A plan as /plan carries it: intermediate yaws along the arriving segment, last = goal yaw.
-std::vector<Pose2D> makePlan(const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
-  std::vector<Pose2D> plan;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    double yaw = i == 0 ? start_yaw : std::atan2(v[i].y - v[i - 1].y, v[i].x - v[i - 1].x);
-    if (i + 1 == v.size()) yaw = goal_yaw;
-    plan.push_back({v[i].x, v[i].y, yaw});
-  }
-  return plan;
-}
-
-std::vector<Pose2D> lPath() { return makePlan({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
+// Plans as /plan carries them (planPoses).
+std::vector<Pose2D> lPath() { return planPoses({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
 std::vector<Pose2D> polyline() {
-  return makePlan({{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}, {4.3, -0.3}}, 0.5, -2.5);
+  return planPoses({{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}, {4.3, -0.3}}, 0.5, -2.5);
 }
 
 void expectGoalReached(const ClosedLoopResult& r, double max_cross_track = 0.05) {
@@ -83,7 +73,7 @@ TEST(WaypointPosture, SeedGainsReachTheGoalSlowly) {
 
 TEST(IoLinearizationTracking, TracksAStraightLine) {
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
   double max_b_error = 0.0;
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 60.0, [&](const ClosedLoopStep& s) {
     if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
@@ -191,7 +181,7 @@ TEST(PathController, EmptyPlanStopsAndNewPlanReplacesTheOld) {
   EXPECT_EQ(stop.command.v, 0.0);
   EXPECT_FALSE(c.step(pose, 3.02).publish);
   // A new plan from where the robot is replaces the old one and is driven to its own goal.
-  const std::vector<Pose2D> back = makePlan({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
+  const std::vector<Pose2D> back = planPoses({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
   const ClosedLoopResult r = runClosedLoop(c, back, pose, kDt, 60.0);
   expectGoalReached(r);
   EXPECT_NEAR(r.final_pose.x, 0.0, 0.005);
@@ -205,7 +195,7 @@ TEST(PathController, FinalApproachTimeoutFails) {
   WaypointParams wp;
   wp.gains = kSeedPostureGains;
   WaypointPostureController c(common, wp);
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {0.5, 0.0}}, 0.0, M_PI / 2);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {0.5, 0.0}}, 0.0, M_PI / 2);
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 300.0);
   EXPECT_EQ(r.state, ControllerState::kFailed);
   EXPECT_NE(r.message.find("final approach timed out"), std::string::npos) << r.message;
@@ -215,7 +205,7 @@ TEST(PathController, FinalApproachTimeoutFails) {
 
 TEST(PathController, StalePoseStopsTheReferenceClock) {
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
   c.setPlan(plan, plan.front(), 0.0);
   Pose2D pose = plan.front();
   ControlOutput out;

@@ -19,6 +19,7 @@
 
 #include "planner_params.h"
 #include "tb3_fsr/PlannerStatus.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
 #include "tb3_fsr/ros/conversions.h"
@@ -154,17 +155,10 @@ class PlannerNode {
     path->header.frame_id = global_frame_;
     path->header.stamp = stamp;
     path->poses.clear();
-    for (size_t i = 0; i < r.path.size(); ++i) {
-      // Pose 0 keeps the robot's yaw, the others the yaw of the segment arriving there, the last the goal's.
-      double yaw = start.theta;
-      if (i + 1 == r.path.size()) {
-        yaw = goal.theta;
-      } else if (i > 0) {
-        yaw = std::atan2(r.path[i].y - r.path[i - 1].y, r.path[i].x - r.path[i - 1].x);
-      }
+    for (const Pose2D& p : planPoses(r.path, start.theta, goal.theta)) {
       geometry_msgs::PoseStamped pose;
       pose.header = path->header;
-      pose.pose = toPoseMsg({r.path[i].x, r.path[i].y, normalizeAngle(yaw)});
+      pose.pose = toPoseMsg(p);
       path->poses.push_back(pose);
     }
     publishStatus(r, "", stamp);

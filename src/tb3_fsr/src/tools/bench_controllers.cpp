@@ -14,21 +14,21 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
-#include <random>
-
 #include <yaml-cpp/yaml.h>
 
-#include "tb3_fsr/planning/birrt_planner.h"
-#include "tb3_fsr/tools/closed_loop.h"
-#include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/common/limits.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/posture_regulation.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/planning/birrt_planner.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/tools/closed_loop.h"
 
 using namespace tb3_fsr;
 
@@ -39,20 +39,13 @@ constexpr double kDeg = M_PI / 180.0;
 
 struct Route {
   std::string name;
-  std::vector<Pose2D> plan;  // pose 0 = start; intermediate yaws = arriving segment; last = goal yaw
+  std::vector<Pose2D> plan;  // planPoses: pose 0 = start; intermediate yaws = arriving segment; last = goal yaw
   const Costmap* costmap = nullptr;  // the map it was planned on, for the clearance
 };
 
-// Builds a plan the way /plan carries it from vertices, a start yaw and a goal yaw.
+// A plan the way /plan carries it from vertices, a start yaw and a goal yaw.
 Route makeRoute(const std::string& name, const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
-  Route r{name, {}};
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    double yaw = start_yaw;
-    if (i > 0) yaw = std::atan2(v[i].y - v[i - 1].y, v[i].x - v[i - 1].x);
-    if (i + 1 == v.size()) yaw = goal_yaw;
-    r.plan.push_back({v[i].x, v[i].y, yaw});
-  }
-  return r;
+  return {name, planPoses(v, start_yaw, goal_yaw)};
 }
 
 // Routes like BiRRT + A* + shortcut ones on the bookstore (about 10 m x 10 m, aisles between shelves).

@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "tb3_fsr/tools/closed_loop.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/tools/closed_loop.h"
 
 namespace {
 
@@ -28,16 +29,11 @@ constexpr double kMaxTime = 1200.0;   // s of simulated driving before giving up
   std::exit(1);
 }
 
-// Pose 0 is the start; every later vertex carries the yaw of the segment arriving at it, the last the goal yaw.
-std::vector<Pose2D> planFromVertices(const std::vector<double>& xy, double start_yaw, double goal_yaw) {
-  std::vector<Pose2D> plan;
-  for (size_t i = 0; i + 1 < xy.size(); i += 2) {
-    Pose2D p{xy[i], xy[i + 1], start_yaw};
-    if (!plan.empty()) p.theta = std::atan2(p.y - plan.back().y, p.x - plan.back().x);
-    plan.push_back(p);
-  }
-  plan.back().theta = goal_yaw;
-  return plan;
+// The vertices of "x0 y0 x1 y1 ...".
+std::vector<tb3_fsr::Point2D> vertices(const std::vector<double>& xy) {
+  std::vector<tb3_fsr::Point2D> out;
+  for (size_t i = 0; i + 1 < xy.size(); i += 2) out.push_back({xy[i], xy[i + 1]});
+  return out;
 }
 
 std::unique_ptr<tb3_fsr::PathController> makeController(const std::string& name) {
@@ -71,7 +67,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const Pose2D start{v[0], v[1], v[2]};
-    const std::vector<Pose2D> plan = planFromVertices({v.begin() + 4, v.end()}, v[2], v[3]);
+    const std::vector<Pose2D> plan = tb3_fsr::planPoses(vertices({v.begin() + 4, v.end()}), v[2], v[3]);
     auto controller = makeController(controller_name);
     const tb3_fsr::ClosedLoopResult r = tb3_fsr::runClosedLoop(*controller, plan, start, kDt, kMaxTime);
     const bool reached = r.state == tb3_fsr::ControllerState::kGoalReached;

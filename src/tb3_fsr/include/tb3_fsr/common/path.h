@@ -8,6 +8,11 @@
 
 namespace tb3_fsr {
 
+// The /plan rule: the plan through the route's sparse vertices. Pose 0 is the start with start_yaw, every
+// intermediate pose carries the yaw of the segment arriving at it (the robot arrives heading that way and
+// turns on the spot towards the next), the last the goal yaw; yaws normalised to (-pi, pi]. Empty for no vertex.
+std::vector<Pose2D> planPoses(const std::vector<Point2D>& vertices, double start_yaw, double goal_yaw);
+
 // The poses a controller drives to: every pose but the start (pose 0), or the only pose of a one-pose plan.
 std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan);
 

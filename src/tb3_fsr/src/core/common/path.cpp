@@ -1,9 +1,25 @@
 #include "tb3_fsr/common/path.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tb3_fsr {
+
+std::vector<Pose2D> planPoses(const std::vector<Point2D>& vertices, double start_yaw, double goal_yaw) {
+  std::vector<Pose2D> plan;
+  plan.reserve(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    double yaw = start_yaw;
+    if (i + 1 == vertices.size()) {
+      yaw = goal_yaw;
+    } else if (i > 0) {
+      yaw = std::atan2(vertices[i].y - vertices[i - 1].y, vertices[i].x - vertices[i - 1].x);
+    }
+    plan.push_back({vertices[i].x, vertices[i].y, normalizeAngle(yaw)});
+  }
+  return plan;
+}
 
 std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan) {
   if (plan.size() <= 1) return plan;
