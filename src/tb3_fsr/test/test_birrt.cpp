@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "planning_test_util.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/planning/astar.h"
 #include "tb3_fsr/planning/birrt_planner.h"
 #include "tb3_fsr/planning/shortcut.h"

@@ -45,7 +45,9 @@ class MapIoTest : public ::testing::Test {
     } catch (const MapLoadError& e) {
       EXPECT_EQ(e.field(), field) << e.what();
       EXPECT_NE(std::string(e.what()).find(yaml_path), std::string::npos) << e.what();
-      if (!field.empty()) EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      if (!field.empty()) {
+        EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      }
     }
   }
 

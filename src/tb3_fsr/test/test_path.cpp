@@ -36,6 +36,6 @@ TEST(Path, TargetsAndRoute) {
   ASSERT_EQ(targets.size(), 2u);
   EXPECT_EQ(targets[0].x, 3.0);
   const std::vector<Point2D> route = routeFrom({0.0, 0.0, 0.0}, targets);
-  EXPECT_DOUBLE_EQ(polylineLength(route), 7.0);
+  EXPECT_DOUBLE_EQ(pathLength(route), 7.0);
   EXPECT_DOUBLE_EQ(distanceToPolyline({1.0, 1.0}, route), 1.0);
 }

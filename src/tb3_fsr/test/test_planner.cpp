@@ -6,10 +6,10 @@
 #include <sys/stat.h>
 
 #include "planning_test_util.h"
-#include "tb3_fsr/tools/grid_search.h"
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/planning/planner_factory.h"
-#include "tb3_fsr/planning/shortcut.h"
+#include "tb3_fsr/tools/grid_search.h"
 
 namespace tb3_fsr {
 namespace {

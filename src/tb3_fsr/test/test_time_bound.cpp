@@ -36,7 +36,7 @@ TEST(Path, TargetsRouteAndDistance) {
   EXPECT_TRUE(planTargets({}).empty());
   const std::vector<Point2D> route = routeFrom({0.1, 0.0, 2.0}, targets);
   ASSERT_EQ(route.size(), 3u);
-  EXPECT_NEAR(polylineLength(route), 1.9, 1e-12);
+  EXPECT_NEAR(pathLength(route), 1.9, 1e-12);
   EXPECT_NEAR(distanceToPolyline({0.5, 0.2}, route), 0.2, 1e-12);
   EXPECT_NEAR(distanceToPolyline({1.3, 0.5}, route), 0.3, 1e-12);
   EXPECT_NEAR(distanceToPolyline({2.0, 2.0}, route), std::sqrt(2.0), 1e-12);

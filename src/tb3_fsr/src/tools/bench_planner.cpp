@@ -15,11 +15,12 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/random.h"
 #include "tb3_fsr/planning/birrt_planner.h"
 #include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/tools/grid_search.h"
-#include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/grid_search.h"
 #include "tb3_fsr/tools/random_obstacle_map.h"
 
 namespace {
@@ -59,11 +60,11 @@ bool fileExists(const std::string& path) {
 
 std::vector<Query> makeQueries(const Costmap& costmap, int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   const OccupancyGrid& g = costmap.grid();
   auto randomFree = [&] {
     while (true) {
-      const Point2D p{g.origin.x + unit() * g.width * g.resolution, g.origin.y + unit() * g.height * g.resolution};
+      const Point2D p{g.origin.x + uniform01(rng) * g.width * g.resolution,
+                      g.origin.y + uniform01(rng) * g.height * g.resolution};
       if (costmap.isFree(p)) return p;
     }
   };

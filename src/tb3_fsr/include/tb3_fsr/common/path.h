@@ -19,7 +19,8 @@ std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan);
 // Positions of `start` followed by the targets: the route the wheel-axle centre is meant to follow.
 std::vector<Point2D> routeFrom(const Pose2D& start, const std::vector<Pose2D>& targets);
 
-double polylineLength(const std::vector<Point2D>& polyline);
+// Sum of the segment lengths (m): of a planned path, a route, any polyline.
+double pathLength(const std::vector<Point2D>& path);
 
 // Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
 double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);

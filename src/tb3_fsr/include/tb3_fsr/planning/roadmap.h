@@ -12,13 +12,6 @@
 
 namespace tb3_fsr {
 
-// distance() without std::hypot's overflow care, which costs more than the rest of a roadmap search on
-// planar map coordinates.
-inline double planarDistance(const Point2D& a, const Point2D& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  return std::sqrt(dx * dx + dy * dy);
-}
-
 class Roadmap {
  public:
   struct Edge {

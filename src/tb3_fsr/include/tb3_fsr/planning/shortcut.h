@@ -16,6 +16,4 @@ std::vector<Point2D> shortcutPath(const std::vector<Point2D>& path, const Motion
 // each other. For routes whose points are close together (a grid path, a resampled route).
 std::vector<Point2D> stringPull(const std::vector<Point2D>& path, const MotionCheck& check);
 
-double pathLength(const std::vector<Point2D>& path);
-
 }  // namespace tb3_fsr

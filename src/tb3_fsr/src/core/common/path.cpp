@@ -32,9 +32,9 @@ std::vector<Point2D> routeFrom(const Pose2D& start, const std::vector<Pose2D>& t
   return route;
 }
 
-double polylineLength(const std::vector<Point2D>& polyline) {
+double pathLength(const std::vector<Point2D>& path) {
   double length = 0.0;
-  for (std::size_t i = 1; i < polyline.size(); ++i) length += distance(polyline[i - 1], polyline[i]);
+  for (std::size_t i = 1; i < path.size(); ++i) length += distance(path[i - 1], path[i]);
   return length;
 }
 

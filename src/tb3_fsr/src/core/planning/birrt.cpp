@@ -1,8 +1,9 @@
 #include "tb3_fsr/planning/birrt.h"
 
 #include <limits>
-#include <random>
 #include <stdexcept>
+
+#include "tb3_fsr/common/random.h"
 
 namespace tb3_fsr {
 
@@ -10,15 +11,13 @@ namespace {
 
 enum class ExtendStatus { kTrapped, kAdvanced, kReached };
 
-// mt19937_64's output sequence is fixed by the standard; the conversion to [0, 1) is done here so that
-// the same seed gives the same samples with any standard library.
+// The same seed gives the same samples with any standard library (common/random.h).
 class Sampler {
  public:
   Sampler(uint64_t seed, const Point2D& lo, const Point2D& hi) : rng_(seed), lo_(lo), hi_(hi) {}
-  Point2D sample() { return {lo_.x + unit() * (hi_.x - lo_.x), lo_.y + unit() * (hi_.y - lo_.y)}; }
+  Point2D sample() { return {uniform(rng_, lo_.x, hi_.x), uniform(rng_, lo_.y, hi_.y)}; }
 
  private:
-  double unit() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
   std::mt19937_64 rng_;
   Point2D lo_, hi_;
 };

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "tb3_fsr/planning/shortcut.h"
+#include "tb3_fsr/common/path.h"
 
 namespace tb3_fsr {
 

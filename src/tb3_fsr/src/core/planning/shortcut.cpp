@@ -110,10 +110,4 @@ std::vector<Point2D> stringPull(const std::vector<Point2D>& path, const MotionCh
   return farthestVisible(pullForward(path, check), check);
 }
 
-double pathLength(const std::vector<Point2D>& path) {
-  double length = 0.0;
-  for (size_t i = 1; i < path.size(); ++i) length += distance(path[i - 1], path[i]);
-  return length;
-}
-
 }  // namespace tb3_fsr

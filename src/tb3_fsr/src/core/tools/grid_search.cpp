@@ -1,10 +1,9 @@
 #include "tb3_fsr/tools/grid_search.h"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <queue>
 
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/planning/best_first_search.h"
 #include "tb3_fsr/planning/shortcut.h"
 
 namespace tb3_fsr {
@@ -17,28 +16,15 @@ GridSearchResult searchGrid16(const MotionCheck& check, const Point2D& start, co
   GridSearchResult result;
   const Cell s = costmap.cellOf(start), t = costmap.cellOf(goal);
   if (!grid.contains(s) || !grid.contains(t) || !check.isValid(start) || !check.isValid(goal)) return result;
-  const size_t n = grid.data.size();
-  const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> g(n, inf);
-  std::vector<int> parent(n, -1);
-  std::vector<uint8_t> closed(n, 0);
   const double res = grid.resolution;
   auto h = [&](int x, int y) {
     const double dx = x - t.x, dy = y - t.y;
     return std::sqrt(dx * dx + dy * dy) * res;
   };
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const int si = grid.index(s), ti = grid.index(t);
-  g[si] = 0.0f;
-  open.push({h(s.x, s.y), si});
-  while (!open.empty()) {
-    const int i = open.top().second;
-    open.pop();
-    if (closed[i]) continue;
-    closed[i] = 1;
-    ++result.expanded;
-    if (i == ti) break;
+  // Float costs: one per cell, on maps of millions of cells.
+  BestFirstSearch<float> search(grid.data.size(), si, h(s.x, s.y));
+  for (int i; (i = search.next()) >= 0 && i != ti;) {
     const Cell c{i % grid.width, i / grid.width};
     // The start cell's moves leave from the start point itself (it may escape the inflation).
     const Point2D from = i == si ? start : costmap.grid().cellToWorld(c);
@@ -46,19 +32,16 @@ GridSearchResult searchGrid16(const MotionCheck& check, const Point2D& start, co
       const Cell nb{c.x + m[0], c.y + m[1]};
       if (!grid.contains(nb)) continue;
       const int j = grid.index(nb);
-      if (closed[j]) continue;
-      const float candidate = g[i] + static_cast<float>(std::sqrt(m[0] * m[0] + m[1] * m[1]) * res);
-      if (candidate >= g[j]) continue;
+      if (search.closed(j)) continue;
+      const float candidate = search.cost(i) + static_cast<float>(std::sqrt(m[0] * m[0] + m[1] * m[1]) * res);
+      if (candidate >= search.cost(j)) continue;
       if (!check.isValid(from, grid.cellToWorld(nb))) continue;
-      g[j] = candidate;
-      parent[j] = i;
-      open.push({candidate + h(nb.x, nb.y), j});
+      search.improve(j, i, candidate, h(nb.x, nb.y));
     }
   }
-  if (g[ti] == inf) return result;
-  std::vector<int> cells;
-  for (int i = ti; i != -1; i = parent[i]) cells.push_back(i);
-  std::reverse(cells.begin(), cells.end());
+  result.expanded = search.expanded();
+  const std::vector<int> cells = search.route(ti);
+  if (cells.empty()) return result;
   result.grid_path.push_back(start);
   for (size_t k = 1; k + 1 < cells.size(); ++k) {
     result.grid_path.push_back(grid.cellToWorld(Cell{cells[k] % grid.width, cells[k] / grid.width}));

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+
+#include "tb3_fsr/common/random.h"
 
 namespace tb3_fsr {
 
@@ -13,10 +14,9 @@ OccupancyGrid randomObstacleMap(const RandomObstacleMapParams& p) {
     grid.at({i, 0}) = grid.at({i, n - 1}) = grid.at({0, i}) = grid.at({n - 1, i}) = OccupancyGrid::kOccupied;
   }
   std::mt19937_64 rng(p.seed);
-  auto uniform = [&rng](double lo, double hi) { return lo + static_cast<double>(rng() >> 11) * 0x1.0p-53 * (hi - lo); };
   for (int k = 0; k < p.obstacles; ++k) {
-    const double cx = uniform(0.0, p.size), cy = uniform(0.0, p.size);
-    const double ex = uniform(p.min_extent, p.max_extent), ey = uniform(p.min_extent, p.max_extent);
+    const double cx = uniform(rng, 0.0, p.size), cy = uniform(rng, 0.0, p.size);
+    const double ex = uniform(rng, p.min_extent, p.max_extent), ey = uniform(rng, p.min_extent, p.max_extent);
     const bool disc = k % 2 == 1;
     const double half_x = ex / 2, half_y = disc ? ex / 2 : ey / 2;
     const int x0 = std::max(0, static_cast<int>((cx - half_x) / p.resolution));
