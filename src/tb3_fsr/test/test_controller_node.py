@@ -14,15 +14,12 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from nav_msgs.msg import Odometry, Path
 
+from tb3_fsr.burger import load_burger
 from tb3_fsr.msg import ControllerStatus
+from tb3_fsr.orientation import set_yaw
 
 PKG = "tb3_fsr"
-MAX_V, MAX_W, MAX_RIM, HALF_TRACK = 0.22, 2.84, 0.2272, 0.08
-
-
-def yaw_quaternion(msg_q, yaw):
-    msg_q.z = math.sin(yaw / 2.0)
-    msg_q.w = math.cos(yaw / 2.0)
+BURGER = load_burger()
 
 
 def arc(x, y, th, v, w, dt):
@@ -68,7 +65,7 @@ class FakeBase:
             t.header.frame_id = "map"
             t.child_frame_id = "base_footprint"
             t.transform.translation.x, t.transform.translation.y = self.x, self.y
-            yaw_quaternion(t.transform.rotation, self.th)
+            set_yaw(t.transform.rotation, self.th)
             o = Odometry()
             o.header.stamp = now
             o.header.frame_id = "odom"
@@ -131,7 +128,7 @@ class ControllerNodeTest(unittest.TestCase):
                 yaw = math.atan2(y - pts[i - 1][1], x - pts[i - 1][0])
             if i == len(pts) - 1:
                 yaw = goal_yaw
-            yaw_quaternion(p.pose.orientation, yaw)
+            set_yaw(p.pose.orientation, yaw)
             msg.poses.append(p)
         self.plan_pub.publish(msg)
         return msg
@@ -139,9 +136,9 @@ class ControllerNodeTest(unittest.TestCase):
     def check_commands(self, commands):
         for _, v, w in commands:
             self.assertTrue(math.isfinite(v) and math.isfinite(w))
-            self.assertLessEqual(abs(v), MAX_V + 1e-9)
-            self.assertLessEqual(abs(w), MAX_W + 1e-9)
-            self.assertLessEqual(abs(v) + HALF_TRACK * abs(w), MAX_RIM + 1e-9)
+            self.assertLessEqual(abs(v), BURGER.max_linear + 1e-9)
+            self.assertLessEqual(abs(w), BURGER.max_angular + 1e-9)
+            self.assertLessEqual(BURGER.wheel_rim_speed(v, w), BURGER.max_wheel_rim + 1e-9)
 
     def test_1_goal_reached_then_one_zero_and_silence(self):
         self.assertEqual(self.wait_state([ControllerStatus.IDLE], 5.0).state, ControllerStatus.IDLE)
@@ -149,7 +146,7 @@ class ControllerNodeTest(unittest.TestCase):
         msg = self.plan([(0.3, 0.0)], math.pi / 2)
         st = self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
         self.assertEqual(st.plan_stamp, msg.header.stamp)
-        self.assertGreater(st.lower_bound_time, 0.3 / MAX_V)
+        self.assertGreater(st.lower_bound_time, 0.3 / BURGER.max_linear)
         st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
         self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
         self.assertGreater(st.steps, 0)

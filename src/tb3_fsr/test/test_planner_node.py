@@ -16,14 +16,8 @@ from geometry_msgs.msg import PoseStamped, TransformStamped
 from nav_msgs.msg import OccupancyGrid, Path
 from nav_msgs.srv import GetPlan
 from tb3_fsr.msg import PlannerStatus
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def angle_diff(a, b):
-    return math.atan2(math.sin(a - b), math.cos(a - b))
+from tb3_fsr.orientation import set_yaw, yaw_of
+from tb3_fsr.planar import angle_diff
 
 
 class Grid(object):
@@ -112,7 +106,7 @@ class PlannerNodeTest(unittest.TestCase):
         goal.header.frame_id = "map"
         goal.header.stamp = rospy.Time.now()
         goal.pose.position.x, goal.pose.position.y = x, y
-        goal.pose.orientation.z, goal.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        set_yaw(goal.pose.orientation, yaw)
         self.goal_pub.publish(goal)
 
     def check_path(self, path, start, start_yaw, goal, goal_yaw):
@@ -147,7 +141,7 @@ class PlannerNodeTest(unittest.TestCase):
         t.header.stamp = rospy.Time.now()
         t.header.frame_id, t.child_frame_id = "map", "base_footprint"
         t.transform.translation.x, t.transform.translation.y = start
-        t.transform.rotation.z, t.transform.rotation.w = math.sin(start_yaw / 2), math.cos(start_yaw / 2)
+        set_yaw(t.transform.rotation, start_yaw)
         broadcaster.sendTransform(t)
         self.assertTrue(self.wait_for(lambda: self.goal_pub.get_num_connections() > 0, 10.0), "planner not subscribed")
         rospy.sleep(0.5)  # let the planner's tf listener receive the static transform

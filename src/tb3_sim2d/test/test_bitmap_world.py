@@ -12,6 +12,9 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 
+from tb3_fsr.burger import load_burger
+from tb3_fsr.orientation import set_yaw
+
 LASER_X = -0.032  # base_scan behind base_footprint (Burger URDF)
 
 
@@ -35,14 +38,14 @@ class BitmapWorldTest(unittest.TestCase):
 
     def test_scan_and_contact_on_the_bitmap(self):
         x, y, yaw = (rospy.get_param("~" + k) for k in ("x", "y", "yaw"))
-        radius = rospy.get_param("~radius")
+        radius = load_burger().radius  # what sim2d.launch loads from burger.yaml
         pub = rospy.Publisher("initialpose", PoseWithCovarianceStamped, queue_size=1)
         while pub.get_num_connections() == 0:
             rospy.sleep(0.01)
         msg = PoseWithCovarianceStamped()
         msg.header.frame_id = "map"
         msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
-        msg.pose.pose.orientation.z, msg.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        set_yaw(msg.pose.pose.orientation, yaw)
         pub.publish(msg)
         rospy.sleep(0.5)
         self.assertAlmostEqual(self.truth.position.x, x, places=6)

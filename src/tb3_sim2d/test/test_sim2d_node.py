@@ -16,9 +16,8 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
 
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+from tb3_fsr.burger import load_burger
+from tb3_fsr.orientation import set_yaw, yaw_of
 
 
 class Sim2dNodeTest(unittest.TestCase):
@@ -42,7 +41,7 @@ class Sim2dNodeTest(unittest.TestCase):
         while not rospy.is_shutdown() and rospy.Time.now().is_zero():
             rospy.sleep(0.01)
         cls.wall_x = rospy.get_param("~wall_x")
-        cls.radius = rospy.get_param("~radius")
+        cls.radius = load_burger().radius  # what sim2d.launch loads from burger.yaml
 
     @classmethod
     def on_odom(cls, msg):
@@ -87,7 +86,7 @@ class Sim2dNodeTest(unittest.TestCase):
         msg.header.frame_id = "map"
         msg.header.stamp = rospy.Time.now()
         msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
-        msg.pose.pose.orientation.z, msg.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        set_yaw(msg.pose.pose.orientation, yaw)
         while self.initial.get_num_connections() == 0:
             rospy.sleep(0.01)
         self.initial.publish(msg)

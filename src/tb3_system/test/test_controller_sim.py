@@ -13,14 +13,12 @@ from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Bool
 
+from tb3_fsr.burger import load_burger
 from tb3_fsr.msg import ControllerStatus
+from tb3_fsr.orientation import set_yaw, yaw_of
 
 PKG = "tb3_system"
-MAX_V, MAX_W, MAX_RIM, HALF_TRACK = 0.22, 2.84, 0.2272, 0.08
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+BURGER = load_burger()
 
 
 class ControllerSimTest(unittest.TestCase):
@@ -91,7 +89,7 @@ class ControllerSimTest(unittest.TestCase):
             yaw = yaw_of(p0.orientation) if i == 0 else math.atan2(y - pts[i - 1][1], x - pts[i - 1][0])
             if i == len(pts) - 1:
                 yaw = goal_yaw
-            p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+            set_yaw(p.pose.orientation, yaw)
             plan.poses.append(p)
         self.plan_pub.publish(plan)
 
@@ -116,9 +114,9 @@ class ControllerSimTest(unittest.TestCase):
         self.assertGreater(len(commands), 100)
         for _, v, w in commands:
             self.assertTrue(math.isfinite(v) and math.isfinite(w))
-            self.assertLessEqual(abs(v), MAX_V + 1e-9)
-            self.assertLessEqual(abs(w), MAX_W + 1e-9)
-            self.assertLessEqual(abs(v) + HALF_TRACK * abs(w), MAX_RIM + 1e-9)
+            self.assertLessEqual(abs(v), BURGER.max_linear + 1e-9)
+            self.assertLessEqual(abs(w), BURGER.max_angular + 1e-9)
+            self.assertLessEqual(BURGER.wheel_rim_speed(v, w), BURGER.max_wheel_rim + 1e-9)
         self.assertEqual(commands[-1][1:], (0.0, 0.0))
         self.assertEqual([c for c in commands if c[0] > t_end + 0.1], [], "silent after GOAL_REACHED")
 

@@ -10,3 +10,9 @@ def yaw_of(q):
 def quaternion_from_yaw(yaw):
     """(x, y, z, w) of a rotation by yaw about z."""
     return 0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw)
+
+
+def set_yaw(q, yaw):
+    """Sets a geometry_msgs/Quaternion (anything with x, y, z, w) to the rotation by yaw about z; returns it."""
+    q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw)
+    return q

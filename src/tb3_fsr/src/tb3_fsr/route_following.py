@@ -15,7 +15,10 @@ from dataclasses import dataclass
 
 import yaml
 
+from tb3_fsr.burger import load_burger
 from tb3_fsr.planar import angle_diff
+
+_BURGER = load_burger()
 
 
 class RouteError(ValueError):
@@ -47,10 +50,10 @@ def load_route(path):
 
 @dataclass
 class FollowerParams:
-    max_linear: float = 0.22        # m/s
-    max_angular: float = 1.5        # rad/s, below the Burger's 2.84 so scans do not smear in turns
-    max_wheel_rim: float = 0.2272   # m/s
-    wheel_separation: float = 0.160  # m
+    max_linear: float = _BURGER.max_linear              # m/s
+    max_angular: float = 1.5                            # rad/s, below the Burger's so scans do not smear in turns
+    max_wheel_rim: float = _BURGER.max_wheel_rim        # m/s
+    wheel_separation: float = _BURGER.wheel_separation  # m
     k_linear: float = 1.0           # 1/s, speed per metre to the waypoint
     k_angular: float = 2.5          # 1/s, turn rate per radian of heading error
     turn_in_place: float = 0.5      # rad, heading error above which the robot turns on the spot

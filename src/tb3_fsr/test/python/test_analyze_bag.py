@@ -20,6 +20,7 @@ from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
 from tb3_fsr.burger import load_burger  # noqa: E402
+from tb3_fsr.orientation import quaternion_from_yaw  # noqa: E402
 from tb3_fsr.planar import normalize_angle  # noqa: E402
 
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "analyze_bag")
@@ -33,7 +34,7 @@ PLANNING_MS = 12.5
 
 def quat(yaw):
     from geometry_msgs.msg import Quaternion
-    return Quaternion(0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+    return Quaternion(*quaternion_from_yaw(yaw))
 
 
 def stamp(t):
