@@ -41,4 +41,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>rosbash</test_depend>  <!-- rosrun, in test_map_server_cli -->
 </package>

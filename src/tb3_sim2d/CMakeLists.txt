@@ -38,7 +38,8 @@ target_include_directories(tb3_sim2d_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(tb3_sim2d_core tb3_fsr_common ${YAML_CPP_LIBRARIES})
 
 # --- The node: messages, parameters, tf and pacing around the core.
-add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp src/nodes/sim2d_params.cpp)
+add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp src/nodes/sim2d_params.cpp
+  src/nodes/sim2d_markers.cpp)
 target_include_directories(sim2d SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim2d tb3_sim2d_core tb3_fsr_ros ${catkin_LIBRARIES})
 

@@ -32,4 +32,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>

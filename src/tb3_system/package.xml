@@ -20,9 +20,12 @@
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>  <!-- scripts/demo, in test_demo_short -->
   <test_depend>rosbag</test_depend>
+  <test_depend>std_msgs</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>std_srvs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

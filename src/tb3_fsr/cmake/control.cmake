@@ -24,7 +24,7 @@ add_executable(io_linearization src/nodes/io_linearization_node.cpp)
 target_link_libraries(io_linearization tb3_fsr_controller_node)
 
 # --- Benchmark (run by `./run bench`, never by the tests): the closed loop on routes the seed's planner makes.
-add_executable(bench_controllers src/tools/bench_controllers.cpp)
+add_executable(bench_controllers src/tools/bench_controllers.cpp src/tools/bench_routes.cpp)
 target_link_libraries(bench_controllers tb3_fsr_tools ${YAML_CPP_LIBRARIES})
 target_include_directories(bench_controllers PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_compile_definitions(bench_controllers PRIVATE TB3_FSR_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"

@@ -14,20 +14,17 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
+#include "bench_routes.h"
 #include "tb3_fsr/common/limits.h"
 #include "tb3_fsr/common/map_io.h"
-#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/posture_regulation.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
-#include "tb3_fsr/planning/birrt_planner.h"
 #include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/tools/bench_maps.h"
 #include "tb3_fsr/tools/closed_loop.h"
 
 using namespace tb3_fsr;
@@ -36,81 +33,6 @@ namespace {
 
 constexpr double kDt = 0.01;  // the nodes' 100 Hz
 constexpr double kDeg = M_PI / 180.0;
-
-struct Route {
-  std::string name;
-  std::vector<Pose2D> plan;  // planPoses: pose 0 = start; intermediate yaws = arriving segment; last = goal yaw
-  const Costmap* costmap = nullptr;  // the map it was planned on, for the clearance
-};
-
-// A plan the way /plan carries it from vertices, a start yaw and a goal yaw.
-Route makeRoute(const std::string& name, const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
-  return {name, planPoses(v, start_yaw, goal_yaw)};
-}
-
-// Routes like BiRRT + A* + shortcut ones on the bookstore (about 10 m x 10 m, aisles between shelves).
-std::vector<Route> routes() {
-  return {
-      makeRoute("aisle_straight", {{-3.0, -2.0}, {0.5, -2.0}}, 0.0, 0.0),
-      makeRoute("corner_left", {{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, 90 * kDeg),
-      makeRoute("zigzag", {{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}}, 0.0, 0.0),
-      makeRoute("shelf_detour", {{0.0, 0.0}, {0.8, 0.6}, {2.5, 0.6}, {3.2, -0.4}, {4.5, -0.4}}, 90 * kDeg,
-                -90 * kDeg),
-      makeRoute("u_turn", {{0.0, 0.0}, {3.0, 0.0}, {3.0, 1.2}, {0.2, 1.2}}, 0.0, 180 * kDeg),
-      makeRoute("cross_store", {{-4.0, -3.0}, {-2.0, -3.0}, {-1.0, -1.5}, {1.5, -1.5}, {2.0, 1.0}, {3.5, 2.5}},
-                180 * kDeg, 45 * kDeg),
-      makeRoute("short_hop", {{0.0, 0.0}, {0.4, 0.3}}, 0.0, -120 * kDeg),
-  };
-}
-
-// The `plan` CLI's output: one JSON object per line with "path": [[x, y], ...] (JSON is YAML).
-std::vector<Route> loadPlans(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file);
-  std::vector<Route> out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const YAML::Node node = YAML::Load(line);
-    std::vector<Point2D> vertices;
-    for (const YAML::Node& p : node["path"]) vertices.push_back({p[0].as<double>(), p[1].as<double>()});
-    if (vertices.size() < 2) continue;
-    out.push_back(makeRoute("plan_line_" + std::to_string(n), vertices, 0.0, 0.0));
-  }
-  return out;
-}
-
-bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
-
-// Seeded queries between free cells at least 2 m apart, planned with the seed's pipeline.
-std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& label, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(costmap.freeMin().x, costmap.freeMax().x),
-      uy(costmap.freeMin().y, costmap.freeMax().y), yaw(-M_PI, M_PI);
-  auto randomFree = [&] {
-    for (;;) {
-      const Point2D p{ux(rng), uy(rng)};
-      if (costmap.isFree(p)) return p;
-    }
-  };
-  std::vector<Route> out;
-  for (int attempt = 0; static_cast<int>(out.size()) < n && attempt < 20 * n; ++attempt) {
-    const Point2D start = randomFree(), goal = randomFree();
-    const double start_yaw = yaw(rng), goal_yaw = yaw(rng);
-    if (distance(start, goal) < 2.0 ||
-        costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
-      continue;
-    PlannerParams common;
-    common.debug = false;
-    common.seed = seed + attempt;
-    const PlanResult r = BiRRTPlanner(common, BiRRTPipelineParams{}).plan(costmap, start, goal);
-    if (!r.ok()) continue;
-    Route route = makeRoute(label + "_q" + std::to_string(out.size()), r.path, start_yaw, goal_yaw);
-    route.costmap = &costmap;
-    out.push_back(route);
-  }
-  return out;
-}
 
 struct Variant {
   const char* name;
@@ -188,21 +110,14 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (map.empty()) {
-    for (const std::string& m : {std::string(TB3_FSR_REPO_DIR) + "/maps/bookstore.yaml",
-                                std::string(TB3_FSR_REPO_DIR) + "/../shared/maps/bookstore_gmapping.yaml"})
-      if (fileExists(m)) {
-        map = m;
-        break;
-      }
-  }
+  if (map.empty()) map = defaultBookstoreMap(TB3_FSR_REPO_DIR);
   std::vector<Route> route_set;
   Costmap costmap;
   try {
     if (!plans.empty()) {
       route_set = loadPlans(plans);
     } else {
-      route_set = routes();
+      route_set = fixedRoutes();
       if (!map.empty() && queries > 0) {
         costmap = Costmap(loadMap(map), CostmapParams{});
         const std::string label = map.substr(map.find_last_of('/') + 1, 9);

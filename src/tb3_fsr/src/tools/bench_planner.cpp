@@ -12,7 +12,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include "tb3_fsr/common/map_io.h"
@@ -20,6 +19,7 @@
 #include "tb3_fsr/planning/birrt_planner.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/bench_maps.h"
 #include "tb3_fsr/tools/grid_search.h"
 #include "tb3_fsr/tools/random_obstacle_map.h"
 
@@ -51,11 +51,6 @@ double percentile(std::vector<double> v, double q) {
   // Nearest rank.
   const size_t k = static_cast<size_t>(std::ceil(q * v.size()));
   return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
-}
-
-bool fileExists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
 }
 
 std::vector<Query> makeQueries(const Costmap& costmap, int n, uint64_t seed) {
@@ -119,14 +114,7 @@ int main(int argc, char** argv) {
     }
   }
   if (maps.empty()) {
-    // The project's own bookstore map once it is built, else the seed author's gmapping map when present.
-    for (const std::string& m : {std::string(TB3_FSR_REPO_DIR) + "/maps/bookstore.yaml",
-                                std::string(TB3_FSR_REPO_DIR) + "/../shared/maps/bookstore_gmapping.yaml"}) {
-      if (fileExists(m)) {
-        maps.push_back(m);
-        break;
-      }
-    }
+    if (const std::string m = defaultBookstoreMap(TB3_FSR_REPO_DIR); !m.empty()) maps.push_back(m);
     if (maps.empty()) std::printf("bench_planner: no bookstore map found, only the random map\n");
   }
   std::system(("mkdir -p '" + out_dir + "'").c_str());

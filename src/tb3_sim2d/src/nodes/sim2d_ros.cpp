@@ -8,10 +8,11 @@
 #include <visualization_msgs/Marker.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <thread>
 
+#include "sim2d_markers.h"
 #include "sim2d_params.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
@@ -147,29 +148,9 @@ void Sim2dNode::publishWorld() {
   // The shapes of a primitive world for RViz (a bitmap world is its own picture: serve it as a map).
   const auto* primitives = dynamic_cast<const PrimitiveWorld*>(&sim_->world());
   if (!primitives) return;
-  visualization_msgs::Marker m;
-  m.header.stamp = stamp();
-  m.header.frame_id = frames_.map;
-  m.ns = "world";
-  m.type = visualization_msgs::Marker::LINE_LIST;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = 0.02;
-  m.color.r = m.color.g = m.color.b = 0.2;
-  m.color.a = 1.0;
-  for (const auto& outline : primitives->outlines()) {
-    const std::size_t n = outline.size();
-    for (std::size_t i = 0; i < (n == 2 ? 1 : n); ++i) {
-      for (const auto& p : {outline[i], outline[(i + 1) % n]}) {
-        geometry_msgs::Point q;
-        q.x = p.x;
-        q.y = p.y;
-        m.points.push_back(q);
-      }
-    }
-  }
   visualization_msgs::MarkerArray array;
-  array.markers.push_back(m);
+  array.markers.push_back(worldMarker(frames_.map, *primitives));
+  array.markers.back().header.stamp = stamp();
   world_pub_.publish(array);
 }
 
@@ -221,34 +202,8 @@ void Sim2dNode::publishStep(bool scan_due) {
   }
 
   if (sim_->steps() % steps_per_marker_ == 0 && marker_pub_.getNumSubscribers() > 0) {
-    // The footprint disc and a radius towards the heading (there is no URDF to draw the robot).
-    visualization_msgs::Marker m;
+    visualization_msgs::Marker m = footprintMarker(frames_.base, sim_->config().robot.radius, sim_->inCollision());
     m.header.stamp = t;
-    m.header.frame_id = frames_.base;
-    m.ns = "footprint";
-    m.type = visualization_msgs::Marker::LINE_LIST;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    m.frame_locked = true;
-    m.scale.x = 0.01;
-    m.color.r = sim_->inCollision() ? 1.0 : 0.1;
-    m.color.g = sim_->inCollision() ? 0.1 : 0.6;
-    m.color.b = 0.9;
-    m.color.a = 1.0;
-    const double r = sim_->config().robot.radius;
-    const int n = 36;
-    for (int i = 0; i < n; ++i) {
-      for (int k : {i, i + 1}) {
-        geometry_msgs::Point p;
-        p.x = r * std::cos(2.0 * M_PI * k / n);
-        p.y = r * std::sin(2.0 * M_PI * k / n);
-        m.points.push_back(p);
-      }
-    }
-    geometry_msgs::Point centre, front;
-    front.x = r;
-    m.points.push_back(centre);
-    m.points.push_back(front);
     marker_pub_.publish(m);
   }
 }
