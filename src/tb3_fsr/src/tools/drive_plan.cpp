@@ -2,7 +2,8 @@
 // 100 Hz, no ROS) and prints one JSON object per path: the time to goal compare_connections tabulates.
 //   drive_plan [--controller posture|iofl] < PATHS
 // Each line of PATHS: "start_x start_y start_yaw goal_yaw x0 y0 x1 y1 ... xn yn", the planner's sparse
-// vertices from the start (x0, y0) to the goal (xn, yn). They become a plan by design.md's /plan convention.
+// vertices from the start (x0, y0) to the goal (xn, yn). They become a plan by the /plan rule (planPoses,
+// docs/architecture.md).
 // Gains and tolerances are the core's defaults, the values config/*.yaml gives the nodes.
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// The sim2d node: parameters and topics around tb3_sim2d::Simulator (see ../shared/design.md for the
+// The sim2d node: parameters and topics around tb3_sim2d::Simulator (see docs/architecture.md for the
 // topics and frames). It owns the step loop: one step, then everything of that step is published with the
 // step's stamp, and /clock advances by exactly one step.
 #pragma once

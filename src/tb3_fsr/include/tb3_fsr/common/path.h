@@ -1,4 +1,4 @@
-// Plans as the controllers read them (design.md, /plan): sparse vertices, pose 0 the start, every
+// Plans as the controllers read them (docs/architecture.md, the /plan rule): sparse vertices, pose 0 the start, every
 // intermediate pose carrying the yaw of the segment arriving at it, the last the goal yaw.
 #pragma once
 

@@ -1,7 +1,7 @@
 // Posture regulation in waypoint mode (seed sections 3.1 and 4.1.1): regulate to one plan vertex after
 // another with the book's law. Every intermediate vertex gets theta_des = the direction of the segment arriving
 // at it (what /plan carries), so the robot arrives heading that way; it then turns on the spot towards the
-// next vertex (design.md's /plan convention: without the turn the law's curved approach strays tens of
+// next vertex (the /plan rule of docs/architecture.md: without the turn the law's curved approach strays tens of
 // centimetres from long segments) and regulates to it, moving on when rho < switch_tolerance. The last vertex
 // is approached the same way; then the final approach regulates the full goal pose (PathController).
 #pragma once

@@ -165,8 +165,8 @@ Twist2D PathController::approachGoal(const Pose2D& pose, double dt, ControlRefer
   // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at rho near
   // 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position is done there;
   // a turn on the spot (v = 0 keeps it) removes the heading error.
-  return goal_position_error_ <= params_.goal.position ? turnTowards(goal_heading_error_)
-                                                       : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+  if (goal_position_error_ <= params_.goal.position) return turnTowards(goal_heading_error_);
+  return postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
 }
 
 void PathController::limit(const Twist2D& raw, ControlOutput& out) {
