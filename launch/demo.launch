@@ -1,6 +1,7 @@
 <launch>
   <!-- The mission, headless by default: simulator on the bookstore world, map server with the bookstore map,
-       planner, one controller, the goal sent once the planner has the map, and a bag of the run.
+       planner, navigator, one controller, the goal sent to the move_base action once the planner has the map,
+       and a bag of the run.
        roslaunch launch/demo.launch controller:=iofl rviz:=true goal_x:=... -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="rviz" default="false"/>
@@ -20,7 +21,7 @@
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
-  <arg name="send_goal" default="true" doc="false: no mission_runner (a test or RViz gives the goal)"/>
+  <arg name="send_goal" default="true" doc="false: no mission_runner (a test, a script or RViz gives the goals)"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -52,7 +53,8 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
-              /planner/markers /planner/status /controller/reference /controller/status /collision"/>
+              /planner/markers /planner/status /controller/reference /controller/status /collision
+              /navigator/status /move_base/result"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

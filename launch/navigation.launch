@@ -1,9 +1,10 @@
 <launch>
-  <!-- Map server, planner and one controller: everything but the robot. On a real TurtleBot3 start its own
+  <!-- Map server, planner, navigator and one controller: everything but the robot. On a real TurtleBot3 start its own
        bringup (it publishes /scan, /odom, odom->base_footprint and listens on /cmd_vel), then
          roslaunch launch/navigation.launch map_file:=/abs/path/map.yaml controller:=iofl rviz:=true
        give the start with RViz's "2D Pose Estimate" (map->odom comes from map_odom_publisher) and the goal
-       with "2D Nav Goal". demo.launch includes this file with the simulator in place of the robot. -->
+       with "2D Nav Goal" (/move_base_simple/goal), or send goals to the move_base action (actionlib).
+       demo.launch includes this file with the simulator in place of the robot. -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
@@ -21,11 +22,15 @@
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
+  <!-- The move_base action: owns each goal, plans it with the planner, hands the plan to the controller. -->
+  <include file="$(find tb3_fsr)/launch/navigator.launch"/>
+
   <!-- An unknown controller name stops the launch with a KeyError naming it. -->
   <include file="$(find tb3_fsr)/launch/controller.launch">
     <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="output" value="log"/>
+    <arg name="navigator" value="true"/>
   </include>
 
   <node if="$(arg localizer)" pkg="tb3_fsr" type="map_odom_publisher" name="map_odom_publisher">

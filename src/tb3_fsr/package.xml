@@ -4,8 +4,8 @@
   <version>0.1.0</version>
   <description>
     Motion planning and control of a TurtleBot3 Burger: map server, costmap, Bidirectional RRT searched by
-    A*, posture regulation and input/output feedback linearization controllers, map building and bag
-    analysis tools.
+    A*, posture regulation and input/output feedback linearization controllers, a navigator that serves the
+    move_base action, map building and bag analysis tools.
   </description>
   <maintainer email="tb3_fsr@example.org">tb3_fsr developers</maintainer>
   <license>BSD-3-Clause</license>
@@ -26,6 +26,9 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>move_base_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>

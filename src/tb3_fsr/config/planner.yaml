@@ -1,8 +1,7 @@
 # Parameters of the planner node (loaded into its private namespace by launch/planner.launch).
 planner: birrt                 # birrt | ompl_rrtconnect | ompl_rrtstar | ompl_prmstar
 global_frame: map
-robot_frame: base_footprint
-tf_timeout: 0.5                # s to wait for map -> base_footprint (the start)
+tf_timeout: 0.5                # s to wait for a transform of a request pose given in another frame
 
 # Costmap
 inflation_radius: 0.20         # m: Burger radius 0.105 + grid discretisation + tracking margin

@@ -8,6 +8,7 @@ uint8 FAILED=4
 Header header
 string controller          # posture or iofl
 uint8 state
+string goal_id             # goal of the plan being executed (from /navigator/plan; empty for a bare /plan)
 time plan_stamp            # header stamp of the plan being executed
 uint32 waypoint_index      # index of the current target pose in the plan
 float64 position_error     # m, to the final goal

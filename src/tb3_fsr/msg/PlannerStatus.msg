@@ -1,4 +1,4 @@
-# Outcome of one planning request (published on /planner/status).
+# Outcome of one planning request (latched /planner/status, and the response of /planner/make_plan).
 uint8 OK=0
 uint8 START_OCCUPIED=1
 uint8 GOAL_OCCUPIED=2
@@ -9,6 +9,7 @@ uint8 TIMEOUT=6
 uint8 NO_MAP=7
 
 Header header
+string goal_id            # the navigation goal the request was for (the move_base action goal id; may be empty)
 uint8 code
 string message
 string planner             # e.g. birrt, ompl_rrtconnect

@@ -59,7 +59,13 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 100);
   status_pub_ = nh.advertise<ControllerStatus>("controller/status", 10, true);
-  plan_sub_ = nh.subscribe("plan", 1, &ControllerNode::onPlan, this);
+  // Under the navigator the plan comes with its goal id; alone (tests, tools) any bare /plan runs.
+  if (pnh.param("navigator", false)) {
+    plan_sub_ = nh.subscribe("navigator/plan", 1, &ControllerNode::onGoalPlan, this);
+  } else {
+    plan_sub_ = nh.subscribe<nav_msgs::Path>(
+        "plan", 1, [this](const nav_msgs::Path::ConstPtr& msg) { onPlan(*msg, ""); });
+  }
   odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::onOdom, this);
   // A ROS-time timer: with use_sim_time it follows /clock, however fast the simulator runs.
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControllerNode::onTimer, this);
@@ -80,25 +86,29 @@ void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_ = msg;
 }
 
-void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
-  // Each plan runs once: a latched plan seen again (same stamp) is not restarted. Unstamped plans always run.
-  if (have_plan_ && !msg->header.stamp.isZero() && msg->header.stamp == plan_stamp_) {
+void ControllerNode::onGoalPlan(const GoalPlan::ConstPtr& msg) { onPlan(msg->path, msg->goal_id); }
+
+void ControllerNode::onPlan(const nav_msgs::Path& msg, const std::string& goal_id) {
+  // Each plan runs once: a latched plan seen again (same stamp and goal) is not restarted. Unstamped plans
+  // always run.
+  if (have_plan_ && !msg.header.stamp.isZero() && msg.header.stamp == plan_stamp_ && goal_id == goal_id_) {
     ROS_DEBUG("%s: plan stamped %.3f already executed", ros::this_node::getName().c_str(),
-              msg->header.stamp.toSec());
+              msg.header.stamp.toSec());
     return;
   }
   have_plan_ = true;
-  plan_stamp_ = msg->header.stamp;
+  plan_stamp_ = msg.header.stamp;
+  goal_id_ = goal_id;
   pending_plan_ = msg;
   const ros::Time now = ros::Time::now();
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_) {
     pending_plan_.reset();
-    controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
+    controller_->fail("plan in frame '" + msg.header.frame_id + "', expected '" + global_frame_ + "'");
     ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
     publishStatus(now);
     return;
   }
-  if (msg->poses.empty()) {
+  if (msg.poses.empty()) {
     pending_plan_.reset();
     controller_->setPlan({}, {}, now.toSec());
     ROS_INFO("%s: empty plan: stopping", ros::this_node::getName().c_str());
@@ -110,7 +120,7 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   if (currentPose(now, pose, reason)) {
     startPlan(pose, now);
   } else {
-    ROS_WARN("%s: plan of %zu poses waits for a pose (%s)", ros::this_node::getName().c_str(), msg->poses.size(),
+    ROS_WARN("%s: plan of %zu poses waits for a pose (%s)", ros::this_node::getName().c_str(), msg.poses.size(),
              reason.c_str());
   }
 }
@@ -223,6 +233,7 @@ void ControllerNode::publishStatus(const ros::Time& now) {
   msg.header.frame_id = global_frame_;
   msg.controller = controller_->name();
   msg.state = static_cast<uint8_t>(controller_->state());
+  msg.goal_id = goal_id_;
   msg.plan_stamp = plan_stamp_;
   msg.waypoint_index = controller_->waypointIndex();
   msg.position_error = controller_->goalPositionError();

@@ -1,5 +1,6 @@
 // The ROS front end both controller nodes share (nodes only; the control itself is the ROS-free
-// tb3_fsr_control library). Subscribes /plan and /odom, reads the pose from tf global_frame -> base_frame,
+// tb3_fsr_control library). Subscribes /plan (or, with ~navigator true, the navigator's /navigator/plan, whose
+// goal id it echoes in its status) and /odom, reads the pose from tf global_frame -> base_frame,
 // runs the controller on a ROS-time timer (simulated time when use_sim_time is set), publishes /cmd_vel while
 // driving, /controller/reference every step and /controller/status on every change and at status_rate.
 // Safety: no pose update for pose_timeout -> zero commands and a warning; NaN anywhere -> zero command and an
@@ -7,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nav_msgs/Odometry.h>
@@ -15,6 +17,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "tb3_fsr/GoalPlan.h"
 #include "tb3_fsr/control/path_controller.h"
 
 namespace tb3_fsr {
@@ -30,7 +33,9 @@ class ControllerNode {
   ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<PathController> controller);
 
  private:
-  void onPlan(const nav_msgs::Path::ConstPtr& msg);
+  void onGoalPlan(const GoalPlan::ConstPtr& msg);
+  // A plan for goal `goal_id` (empty: a bare /plan).
+  void onPlan(const nav_msgs::Path& msg, const std::string& goal_id);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
   // The pose at `now`: tf's latest, advanced by the odometry twist over the tf age. False with a reason when
@@ -52,8 +57,9 @@ class ControllerNode {
   ros::Publisher cmd_pub_, reference_pub_, status_pub_;
   ros::Timer timer_;
 
-  nav_msgs::Path::ConstPtr pending_plan_;  // waits for a pose
+  std::optional<nav_msgs::Path> pending_plan_;  // waits for a pose
   ros::Time plan_stamp_;
+  std::string goal_id_;
   bool have_plan_ = false;
   nav_msgs::Odometry::ConstPtr odom_;
   ros::Time last_status_;

@@ -1,14 +1,13 @@
-// planner: plans on the latched /map with the planning core and publishes the sparse route.
-//   in:  /map (latched), /move_base_simple/goal, tf map -> base_footprint (the start)
-//   out: /plan (latched nav_msgs/Path), /costmap (latched), /planner/markers, /planner/status
-//   service ~make_plan (nav_msgs/GetPlan): plans between two given poses (returns the path, no /plan)
+// planner: plans on the latched /map with the planning core; the navigator asks it for each goal's route.
+//   in:  /map (latched), tf (request poses in other frames)
+//   out: /costmap (latched), /planner/markers, /planner/status (latched, with the request's goal_id)
+//   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status
 // Parameters: config/planner.yaml. Bad requests never stop the node: ROS_ERROR, status, no path.
 #include <cmath>
 #include <memory>
 #include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
-#include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -17,6 +16,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/planning/costmap.h"
@@ -45,7 +45,6 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), tf_listener_(tf_buffer_) {
     planner_name_ = pnh.param<std::string>("planner", "birrt");
     global_frame_ = pnh.param<std::string>("global_frame", "map");
-    robot_frame_ = pnh.param<std::string>("robot_frame", "base_footprint");
     tf_timeout_ = pnh.param("tf_timeout", 0.5);
     costmap_params_.inflation_radius = pnh.param("inflation_radius", costmap_params_.inflation_radius);
     costmap_params_.footprint_radius = pnh.param("footprint_radius", costmap_params_.footprint_radius);
@@ -68,13 +67,11 @@ class PlannerNode {
     }
     planner_ = makePlanner(planner_name_, p);
 
-    plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
     costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner/markers", 1, true);
-    status_pub_ = nh.advertise<tb3_fsr::PlannerStatus>("planner/status", 10);
+    status_pub_ = nh.advertise<tb3_fsr::PlannerStatus>("planner/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
-    goal_sub_ = nh.subscribe("move_base_simple/goal", 10, &PlannerNode::onGoal, this);
-    service_ = pnh.advertiseService("make_plan", &PlannerNode::onMakePlan, this);
+    service_ = nh.advertiseService("planner/make_plan", &PlannerNode::onMakePlan, this);
     ROS_INFO("planner: %s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu", planner_name_.c_str(),
              costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
              static_cast<unsigned long long>(p.birrt.seed));
@@ -116,50 +113,29 @@ class PlannerNode {
     return toPose2D(out.pose);
   }
 
-  void onGoal(const geometry_msgs::PoseStamped& goal_msg) {
-    std::string error;
-    const std::optional<Pose2D> goal = inGlobalFrame(goal_msg, &error);
-    if (!goal) return reject(PlanStatus::kInvalidRequest, "goal: " + error);
-    geometry_msgs::TransformStamped robot;
-    try {
-      robot = tf_buffer_.lookupTransform(global_frame_, robot_frame_, ros::Time(0), ros::Duration(tf_timeout_));
-    } catch (const tf2::TransformException& e) {
-      return reject(PlanStatus::kInvalidRequest,
-                    "no start: no transform " + global_frame_ + " -> " + robot_frame_ + ": " + e.what());
-    }
-    nav_msgs::Path path;
-    if (plan(toPose2D(robot.transform), *goal, &path)) plan_pub_.publish(path);
-  }
-
-  bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
+  bool onMakePlan(MakePlan::Request& req, MakePlan::Response& res) {
     std::string error;
     const std::optional<Pose2D> start = inGlobalFrame(req.start, &error);
     if (!start) {
-      reject(PlanStatus::kInvalidRequest, "start: " + error);
+      res.status = reject(req.goal_id, PlanStatus::kInvalidRequest, "start: " + error);
       return true;
     }
     const std::optional<Pose2D> goal = inGlobalFrame(req.goal, &error);
     if (!goal) {
-      reject(PlanStatus::kInvalidRequest, "goal: " + error);
+      res.status = reject(req.goal_id, PlanStatus::kInvalidRequest, "goal: " + error);
       return true;
     }
-    plan(*start, *goal, &res.plan);  // an empty plan tells the caller it failed; the status says why
+    res.status = plan(req.goal_id, *start, *goal, &res.plan);  // the plan stays empty unless the status is OK
     return true;
   }
 
   // Plans, publishes status and markers, fills `path` on success.
-  bool plan(const Pose2D& start, const Pose2D& goal, nav_msgs::Path* path) {
-    if (!costmap_) {
-      reject(PlanStatus::kNoMap, "no map received on " + map_sub_.getTopic() + " yet");
-      return false;
-    }
+  PlannerStatus plan(const std::string& goal_id, const Pose2D& start, const Pose2D& goal, nav_msgs::Path* path) {
+    if (!costmap_) return reject(goal_id, PlanStatus::kNoMap, "no map received on " + map_sub_.getTopic() + " yet");
     const PlanResult r = planner_->plan(*costmap_, position(start), position(goal));
     const ros::Time stamp = ros::Time::now();
     publishMarkers(r, stamp);
-    if (!r.ok()) {
-      reject(r.status, r.message, &r);
-      return false;
-    }
+    if (!r.ok()) return reject(goal_id, r.status, r.message, &r);
     path->header.frame_id = global_frame_;
     path->header.stamp = stamp;
     path->poses.clear();
@@ -176,23 +152,25 @@ class PlannerNode {
       pose.pose = toPoseMsg({r.path[i].x, r.path[i].y, normalizeAngle(yaw)});
       path->poses.push_back(pose);
     }
-    publishStatus(r, "", stamp);
     ROS_INFO("planner: %zu vertices, %.2f m, %.2f ms, %zu nodes", r.path.size(), r.length, r.time_ms, r.nodes);
-    return true;
+    return publishStatus(goal_id, r, "", stamp);
   }
 
-  void reject(PlanStatus status, const std::string& message, const PlanResult* r = nullptr) {
+  PlannerStatus reject(const std::string& goal_id, PlanStatus status, const std::string& message,
+                       const PlanResult* r = nullptr) {
     ROS_ERROR("planner: %s: %s", statusName(status), message.c_str());
     PlanResult failed;
     if (r != nullptr) failed = *r;
     failed.status = status;
-    publishStatus(failed, message, ros::Time::now());
+    return publishStatus(goal_id, failed, message, ros::Time::now());
   }
 
-  void publishStatus(const PlanResult& r, const std::string& message, const ros::Time& stamp) {
+  PlannerStatus publishStatus(const std::string& goal_id, const PlanResult& r, const std::string& message,
+                              const ros::Time& stamp) {
     tb3_fsr::PlannerStatus s;
     s.header.stamp = stamp;
     s.header.frame_id = global_frame_;
+    s.goal_id = goal_id;
     s.code = static_cast<uint8_t>(r.status);
     s.message = message.empty() ? (r.ok() ? "ok" : r.message) : message;
     s.planner = planner_name_;
@@ -200,6 +178,7 @@ class PlannerNode {
     s.length = r.ok() ? r.length : 0.0;
     s.node_count = static_cast<uint32_t>(r.nodes);
     status_pub_.publish(s);
+    return s;
   }
 
   void publishMarkers(const PlanResult& r, const ros::Time& stamp) {
@@ -232,13 +211,13 @@ class PlannerNode {
   ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::string planner_name_, global_frame_, robot_frame_;
+  std::string planner_name_, global_frame_;
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
   std::unique_ptr<Planner> planner_;
   std::optional<Costmap> costmap_;
-  ros::Publisher plan_pub_, costmap_pub_, markers_pub_, status_pub_;
-  ros::Subscriber map_sub_, goal_sub_;
+  ros::Publisher costmap_pub_, markers_pub_, status_pub_;
+  ros::Subscriber map_sub_;
   ros::ServiceServer service_;
 };
 

@@ -35,4 +35,12 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
   return best;
 }
 
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t next) {
+  if (polyline.empty()) return 0.0;
+  next = std::min(next, polyline.size() - 1);
+  double length = distance(p, polyline[next]);
+  for (std::size_t i = next + 1; i < polyline.size(); ++i) length += distance(polyline[i - 1], polyline[i]);
+  return length;
+}
+
 }  // namespace tb3_fsr

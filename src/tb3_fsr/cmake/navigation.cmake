@@ -1,0 +1,19 @@
+# Navigation area: the goal life cycle (ROS-free) and the navigator node that owns the move_base action, plans
+# each goal through /planner/make_plan and hands the plan to the controllers.
+add_library(tb3_fsr_navigation src/core/navigation/goal_lifecycle.cpp)
+target_link_libraries(tb3_fsr_navigation tb3_fsr_common)
+
+# The planning core gives the planner status names (GOAL_OCCUPIED, ...) of the abort reasons.
+add_executable(navigator src/nodes/navigator_node.cpp)
+target_link_libraries(navigator tb3_fsr_navigation tb3_fsr_planning tb3_fsr_ros)
+add_dependencies(navigator ${PROJECT_NAME}_generate_messages_cpp)
+
+install(TARGETS tb3_fsr_navigation navigator
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_navigation test/test_goal_lifecycle.cpp)
+  target_link_libraries(test_navigation tb3_fsr_navigation GTest::gtest_main)
+endif()
