@@ -22,4 +22,6 @@ if(CATKIN_ENABLE_TESTING)
   # Missions through the demo's launch file: simulator, map server, planner, controller.
   add_rostest(test/mission_posture.test)
   add_rostest(test/mission_iofl.test)
+  # The move_base action: the README's example, refusals, cancel, preemption, localization lost, RViz goals.
+  add_rostest(test/navigator.test)
 endif()

@@ -1,21 +1,21 @@
 #!/usr/bin/env python3
-"""rostest node for the planner: publishes map -> base_footprint at a free start cell taken from /costmap,
-sends a reachable free goal and an occupied goal taken from /map on /move_base_simple/goal, and checks
-the /plan (endpoints, yaw convention, collision-free on /costmap) and the GOAL_OCCUPIED status with no
-new plan. Also checks the make_plan service. Skips when the map file is absent."""
+"""rostest node for the planner's /planner/make_plan: from a free start cell taken from /costmap, asks for a
+reachable free goal and an occupied goal taken from /map, and checks the plan (endpoints, yaw convention,
+collision-free on /costmap), the GOAL_OCCUPIED and INVALID_REQUEST statuses with empty plans, the goal id
+echoed in the response and on the latched /planner/status, and that the planner neither publishes /plan nor
+takes /move_base_simple/goal (the navigator does). Skips when the map file is absent."""
 import collections
 import math
 import os
-import threading
 import unittest
 
+import rosgraph
 import rospy
 import rostest
-import tf2_ros
-from geometry_msgs.msg import PoseStamped, TransformStamped
-from nav_msgs.msg import OccupancyGrid, Path
-from nav_msgs.srv import GetPlan
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid
 from tb3_fsr.msg import PlannerStatus
+from tb3_fsr.srv import MakePlan
 
 
 def yaw_of(q):
@@ -63,31 +63,10 @@ class PlannerNodeTest(unittest.TestCase):
         self.map_file = rospy.get_param("~map_file")
         if not os.path.exists(self.map_file):
             self.skipTest("map absent: %s" % self.map_file)
-        self.lock = threading.Lock()
-        self.plans = []
-        self.statuses = []
-        rospy.Subscriber("/plan", Path, self.on_plan)
-        rospy.Subscriber("/planner/status", PlannerStatus, self.on_status)
-        self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1)
         self.map = Grid(rospy.wait_for_message("/map", OccupancyGrid, timeout=30.0))
         self.costmap = Grid(rospy.wait_for_message("/costmap", OccupancyGrid, timeout=30.0))
-
-    def on_plan(self, msg):
-        with self.lock:
-            self.plans.append(msg)
-
-    def on_status(self, msg):
-        with self.lock:
-            self.statuses.append(msg)
-
-    def wait_for(self, predicate, timeout):
-        end = rospy.Time.now() + rospy.Duration(timeout)
-        while not rospy.is_shutdown() and rospy.Time.now() < end:
-            with self.lock:
-                if predicate():
-                    return True
-            rospy.sleep(0.05)
-        return False
+        rospy.wait_for_service("/planner/make_plan", timeout=10.0)
+        self.make_plan = rospy.ServiceProxy("/planner/make_plan", MakePlan)
 
     def pick_start_and_goal(self):
         c = self.costmap
@@ -107,13 +86,17 @@ class PlannerNodeTest(unittest.TestCase):
         cx, cy = m.w / 2.0, m.h / 2.0
         return m.centre(min(occupied, key=lambda i: ((i % m.w - cx) ** 2 + (i // m.w - cy) ** 2, i)))
 
-    def send_goal(self, x, y, yaw):
-        goal = PoseStamped()
-        goal.header.frame_id = "map"
-        goal.header.stamp = rospy.Time.now()
-        goal.pose.position.x, goal.pose.position.y = x, y
-        goal.pose.orientation.z, goal.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-        self.goal_pub.publish(goal)
+    @staticmethod
+    def pose(x, y, yaw):
+        p = PoseStamped()
+        p.header.frame_id = "map"
+        p.pose.position.x, p.pose.position.y = x, y
+        p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        return p
+
+    def latched_status(self):
+        """What a subscriber that arrives now gets from the latched /planner/status."""
+        return rospy.wait_for_message("/planner/status", PlannerStatus, timeout=5.0)
 
     def check_path(self, path, start, start_yaw, goal, goal_yaw):
         self.assertEqual(path.header.frame_id, "map")
@@ -139,58 +122,49 @@ class PlannerNodeTest(unittest.TestCase):
                 self.assertEqual(self.costmap.value(x, y), 0, "path crosses a blocked cell at (%.3f, %.3f)" % (x, y))
         return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(pts, pts[1:]))
 
-    def test_goals_and_service(self):
-        start, goal, reach = self.pick_start_and_goal()
+    def test_make_plan(self):
+        start, goal, _ = self.pick_start_and_goal()
         start_yaw, goal_yaw = 0.3, -2.0
-        broadcaster = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id, t.child_frame_id = "map", "base_footprint"
-        t.transform.translation.x, t.transform.translation.y = start
-        t.transform.rotation.z, t.transform.rotation.w = math.sin(start_yaw / 2), math.cos(start_yaw / 2)
-        broadcaster.sendTransform(t)
-        self.assertTrue(self.wait_for(lambda: self.goal_pub.get_num_connections() > 0, 10.0), "planner not subscribed")
-        rospy.sleep(0.5)  # let the planner's tf listener receive the static transform
 
-        # A reachable free goal: a valid plan and an OK status.
-        self.send_goal(goal[0], goal[1], goal_yaw)
-        self.assertTrue(self.wait_for(lambda: self.plans and self.statuses, 15.0), "no /plan for a free goal")
-        with self.lock:
-            plan, status = self.plans[-1], self.statuses[-1]
-        self.assertEqual(status.code, PlannerStatus.OK, status.message)
-        length = self.check_path(plan, start, start_yaw, goal, goal_yaw)
-        self.assertAlmostEqual(status.length, length, places=3)
-        self.assertGreater(status.node_count, 0)
+        # A reachable free goal: a valid plan and an OK status, both with the request's goal id.
+        res = self.make_plan(goal_id="goal-1", start=self.pose(start[0], start[1], start_yaw),
+                             goal=self.pose(goal[0], goal[1], goal_yaw))
+        self.assertEqual(res.status.code, PlannerStatus.OK, res.status.message)
+        self.assertEqual(res.status.goal_id, "goal-1")
+        length = self.check_path(res.plan, start, start_yaw, goal, goal_yaw)
+        self.assertAlmostEqual(res.status.length, length, places=3)
+        self.assertGreater(res.status.node_count, 0)
+        latched = self.latched_status()
+        self.assertEqual((latched.goal_id, latched.code), ("goal-1", PlannerStatus.OK))
 
-        # A goal in an obstacle: GOAL_OCCUPIED and no new plan.
-        plans_before, statuses_before = len(self.plans), len(self.statuses)
+        # And back: the start and goal swapped.
+        res = self.make_plan(goal_id="goal-2", start=self.pose(goal[0], goal[1], 0.0),
+                             goal=self.pose(start[0], start[1], 0.0))
+        self.assertEqual(res.status.code, PlannerStatus.OK, res.status.message)
+        self.check_path(res.plan, goal, 0.0, start, 0.0)
+
+        # A goal in an obstacle: GOAL_OCCUPIED and no plan.
         occupied = self.occupied_goal()
-        self.send_goal(occupied[0], occupied[1], 0.0)
-        self.assertTrue(self.wait_for(lambda: len(self.statuses) > statuses_before, 10.0), "no status for an occupied goal")
-        with self.lock:
-            self.assertEqual(self.statuses[-1].code, PlannerStatus.GOAL_OCCUPIED, self.statuses[-1].message)
-        rospy.sleep(1.0)
-        with self.lock:
-            self.assertEqual(len(self.plans), plans_before, "a plan was published for an occupied goal")
+        res = self.make_plan(goal_id="goal-3", start=self.pose(start[0], start[1], 0.0),
+                             goal=self.pose(occupied[0], occupied[1], 0.0))
+        self.assertEqual(res.status.code, PlannerStatus.GOAL_OCCUPIED, res.status.message)
+        self.assertEqual(res.status.goal_id, "goal-3")
+        self.assertEqual(len(res.plan.poses), 0)
+        latched = self.latched_status()
+        self.assertEqual((latched.goal_id, latched.code), ("goal-3", PlannerStatus.GOAL_OCCUPIED))
 
-        # The service plans between two given poses and returns an empty plan for a bad goal.
-        rospy.wait_for_service("/planner/make_plan", timeout=5.0)
-        make_plan = rospy.ServiceProxy("/planner/make_plan", GetPlan)
-        request_start, request_goal = PoseStamped(), PoseStamped()
-        request_start.header.frame_id = request_goal.header.frame_id = "map"
-        request_start.pose.position.x, request_start.pose.position.y = goal
-        request_start.pose.orientation.w = 1.0
-        request_goal.pose.position.x, request_goal.pose.position.y = start
-        request_goal.pose.orientation.w = 1.0
-        served = make_plan(start=request_start, goal=request_goal, tolerance=0.0).plan
-        self.check_path(served, goal, 0.0, start, 0.0)
-        request_goal.pose.position.x = float("nan")
-        statuses_before = len(self.statuses)
-        self.assertEqual(len(make_plan(start=request_start, goal=request_goal, tolerance=0.0).plan.poses), 0)
-        self.assertTrue(self.wait_for(lambda: len(self.statuses) > statuses_before and
-                                      self.statuses[-1].code == PlannerStatus.INVALID_REQUEST, 5.0),
-                        "no INVALID_REQUEST status for a NaN goal")
-        self.assertEqual(len(self.plans), plans_before, "the service must not publish /plan")
+        # A NaN goal: INVALID_REQUEST and no plan.
+        bad = self.pose(start[0], start[1], 0.0)
+        bad.pose.position.x = float("nan")
+        res = self.make_plan(goal_id="goal-4", start=self.pose(start[0], start[1], 0.0), goal=bad)
+        self.assertEqual(res.status.code, PlannerStatus.INVALID_REQUEST, res.status.message)
+        self.assertEqual(len(res.plan.poses), 0)
+        self.assertEqual(self.latched_status().goal_id, "goal-4")
+
+    def test_goal_topics_belong_to_the_navigator(self):
+        publishers, subscribers, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        self.assertNotIn("/planner", dict(publishers).get("/plan", []))
+        self.assertNotIn("/planner", dict(subscribers).get("/move_base_simple/goal", []))
 
 
 if __name__ == "__main__":

@@ -1,15 +1,19 @@
 #!/usr/bin/env python3
-"""rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal on
-/move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the
-planner and controller outcomes, a plan that turns, the final ground-truth error (<= ~final_position_tolerance,
-<= ~final_heading_tolerance_deg), no contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
+"""rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal to the
+navigator's move_base action once the planner has the map, and the controller under test drives there.
+Asserts the action's result (SUCCEEDED), the planner's and the controller's outcomes for that goal id, a plan
+that turns, the final ground-truth error (<= ~final_position_tolerance, <= ~final_heading_tolerance_deg), no
+contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
 import math
 import time
 import unittest
 
+import actionlib
 import rospy
 import rostest
-from geometry_msgs.msg import PoseStamped, Twist
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from std_msgs.msg import Bool
 
@@ -23,7 +27,7 @@ class MissionTest(unittest.TestCase):
     def setUp(self):
         self.burger = load_burger()
         self.goal = tuple(float(rospy.get_param("~goal_" + k)) for k in ("x", "y", "yaw"))
-        self.commands, self.contacts, self.planner, self.final = [], 0, None, None
+        self.commands, self.contacts, self.planner, self.final = [], 0, {}, {}
         self.pose = None
         rospy.Subscriber("/cmd_vel", Twist, lambda m: self.commands.append((m.linear.x, m.angular.z)),
                          queue_size=1000)
@@ -31,17 +35,17 @@ class MissionTest(unittest.TestCase):
         rospy.Subscriber("/planner/status", PlannerStatus, self.on_planner, queue_size=10)
         rospy.Subscriber("/controller/status", ControllerStatus, self.on_controller, queue_size=100)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=10)
-        self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
 
     def on_collision(self, m):
         self.contacts += 1 if m.data else 0
 
     def on_planner(self, s):
-        self.planner = s
+        self.planner[s.goal_id] = s
 
     def on_controller(self, s):
-        if self.final is None and s.state in (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED):
-            self.final = s
+        if s.state in (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED):
+            self.final.setdefault(s.goal_id, s)
 
     def on_pose(self, m):
         p = m.pose.pose
@@ -50,27 +54,31 @@ class MissionTest(unittest.TestCase):
     def send_goal(self):
         rospy.wait_for_message("/odom", Odometry, timeout=60.0)
         rospy.wait_for_message("/costmap", OccupancyGrid, timeout=60.0)  # the planner has the map
-        goal = PoseStamped()
-        goal.header.frame_id, goal.header.stamp = "map", rospy.Time.now()
-        goal.pose.position.x, goal.pose.position.y = self.goal[:2]
-        (goal.pose.orientation.x, goal.pose.orientation.y, goal.pose.orientation.z,
-         goal.pose.orientation.w) = quaternion_from_yaw(self.goal[2])
-        self.goal_pub.publish(goal)
+        self.assertTrue(self.client.wait_for_server(rospy.Duration(60.0)), "no move_base action server")
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id, goal.target_pose.header.stamp = "map", rospy.Time.now()
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = self.goal[:2]
+        q = goal.target_pose.pose.orientation
+        q.x, q.y, q.z, q.w = quaternion_from_yaw(self.goal[2])
+        self.client.send_goal(goal)
+        return self.client.gh.comm_state_machine.action_goal.goal_id.id
 
     def test_plan_and_drive_to_goal(self):
-        self.send_goal()
+        goal_id = self.send_goal()
         deadline = time.monotonic() + float(rospy.get_param("~wall_timeout", 150.0))
-        while self.final is None and time.monotonic() < deadline and not rospy.is_shutdown():
-            if self.planner is not None and self.planner.code != PlannerStatus.OK:
-                break
+        while self.client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE) and not rospy.is_shutdown():
+            self.assertLess(time.monotonic(), deadline, "no result before the wall-clock timeout")
             time.sleep(0.05)
-        self.assertIsNotNone(self.planner, "no /planner/status")
-        self.assertEqual(self.planner.code, PlannerStatus.OK, self.planner.message)
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        planner, final = self.planner.get(goal_id), self.final.get(goal_id)
+        self.assertIsNotNone(planner, "no /planner/status for goal %s" % goal_id)
+        self.assertEqual(planner.code, PlannerStatus.OK, planner.message)
         plan = rospy.wait_for_message("/plan", Path, timeout=5.0)
         self.assertGreaterEqual(len(plan.poses), 3, "the route should turn past the table legs")
-        self.assertIsNotNone(self.final, "no GOAL_REACHED or FAILED before the wall-clock timeout")
-        self.assertEqual(self.final.state, ControllerStatus.GOAL_REACHED, self.final.message)
-        self.assertEqual(self.final.controller, rospy.get_param("~controller"))
+        self.assertIsNotNone(final, "no GOAL_REACHED or FAILED for goal %s" % goal_id)
+        self.assertEqual(final.state, ControllerStatus.GOAL_REACHED, final.message)
+        self.assertEqual(final.controller, rospy.get_param("~controller"))
+        self.assertEqual(self.client.get_goal_status_text(), final.message)
         time.sleep(0.5)  # let the last ground-truth samples arrive: the robot must stay put
         self.assertIsNotNone(self.pose, "no /base_pose_ground_truth")
         err = math.hypot(self.pose[0] - self.goal[0], self.pose[1] - self.goal[1])

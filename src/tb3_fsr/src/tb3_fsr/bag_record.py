@@ -12,7 +12,7 @@ from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
-            "/planner/status", "/controller/reference", "/controller/status", "/collision")
+            "/planner/status", "/controller/reference", "/controller/status", "/collision", "/navigator/status")
 
 
 def _stamp(msg, t):
@@ -37,6 +37,7 @@ class BagRecord:
     plans: list = field(default_factory=list)      # [(t, nav_msgs/Path)]
     planner_status: list = field(default_factory=list)     # [(t, PlannerStatus)]
     controller_status: list = field(default_factory=list)  # [(t, ControllerStatus)]
+    navigator_status: list = field(default_factory=list)   # [(t, NavigatorStatus)]
     reference: list = field(default_factory=list)          # [(t, ControllerReference)]
     cmd_vel: np.ndarray = None        # rows (t, v, omega)
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
@@ -83,6 +84,8 @@ def read_bag(path):
                 rec.planner_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/status":
                 rec.controller_status.append((_stamp(msg, t), msg))
+            elif topic == "/navigator/status":
+                rec.navigator_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/reference":
                 rec.reference.append((_stamp(msg, t), msg))
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)

@@ -1,7 +1,9 @@
 """The numbers of one mission run (metrics.json): which plan was driven, how well and how fast.
 
-A run is the last plan in the bag. Fields that need a topic the bag lacks (ground truth and /collision on a
-real robot, the controller's status before a controller ran) are None, written as null."""
+A run is the last goal of the bag's /navigator/status and the plan the navigator drove it with (matched by
+goal id and plan stamp); in a bag without the navigator, the last plan. Fields that need a topic the bag
+lacks (ground truth and /collision on a real robot, the controller's status before a controller ran, the
+navigator's result) are None, written as null."""
 import math
 
 import numpy as np
@@ -13,6 +15,7 @@ GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4
 IDLE = 0
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
+RESULTS = {3: "SUCCEEDED", 4: "ABORTED", 5: "PREEMPTED"}  # tb3_fsr/NavigatorStatus end states
 
 
 def _stamp_key(stamp):
@@ -32,11 +35,19 @@ def plan_goal(path):
 
 
 class Run:
-    """The slice of a BagRecord that belongs to its last plan."""
+    """The slice of a BagRecord that belongs to its last goal (or, without the navigator, its last plan)."""
 
     def __init__(self, rec):
         self.rec = rec
-        self.plan = rec.plans[-1][1] if rec.plans and rec.plans[-1][1].poses else None
+        goals = [s.goal_id for _, s in rec.navigator_status if s.goal_id]
+        self.goal_id = goals[-1] if goals else None
+        self.goal_status = [(t, s) for t, s in rec.navigator_status if s.goal_id == self.goal_id]
+        if self.goal_id is not None:
+            stamps = {_stamp_key(s.plan_stamp) for _, s in self.goal_status if not s.plan_stamp.is_zero()}
+            plans = [(t, p) for t, p in rec.plans if _stamp_key(p.header.stamp) in stamps and p.poses]
+        else:
+            plans = rec.plans[-1:] if rec.plans and rec.plans[-1][1].poses else []
+        self.plan_time, self.plan = plans[-1] if plans else (None, None)
         plan_key = _stamp_key(self.plan.header.stamp) if self.plan else None
         # Statuses of this plan, matched by its stamp (the controller echoes it in plan_stamp).
         self.status = [(t, s) for t, s in rec.controller_status
@@ -45,7 +56,7 @@ class Run:
         if active:
             self.arrival = active[0]
         elif self.plan is not None:
-            self.arrival = rec.plans[-1][0]
+            self.arrival = self.plan_time
         else:
             self.arrival = rec.start_time
         self.reached_at = next((t for t, s in self.status if s.state == GOAL_REACHED), None)
@@ -60,11 +71,24 @@ class Run:
                 return r.controller
         return None
 
+    def outcome(self):
+        """(result, simulated s from the goal to it) of the run's goal: (None, None) while it had none."""
+        if not self.goal_status:
+            return None, None
+        end = next(((t, s) for t, s in self.goal_status if s.state in RESULTS), None)
+        if end is None:
+            return None, None
+        return RESULTS[end[1].state], end[0] - self.goal_status[0][0]
+
     def planner_status(self):
-        """The last planner status published before (or with) the plan: the one that produced it."""
+        """The planner's status for the run's goal (by goal id); without the navigator, the last one published
+        before (or with) the plan: the one that produced it."""
         if not self.rec.planner_status:
             return None
-        limit = self.rec.plans[-1][0] if self.plan is not None else math.inf
+        if self.goal_id is not None:
+            mine = [s for _, s in self.rec.planner_status if s.goal_id == self.goal_id]
+            return mine[-1] if mine else None
+        limit = self.plan_time if self.plan is not None else math.inf
         before = [s for t, s in self.rec.planner_status if t <= limit + 1e-6]
         return (before or [self.rec.planner_status[-1][1]])[-1]
 
@@ -88,6 +112,7 @@ def compute_metrics(rec, burger, wall_time_s=None):
     m["planning_time_ms"] = float(status.planning_time_ms) if status is not None else None
     m["node_count"] = int(status.node_count) if status is not None else None
     m["time_to_goal_s"] = run.reached_at - run.arrival if run.reached_at is not None else None
+    m["result"], m["time_to_outcome_s"] = run.outcome()
     bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
     m["lower_bound_time_s"] = float(bounds[0]) if bounds else None
 
@@ -121,7 +146,7 @@ def compute_metrics(rec, burger, wall_time_s=None):
 
 
 # Columns of the summary table: (field, heading, format).
-SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
+SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"), ("result", "result", "%s"),
            ("path_length_m", "path m", "%.2f"), ("planning_time_ms", "plan ms", "%.1f"),
            ("time_to_goal_s", "time s", "%.1f"), ("lower_bound_time_s", "bound s", "%.1f"),
            ("final_position_error_m", "err mm", None), ("final_heading_error_rad", "err deg", None),

@@ -1,6 +1,7 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
 three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
-/collision (a real robot's bag), a tracking-controller run, and unreadable input."""
+/collision (a real robot's bag), a tracking-controller run, runs with the navigator's goal statuses (reached,
+and canceled mid-way after a preempted first goal), and unreadable input."""
 import json
 import math
 import os
@@ -26,6 +27,7 @@ SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "analyze
 BURGER = load_burger()
 DT = 0.01
 PLAN = [(0.5, 0.5, 0.0), (1.5, 0.5, 0.0), (1.5, 1.5, math.pi / 2)]  # x, y, yaw (sparse /plan vertices)
+T_GOAL = 1.8          # simulated second at which the navigator accepts the goal
 T_PLAN = 2.0          # simulated second at which the plan is published and arrives
 LOWER_BOUND = 9.25    # what the controller reports as ControllerStatus.lower_bound_time
 PLANNING_MS = 12.5
@@ -85,8 +87,17 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
-def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
-    """Records one synthetic run; returns the facts the analysis must recover."""
+def nav_status(goal_id, state, t, plan_stamp=None):
+    s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state))
+    s.header.stamp = stamp(t)
+    if plan_stamp is not None:
+        s.plan_stamp = plan_stamp
+    return s
+
+
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None):
+    """Records one synthetic run; returns the facts the analysis must recover. With `navigator`, goal "g2" (after
+    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops)."""
     facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
@@ -103,10 +114,23 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
             trees.markers.append(m)
         bag.write("/planner/markers", MarkerArray(markers=[Marker(action=Marker.DELETEALL)]), stamp(1.9))
         bag.write("/planner/markers", trees, stamp(T_PLAN))
+        NS = msg.NavigatorStatus
+        if navigator:
+            # The first goal's plan, then the goal that preempts it (the run's goal).
+            first_plan = Path()
+            first_plan.header.frame_id, first_plan.header.stamp = "map", stamp(1.0)
+            first_plan.poses = [PoseStamped(), PoseStamped()]
+            bag.write("/navigator/status", nav_status("g1", NS.DRIVING, 1.0, stamp(1.0)), stamp(1.0))
+            bag.write("/plan", first_plan, stamp(1.0))
+            bag.write("/navigator/status", nav_status("g1", NS.PREEMPTED, T_GOAL), stamp(T_GOAL))
+            bag.write("/navigator/status", nav_status("g2", NS.PLANNING, T_GOAL), stamp(T_GOAL))
         st = msg.PlannerStatus(code=msg.PlannerStatus.OK, message="ok", planner="birrt",
                                planning_time_ms=PLANNING_MS, length=2.0, node_count=57)
         st.header.stamp = plan_stamp
+        st.goal_id = "g2" if navigator else ""
         bag.write("/planner/status", st, plan_stamp)
+        if navigator:
+            bag.write("/navigator/status", nav_status("g2", NS.DRIVING, T_PLAN, plan_stamp), plan_stamp)
         path_msg = Path()
         path_msg.header.frame_id, path_msg.header.stamp = "map", plan_stamp
         for x, y, yaw in PLAN:
@@ -118,6 +142,13 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
 
         last = None
         for k, (t, x, y, th, v, w, wp) in enumerate(drive(controller)):
+            if cancel_at is not None and t >= cancel_at:
+                bag.write("/navigator/status", nav_status("g2", NS.PREEMPTED, t, plan_stamp), stamp(t))
+                stop = Path()
+                stop.header.frame_id, stop.header.stamp = "map", stamp(t)
+                bag.write("/plan", stop, stamp(t))
+                facts["outcome"] = t
+                break
             final = wp == len(PLAN) - 1 and v == 0.0 and w == 0.0
             gx, gy, gth = PLAN[wp]
             if ground_truth:
@@ -156,6 +187,9 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
                 cs.position_error, cs.heading_error = ref.position_error, ref.heading_error
                 cs.header.stamp = stamp(t)
                 bag.write("/controller/status", cs, stamp(t))
+                if final and navigator:
+                    bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp), stamp(t))
+                    facts["outcome"] = t
             last = (t, x, y, th)
     t, x, y, th = last
     gx, gy, gth = PLAN[-1]
@@ -212,6 +246,7 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["cmd_vel_within_limits"] is True
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
+    assert m["result"] is None and m["time_to_outcome_s"] is None  # no navigator in this bag
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
 
 
@@ -238,6 +273,48 @@ def test_tracking_controller_run(tmp_path):
     assert_figures(out, FIGS)
     m = load(out)
     assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
+
+
+def test_navigator_goal_reached(tmp_path):
+    bag = str(tmp_path / "nav.bag")
+    facts = write_bag(bag, navigator=True)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    assert "SUCCEEDED" in r.stdout
+    m = load(out)
+    assert m["result"] == "SUCCEEDED" and m["goal_reached"] is True
+    assert m["time_to_outcome_s"] == pytest.approx(facts["outcome"] - T_GOAL, abs=1e-6)
+    # The run is the second goal and its own plan, not the preempted first goal's two-pose plan.
+    assert m["path_vertices"] == 3 and m["path_length_m"] == pytest.approx(2.0, abs=1e-9)
+    assert m["planning_time_ms"] == pytest.approx(PLANNING_MS)
+
+
+def test_navigator_goal_canceled_midway(tmp_path):
+    bag = str(tmp_path / "cancel.bag")
+    facts = write_bag(bag, navigator=True, cancel_at=4.0)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    m = load(out)
+    assert m["result"] == "PREEMPTED" and m["goal_reached"] is False
+    assert m["time_to_outcome_s"] == pytest.approx(facts["outcome"] - T_GOAL, abs=1e-6)
+    # The stop (an empty plan) is not the run's plan: the canceled goal's plan is.
+    assert m["path_vertices"] == 3 and m["time_to_goal_s"] is None
+
+
+def test_every_key_always_present(tmp_path):
+    runs = {"plain": {}, "nav": {"navigator": True}, "cancel": {"navigator": True, "cancel_at": 4.0},
+            "robot": {"ground_truth": False}}
+    keys = []
+    for name, kwargs in runs.items():
+        bag = str(tmp_path / (name + ".bag"))
+        write_bag(bag, **kwargs)
+        out = str(tmp_path / name)
+        assert analyze(bag, out, "--quiet").returncode == 0
+        keys.append(set(load(out)))
+    assert all(k == keys[0] for k in keys)
+    assert {"result", "time_to_outcome_s"} <= keys[0]
 
 
 def test_bad_input_is_a_clear_error(tmp_path):

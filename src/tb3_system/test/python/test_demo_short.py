@@ -13,7 +13,7 @@ from tb3_fsr.burger import load_burger
 WS = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
 FIELDS = ("controller", "goal_reached", "path_length_m", "planning_time_ms", "time_to_goal_s",
           "lower_bound_time_s", "final_position_error_m", "final_heading_error_rad", "max_abs_v",
-          "max_abs_omega", "max_wheel_speed", "collisions", "wall_time_s")
+          "max_abs_omega", "max_wheel_speed", "collisions", "wall_time_s", "result", "time_to_outcome_s")
 
 
 def built(executable):
@@ -22,7 +22,8 @@ def built(executable):
 
 
 def test_demo_short(tmp_path):
-    needed = [("tb3_sim2d", "sim2d"), ("tb3_fsr", "planner"), ("tb3_fsr", "posture_regulation")]
+    needed = [("tb3_sim2d", "sim2d"), ("tb3_fsr", "planner"), ("tb3_fsr", "navigator"),
+              ("tb3_fsr", "posture_regulation")]
     missing = [n for n in needed if not built(n)]
     if missing:
         pytest.skip("not built yet: %s" % missing)
@@ -30,7 +31,7 @@ def test_demo_short(tmp_path):
     r = subprocess.run([os.path.join(WS, "scripts", "demo"), "--short", "--out", str(out)],
                        capture_output=True, text=True, timeout=400)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    assert "mission: goal reached" in r.stdout
+    assert "mission: SUCCEEDED: goal reached" in r.stdout
     assert "tb3_fsr demo: summary" in r.stdout
     table = r.stdout.split("tb3_fsr demo: summary")[1]
     assert "posture" in table and "True" in table and "err mm" in table
@@ -41,12 +42,14 @@ def test_demo_short(tmp_path):
     m = json.loads((run / "metrics.json").read_text())
     for key in FIELDS:
         assert key in m, key
-    assert m["controller"] == "posture" and m["goal_reached"] is True
+    assert m["controller"] == "posture" and m["goal_reached"] is True and m["result"] == "SUCCEEDED"
     assert m["final_position_error_m"] <= 0.005
     assert m["final_heading_error_rad"] <= math.radians(1.0)
     assert m["collisions"] == 0 and m["cmd_vel_within_limits"] is True
     assert m["path_length_m"] > 1.0 and m["planning_time_ms"] > 0.0
     assert 0.0 < m["lower_bound_time_s"] < m["time_to_goal_s"]
+    # From the goal (before planning) to the result (after GOAL_REACHED): a little more than the drive.
+    assert m["time_to_goal_s"] <= m["time_to_outcome_s"] < m["time_to_goal_s"] + 1.0
     # Within the limits up to the core's tolerance (withinLimits: 1e-9; the limiter's scaling rounds).
     burger = load_burger()
     assert 0.0 < m["max_abs_v"] <= burger.max_linear + 1e-9
