@@ -7,8 +7,11 @@ second goal inside an obstacle (ABORTED with GOAL_OCCUPIED's message, at rest in
 (ABORTED, at rest in time); RViz's /move_base_simple/goal (an action goal that SUCCEEDED). Goal ids must match
 across the action, /planner/status, /controller/status and /navigator/status.
 
-At rest: |v| + |omega| < 1e-3 on /odom within the deceleration time + 0.2 s (simulated) of the event, and
-from then on. The deceleration time is max(|v| / max_linear_accel, |omega| / max_angular_accel) at the event.
+At rest: |v| + |omega| < 1e-3 on /odom within the deceleration time + 0.2 s (simulated) of the navigator's
+stop (its empty /plan), and from then on; the deceleration time is max(|v| / max_linear_accel,
+|omega| / max_angular_accel) at the stop. The stop itself must follow the request within MAX_STOP_LATENCY
+simulated seconds: the request crosses ROS in wall time, which the simulator's rate multiplies (10 ms of
+wall time are 0.1 s simulated at the demo's rate 10), so that bound is generous.
 Results are read from the low-level ActionClient's goal handles (SimpleActionClient drops transitions that
 arrive before send_goal returns: ros/actionlib#206, and a refused goal's result arrives that fast)."""
 import math
@@ -26,7 +29,7 @@ from actionlib.action_client import CommState, get_name_of_constant
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionResult, MoveBaseGoal
-from nav_msgs.msg import OccupancyGrid, Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 
 from tb3_fsr.msg import ControllerStatus, LocalizationStatus, NavigatorStatus, PlannerStatus
 from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
@@ -36,6 +39,7 @@ EXAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "
 # The Burger's acceleration limits (design.md: burger.yaml max_linear_accel, max_angular_accel).
 MAX_LINEAR_ACCEL, MAX_ANGULAR_ACCEL = 2.5, 3.2
 REST = 1e-3
+MAX_STOP_LATENCY = 1.0          # simulated s from a request to the navigator's stop
 FAR_EAST = (-2.0, 6.3, 0.0)     # a long straight drive from the demo's start along the top aisle
 WALL_TIMEOUT = 60.0             # wall s for any one goal
 
@@ -50,12 +54,14 @@ class NavigatorTest(unittest.TestCase):
         cls.controller = {}     # goal id -> [ControllerStatus]
         cls.navigator = []      # NavigatorStatus
         cls.results = []        # MoveBaseActionResult
+        cls.stops = []          # stamps (s) of the empty plans: the navigator's stops
         rospy.Subscriber("/odom", Odometry, cls.on_odom, queue_size=200)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, cls.on_truth, queue_size=10)
         rospy.Subscriber("/planner/status", PlannerStatus, cls.on_planner, queue_size=20)
         rospy.Subscriber("/controller/status", ControllerStatus, cls.on_controller, queue_size=100)
         rospy.Subscriber("/navigator/status", NavigatorStatus, cls.on_navigator, queue_size=100)
         rospy.Subscriber("/move_base/result", MoveBaseActionResult, cls.on_result, queue_size=20)
+        rospy.Subscriber("/plan", Path, cls.on_plan, queue_size=20)
         cls.localization = rospy.Publisher("/localization/status", LocalizationStatus, queue_size=1)
         cls.simple_goal = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1)
         cls.tf = tf2_ros.Buffer()
@@ -92,6 +98,12 @@ class NavigatorTest(unittest.TestCase):
             cls.navigator.append(s)
 
     @classmethod
+    def on_plan(cls, p):
+        if not p.poses:
+            with cls.lock:
+                cls.stops.append(p.header.stamp.to_sec())
+
+    @classmethod
     def on_result(cls, r):
         with cls.lock:
             cls.results.append(r)
@@ -108,8 +120,8 @@ class NavigatorTest(unittest.TestCase):
         q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw)
         return p
 
-    def send(self, target):
-        return self.client.send_goal(MoveBaseGoal(target_pose=target))
+    def send(self, target, feedback_cb=None):
+        return self.client.send_goal(MoveBaseGoal(target_pose=target), feedback_cb=feedback_cb)
 
     @staticmethod
     def goal_id(handle):
@@ -140,18 +152,31 @@ class NavigatorTest(unittest.TestCase):
             self.assertLess(time.monotonic(), deadline, "simulated time stopped")
             time.sleep(0.02)
 
-    def assert_at_rest_in_time(self, event):
-        """`event` = (stamp, v, omega) of /odom when the stop was asked for."""
-        t0, v0, w0 = event
-        decel = max(abs(v0) / MAX_LINEAR_ACCEL, abs(w0) / MAX_ANGULAR_ACCEL)
-        deadline = t0 + decel + 0.2
-        self.wait_sim_until(deadline + 0.5)
+    def assert_at_rest_in_time(self, requested):
+        """At rest in time after the navigator's first stop since `requested` (simulated s)."""
+        deadline = time.monotonic() + WALL_TIMEOUT
+        while True:
+            with self.lock:
+                stop = next((t for t in self.stops if t >= requested), None)
+            if stop is not None:
+                break
+            self.assertLess(time.monotonic(), deadline, "the navigator never stopped the robot")
+            time.sleep(0.02)
+        self.assertLess(stop - requested, MAX_STOP_LATENCY, "stopped %.2f s after the request" % (stop - requested))
+        self.wait_sim_until(stop)
         with self.lock:
-            after = [(t, v, w) for t, v, w in self.odom if t0 <= t <= deadline + 0.5]
+            _, v0, w0 = [o for o in self.odom if o[0] <= stop][-1]
+        self.assertGreater(abs(v0), 0.1, "the robot was not driving when it was stopped")
+        allowed = max(abs(v0) / MAX_LINEAR_ACCEL, abs(w0) / MAX_ANGULAR_ACCEL) + 0.2
+        self.wait_sim_until(stop + allowed + 0.5)
+        with self.lock:
+            after = [(t, v, w) for t, v, w in self.odom if stop <= t <= stop + allowed + 0.5]
         rest = next((i for i, (t, v, w) in enumerate(after) if abs(v) + abs(w) < REST), None)
-        self.assertIsNotNone(rest, "not at rest within %.2f s of the stop" % (deadline + 0.5 - t0))
-        self.assertLessEqual(after[rest][0], deadline, "at rest only %.3f s after the stop (allowed %.3f s)"
-                             % (after[rest][0] - t0, deadline - t0))
+        self.assertIsNotNone(rest, "not at rest within %.2f s of the stop" % (allowed + 0.5))
+        rospy.loginfo("stop %.2f s after the request; at rest %.3f s after the stop (allowed %.3f s)",
+                      stop - requested, after[rest][0] - stop, allowed)
+        self.assertLessEqual(after[rest][0] - stop, allowed, "at rest only %.3f s after the stop (allowed %.3f s)"
+                             % (after[rest][0] - stop, allowed))
         moving = [(t, v, w) for t, v, w in after[rest:] if abs(v) + abs(w) >= REST]
         self.assertEqual(moving, [], "moved again after coming to rest")
 
@@ -204,18 +229,31 @@ class NavigatorTest(unittest.TestCase):
         self.assertEqual(state, "ABORTED")
         self.assertIn("cannot transform the goal from 'nowhere' to 'map'", text)
         with self.lock:
-            self.assertLess(max(abs(v) + abs(w) for _, v, w in self.odom[-100:]), REST, "a refused goal moved the robot")
+            recent = self.odom[-100:]
+        self.assertLess(max(abs(v) + abs(w) for _, v, w in recent), REST, "a refused goal moved the robot")
 
     def test_3_cancel_midway(self):
-        handle = self.send(self.pose(*FAR_EAST))
-        event = self.wait_moving()
+        feedback = []  # (feedback pose, ground truth when it arrived)
+        handle = self.send(self.pose(*FAR_EAST),
+                           lambda _, f: feedback.append((f.base_position, self.truth)))
+        self.wait_sim_until(self.wait_moving()[0] + 1.0)  # mid-way along the aisle, at speed
+        requested = self.latest_twist()[0]
         handle.cancel()
         state, text = self.wait_done(handle)
         self.assertEqual((state, text), ("PREEMPTED", "canceled"))
-        self.assert_at_rest_in_time(event)
+        self.assert_at_rest_in_time(requested)
         with self.lock:
-            last = [s for s in self.navigator if s.goal_id == self.goal_id(handle)][-1]
-        self.assertEqual(last.state, NavigatorStatus.PREEMPTED)
+            mine = [s for s in self.navigator if s.goal_id == self.goal_id(handle)]
+        self.assertEqual(mine[-1].state, NavigatorStatus.PREEMPTED)
+        # While driving, the distance left along the plan shrinks; the feedback is the robot's pose in map.
+        driving = [s.distance_remaining for s in mine if s.state == NavigatorStatus.DRIVING]
+        self.assertGreaterEqual(len(driving), 2)
+        self.assertLess(driving[-1], driving[0] - 0.1)
+        self.assertTrue(feedback, "no action feedback")
+        for pose, truth in feedback:
+            self.assertEqual(pose.header.frame_id, "map")
+            # 0.22 m/s at most: within a feedback period (0.2 s) plus delivery of the truth.
+            self.assertLess(math.hypot(pose.pose.position.x - truth[0], pose.pose.position.y - truth[1]), 0.1)
 
     def test_4_preempted_by_a_goal_in_odom(self):
         first = self.send(self.pose(-2.0, 4.4, 0.0))
@@ -239,8 +277,7 @@ class NavigatorTest(unittest.TestCase):
 
     def test_5_refused_second_goal_stops(self):
         first = self.send(self.pose(*FAR_EAST))
-        self.wait_moving()
-        event = self.latest_twist()
+        requested = self.wait_moving()[0]
         refused = self.send(self.pose(*self.occupied_goal(), 0.0))
         state, text = self.wait_done(refused)
         self.assertEqual(state, "ABORTED")
@@ -250,15 +287,15 @@ class NavigatorTest(unittest.TestCase):
         self.assertEqual(planner.code, PlannerStatus.GOAL_OCCUPIED)
         self.assertEqual(text, "GOAL_OCCUPIED: " + planner.message)
         self.assertEqual(self.wait_done(first)[0], "PREEMPTED")
-        self.assert_at_rest_in_time(event)
+        self.assert_at_rest_in_time(requested)
 
     def test_6_localization_lost_aborts(self):
         handle = self.send(self.pose(-6.0, 4.4, math.pi))
-        event = self.wait_moving()
+        requested = self.wait_moving()[0]
         self.localization.publish(LocalizationStatus(state=LocalizationStatus.LOST, message="test: no scan match"))
         state, text = self.wait_done(handle)
         self.assertEqual((state, text), ("ABORTED", "localization lost: test: no scan match"))
-        self.assert_at_rest_in_time(event)
+        self.assert_at_rest_in_time(requested)
 
     def test_7_rviz_goal_goes_through_the_action(self):
         with self.lock:

@@ -141,7 +141,8 @@ class NavigatorNode {
     srv.request.goal = goal_msg_;
     if (!make_plan_.call(srv)) return apply(life_.abort("planner unavailable: " + make_plan_.getService() + " failed"));
     const PlannerStatus& status = srv.response.status;
-    if (status.code != PlannerStatus::OK) return apply(life_.abort(plannerCodeName(status.code) + ": " + status.message));
+    if (status.code != PlannerStatus::OK)
+      return apply(life_.abort(plannerCodeName(status.code) + ": " + status.message));
     std::vector<Pose2D> poses;
     for (const auto& p : srv.response.plan.poses) poses.push_back(toPose2D(p.pose));
     apply(life_.planned(poses));
@@ -261,7 +262,8 @@ class NavigatorNode {
       try {
         out = tf_buffer_.transform(out, global_frame_, ros::Duration(tf_timeout_));
       } catch (const tf2::TransformException& e) {
-        reason = "cannot transform the goal from '" + goal.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
+        reason =
+            "cannot transform the goal from '" + goal.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
         return std::nullopt;
       }
     }
