@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include <actionlib/server/action_server.h>
@@ -34,11 +33,13 @@
 #include "tb3_fsr/navigation/goal_lifecycle.h"
 #include "tb3_fsr/planning/planner.h"
 #include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
 
 namespace tb3_fsr {
 
 namespace {
 
+constexpr char kLog[] = "navigator";  // logger (ROS_*_NAMED)
 using MoveBaseServer = actionlib::ActionServer<move_base_msgs::MoveBaseAction>;
 
 // GOAL_OCCUPIED, NO_PATH, ...: the PlannerStatus constant's name, from the planning core's status names.
@@ -59,13 +60,6 @@ std::string goalOrientationError(const geometry_msgs::Quaternion& q) {
   return text;
 }
 
-double positiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double value = nh.param(name, fallback);
-  if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(nh.resolveName(name) + " must be finite and > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
-
 }  // namespace
 
 class NavigatorNode {
@@ -74,8 +68,8 @@ class NavigatorNode {
       : tf_listener_(tf_buffer_),
         server_(nh, "move_base", [this](MoveBaseServer::GoalHandle h) { onGoal(h); },
                 [this](MoveBaseServer::GoalHandle h) { onCancel(h); }, false) {
-    global_frame_ = pnh.param<std::string>("global_frame", "map");
-    robot_frame_ = pnh.param<std::string>("robot_frame", "base_footprint");
+    global_frame_ = stringParam(pnh, "global_frame", "map");
+    robot_frame_ = stringParam(pnh, "robot_frame", "base_footprint");
     tf_timeout_ = positiveParam(pnh, "tf_timeout", 0.5);
     planner_wait_ = positiveParam(pnh, "planner_wait", 10.0);
     const double feedback_rate = positiveParam(pnh, "feedback_rate", 5.0);
@@ -92,8 +86,8 @@ class NavigatorNode {
     timer_ = nh.createTimer(ros::Duration(1.0 / feedback_rate), &NavigatorNode::onTimer, this);
     server_.start();
     publishStatus();
-    ROS_INFO("navigator: action %s, plans from %s, goals in '%s'", "move_base", make_plan_.getService().c_str(),
-             global_frame_.c_str());
+    ROS_INFO_NAMED(kLog, "action move_base, plans from %s, goals in '%s'", make_plan_.getService().c_str(),
+                   global_frame_.c_str());
   }
 
  private:
@@ -108,7 +102,7 @@ class NavigatorNode {
     const std::string id = handle.getGoalID().id;
     handle.setAccepted("accepted");
     handles_[id] = handle;
-    ROS_INFO("navigator: goal %s", id.c_str());
+    ROS_INFO_NAMED(kLog, "goal %s", id.c_str());
     std::string reason;
     const std::optional<geometry_msgs::PoseStamped> goal = inGlobalFrame(handle.getGoal()->target_pose, reason);
     goal_msg_ = goal.value_or(geometry_msgs::PoseStamped());
@@ -185,9 +179,9 @@ class NavigatorNode {
 
   void finish(const GoalEnd& e) {
     if (e.state == GoalState::kSucceeded)
-      ROS_INFO("navigator: goal %s SUCCEEDED: %s", e.goal_id.c_str(), e.message.c_str());
+      ROS_INFO_NAMED(kLog, "goal %s SUCCEEDED: %s", e.goal_id.c_str(), e.message.c_str());
     else
-      ROS_WARN("navigator: goal %s %s: %s", e.goal_id.c_str(), toString(e.state), e.message.c_str());
+      ROS_WARN_NAMED(kLog, "goal %s %s: %s", e.goal_id.c_str(), toString(e.state), e.message.c_str());
     if (e.goal_id != life_.goalId()) {
       // An older goal (preempted): its last word on /navigator/status before the current goal's.
       NavigatorStatus s;
@@ -314,8 +308,8 @@ int main(int argc, char** argv) {
   try {
     tb3_fsr::NavigatorNode node(nh, pnh);
     ros::spin();
-  } catch (const std::invalid_argument& e) {
-    ROS_FATAL("navigator: bad parameters: %s", e.what());
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED(tb3_fsr::kLog, "invalid parameter: %s", e.what());
     return 1;
   }
   return 0;
