@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/navigation/goal_lifecycle.h"
 
 using namespace tb3_fsr;
@@ -175,14 +174,11 @@ TEST(GoalLifecycle, DistanceRemaining) {
   g.accept("a", kPlan.back());
   EXPECT_NEAR(g.distanceRemaining({0.0, 0.0}), std::sqrt(2.0), 1e-12);  // planning: straight to the goal
   g.planned(kPlan);
-  EXPECT_NEAR(g.distanceRemaining({0.0, 0.0}), 2.0, 1e-12);
-  EXPECT_NEAR(g.distanceRemaining({0.5, 0.0}), 1.5, 1e-12);
-  g.controllerProgress("other", 2);  // ignored
-  EXPECT_NEAR(g.distanceRemaining({0.5, 0.0}), 1.5, 1e-12);
-  g.controllerProgress("a", 2);
+  EXPECT_NEAR(g.distanceRemaining({0.0, 0.0}), 2.0, 1e-12);  // along the plan (0,0) -> (1,0) -> (1,1)
+  EXPECT_NEAR(g.distanceRemaining({0.5, 0.05}), 1.5, 1e-12);
   EXPECT_NEAR(g.distanceRemaining({1.0, 0.2}), 0.8, 1e-12);
   g.controllerEnded("a", true, "reached");
-  EXPECT_NEAR(g.distanceRemaining({1.0, 0.999}), 0.001, 1e-12);
+  EXPECT_NEAR(g.distanceRemaining({1.0, 0.999}), 0.001, 1e-12);  // ended: straight to the goal
 }
 
 TEST(GoalLifecycle, StateNames) {
@@ -192,13 +188,4 @@ TEST(GoalLifecycle, StateNames) {
   EXPECT_STREQ(toString(GoalState::kSucceeded), "SUCCEEDED");
   EXPECT_STREQ(toString(GoalState::kAborted), "ABORTED");
   EXPECT_STREQ(toString(GoalState::kPreempted), "PREEMPTED");
-}
-
-TEST(Path, RemainingLength) {
-  const std::vector<Point2D> route{{0.0, 0.0}, {1.0, 0.0}, {1.0, 2.0}};
-  EXPECT_EQ(remainingLength({3.0, 3.0}, {}, 0), 0.0);
-  EXPECT_NEAR(remainingLength({0.0, 0.0}, route, 0), 3.0, 1e-12);
-  EXPECT_NEAR(remainingLength({0.5, 0.5}, route, 1), std::hypot(0.5, 0.5) + 2.0, 1e-12);
-  EXPECT_NEAR(remainingLength({1.0, 1.0}, route, 2), 1.0, 1e-12);
-  EXPECT_NEAR(remainingLength({1.0, 1.0}, route, 7), 1.0, 1e-12);  // past the end: the last vertex
 }

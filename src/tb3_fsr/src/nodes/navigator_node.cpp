@@ -143,7 +143,6 @@ class NavigatorNode {
   }
 
   void onController(const ControllerStatus& s) {
-    life_.controllerProgress(s.goal_id, s.waypoint_index);
     if (s.state == ControllerStatus::GOAL_REACHED || s.state == ControllerStatus::FAILED)
       apply(life_.controllerEnded(s.goal_id, s.state == ControllerStatus::GOAL_REACHED, s.message));
   }

@@ -2,7 +2,6 @@
 // intermediate pose carrying the yaw of the segment arriving at it, the last the goal yaw.
 #pragma once
 
-#include <cstddef>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -20,9 +19,8 @@ double polylineLength(const std::vector<Point2D>& polyline);
 // Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
 double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
 
-// Length still to drive from p, heading for vertex `next` of the polyline: |p - polyline[next]| plus the
-// polyline from there to its end (0 for an empty polyline; `next` past the end counts as the last vertex).
-double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t next);
+// Length along the polyline from its point nearest to p to its end: what is left to drive.
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
 
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;

@@ -13,7 +13,6 @@
 // on toward the new goal without halting; only a newer goal that is refused or fails to plan stops it.
 #pragma once
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -56,8 +55,6 @@ class GoalLifecycle {
   Transition cancel(const std::string& goal_id);
   // The controller reports the end of the plan of `goal_id`: reached (SUCCEEDED) or failed (ABORTED).
   Transition controllerEnded(const std::string& goal_id, bool reached, const std::string& message);
-  // The controller drives toward plan pose `waypoint` of the plan of `goal_id`.
-  void controllerProgress(const std::string& goal_id, std::size_t waypoint);
 
   const std::string& goalId() const { return goal_id_; }
   GoalState state() const { return state_; }
@@ -67,7 +64,8 @@ class GoalLifecycle {
   const std::vector<Pose2D>& plan() const { return plan_; }
   // The goal whose plan the controller may still be driving (empty once stopped or ended).
   const std::string& drivingGoalId() const { return driving_id_; }
-  // From `robot`: along the plan while DRIVING (from the controller's waypoint), straight to the goal otherwise.
+  // From `robot`: along the plan while DRIVING (from its point nearest the robot), straight to the goal
+  // otherwise.
   double distanceRemaining(const Point2D& robot) const;
 
  private:
@@ -82,7 +80,6 @@ class GoalLifecycle {
   Pose2D goal_;
   bool have_goal_ = false;  // false for a goal refused before it was known in the global frame
   std::vector<Pose2D> plan_;
-  std::size_t waypoint_ = 1;
   std::string driving_id_;
 };
 

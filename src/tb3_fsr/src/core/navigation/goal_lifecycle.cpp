@@ -39,7 +39,6 @@ Transition GoalLifecycle::accept(const std::string& goal_id, const Pose2D& goal)
   goal_ = goal;
   have_goal_ = true;
   plan_.clear();
-  waypoint_ = 1;
   enter(GoalState::kPlanning, "planning", t);
   return t;
 }
@@ -59,7 +58,6 @@ Transition GoalLifecycle::planned(const std::vector<Pose2D>& plan) {
   if (plan.empty()) return abort("the planner returned an empty plan");
   Transition t;
   plan_ = plan;
-  waypoint_ = plan.size() > 1 ? 1 : 0;  // pose 0 is the start (planTargets)
   driving_id_ = goal_id_;
   enter(GoalState::kDriving, "driving a plan of " + std::to_string(plan.size()) + " poses", t);
   t.robot = Transition::Robot::kDrive;
@@ -92,17 +90,13 @@ Transition GoalLifecycle::controllerEnded(const std::string& goal_id, bool reach
   return t;
 }
 
-void GoalLifecycle::controllerProgress(const std::string& goal_id, std::size_t waypoint) {
-  if (!goal_id.empty() && goal_id == goal_id_ && state_ == GoalState::kDriving) waypoint_ = waypoint;
-}
-
 double GoalLifecycle::distanceRemaining(const Point2D& robot) const {
   if (!have_goal_) return 0.0;
   if (state_ != GoalState::kDriving) return distance(robot, position(goal_));
   std::vector<Point2D> route;
   route.reserve(plan_.size());
   for (const Pose2D& p : plan_) route.push_back(position(p));
-  return remainingLength(robot, route, waypoint_);
+  return remainingLength(robot, route);
 }
 
 }  // namespace tb3_fsr
