@@ -16,4 +16,7 @@ install(TARGETS tb3_fsr_navigation navigator
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_navigation test/test_goal_lifecycle.cpp)
   target_link_libraries(test_navigation tb3_fsr_navigation GTest::gtest_main)
+  # The node's contract against a scripted robot, planner and controller (with the simulator: tb3_system).
+  find_package(rostest REQUIRED)
+  add_rostest(test/navigator_node.test)
 endif()
