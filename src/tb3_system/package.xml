@@ -3,8 +3,8 @@
   <name>tb3_system</name>
   <version>0.1.0</version>
   <description>
-    What needs both tb3_fsr and tb3_sim2d: the end-to-end tests (controllers, mapping and missions in the
-    simulator), the map checker and the mapping benchmark.
+    What needs both tb3_fsr and tb3_sim2d: the end-to-end tests (controllers, mapping, missions and the
+    move_base action in the simulator), the map checker and the mapping benchmark.
   </description>
   <maintainer email="tb3_fsr@example.org">tb3_fsr developers</maintainer>
   <license>BSD-3-Clause</license>
@@ -21,6 +21,10 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>actionlib_msgs</test_depend>
+  <test_depend>move_base_msgs</test_depend>
+  <test_depend>tf2_ros</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>std_srvs</test_depend>

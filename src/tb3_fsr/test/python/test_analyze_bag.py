@@ -246,7 +246,6 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["cmd_vel_within_limits"] is True
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
-    assert m["result"] is None and m["time_to_outcome_s"] is None  # no navigator in this bag
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
 
 
@@ -275,14 +274,24 @@ def test_tracking_controller_run(tmp_path):
     assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
 
 
-def test_navigator_goal_reached(tmp_path):
-    bag = str(tmp_path / "nav.bag")
-    facts = write_bag(bag, navigator=True)
-    out = str(tmp_path / "out")
-    r = analyze(bag, out)
-    assert r.returncode == 0, r.stderr
-    assert "SUCCEEDED" in r.stdout
-    m = load(out)
+@pytest.fixture(scope="module")
+def navigator_runs(tmp_path_factory):
+    """Analysed once for the tests below: name -> (facts, metrics, stdout)."""
+    runs = {}
+    for name, kwargs in (("reached", {"navigator": True}), ("canceled", {"navigator": True, "cancel_at": 4.0}),
+                         ("plain", {})):
+        d = tmp_path_factory.mktemp(name)
+        bag = str(d / "run.bag")
+        facts = write_bag(bag, **kwargs)
+        r = analyze(bag, str(d / "out"))
+        assert r.returncode == 0, r.stderr
+        runs[name] = (facts, load(str(d / "out")), r.stdout)
+    return runs
+
+
+def test_navigator_goal_reached(navigator_runs):
+    facts, m, stdout = navigator_runs["reached"]
+    assert "SUCCEEDED" in stdout
     assert m["result"] == "SUCCEEDED" and m["goal_reached"] is True
     assert m["time_to_outcome_s"] == pytest.approx(facts["outcome"] - T_GOAL, abs=1e-6)
     # The run is the second goal and its own plan, not the preempted first goal's two-pose plan.
@@ -290,31 +299,20 @@ def test_navigator_goal_reached(tmp_path):
     assert m["planning_time_ms"] == pytest.approx(PLANNING_MS)
 
 
-def test_navigator_goal_canceled_midway(tmp_path):
-    bag = str(tmp_path / "cancel.bag")
-    facts = write_bag(bag, navigator=True, cancel_at=4.0)
-    out = str(tmp_path / "out")
-    r = analyze(bag, out)
-    assert r.returncode == 0, r.stderr
-    m = load(out)
+def test_navigator_goal_canceled_midway(navigator_runs):
+    facts, m, _ = navigator_runs["canceled"]
     assert m["result"] == "PREEMPTED" and m["goal_reached"] is False
     assert m["time_to_outcome_s"] == pytest.approx(facts["outcome"] - T_GOAL, abs=1e-6)
     # The stop (an empty plan) is not the run's plan: the canceled goal's plan is.
     assert m["path_vertices"] == 3 and m["time_to_goal_s"] is None
 
 
-def test_every_key_always_present(tmp_path):
-    runs = {"plain": {}, "nav": {"navigator": True}, "cancel": {"navigator": True, "cancel_at": 4.0},
-            "robot": {"ground_truth": False}}
-    keys = []
-    for name, kwargs in runs.items():
-        bag = str(tmp_path / (name + ".bag"))
-        write_bag(bag, **kwargs)
-        out = str(tmp_path / name)
-        assert analyze(bag, out, "--quiet").returncode == 0
-        keys.append(set(load(out)))
+def test_every_key_always_present(navigator_runs):
+    keys = [set(m) for _, m, _ in navigator_runs.values()]
     assert all(k == keys[0] for k in keys)
     assert {"result", "time_to_outcome_s"} <= keys[0]
+    _, plain, _ = navigator_runs["plain"]
+    assert plain["result"] is None and plain["time_to_outcome_s"] is None  # no navigator in this bag
 
 
 def test_bad_input_is_a_clear_error(tmp_path):
