@@ -222,7 +222,8 @@ class NavigatorTest(unittest.TestCase):
         handle = self.send(zero)
         state, text = self.wait_done(handle)
         self.assertEqual(state, "ABORTED")
-        self.assertTrue(text.startswith("INVALID_REQUEST: goal orientation (0, 0, 0, 0) has norm 0"), text)
+        # The wording of the reason is the shared quaternion rule's; its class and the norm are the contract.
+        self.assertTrue(text.startswith("INVALID_REQUEST: ") and "has norm 0," in text, text)
 
         handle = self.send(self.pose(1.0, 0.0, 0.0, frame="nowhere"))
         state, text = self.wait_done(handle)
