@@ -2,7 +2,8 @@
 """rostest node: missions through the navigator's move_base action on the demo's launch (bookstore, the robot
 at the demo's start). In order: the README's example (three goals in a row, each SUCCEEDED); goals refused
 before planning (all-zero quaternion: INVALID_REQUEST; unknown frame); cancel mid-way (PREEMPTED, at rest in
-time); preemption by a goal given in `odom` (the first PREEMPTED, the second SUCCEEDED where tf puts it); a
+time); preemption by a goal further along the same aisle (the robot keeps going, > 0.1 m/s); preemption by a
+goal given in `odom` (the first PREEMPTED, the second SUCCEEDED where tf puts it); a
 second goal inside an obstacle (ABORTED with GOAL_OCCUPIED's message, at rest in time); localization LOST
 (ABORTED, at rest in time); RViz's /move_base_simple/goal (an action goal that SUCCEEDED). Goal ids must match
 across the action, /planner/status, /controller/status and /navigator/status.
@@ -256,7 +257,20 @@ class NavigatorTest(unittest.TestCase):
             # 0.22 m/s at most: within a feedback period (0.2 s) plus delivery of the truth.
             self.assertLess(math.hypot(pose.pose.position.x - truth[0], pose.pose.position.y - truth[1]), 0.1)
 
-    def test_4_preempted_by_a_goal_in_odom(self):
+    def test_4_preempted_straight_ahead_without_stopping(self):
+        first = self.send(self.pose(-3.0, 6.3, 0.0))
+        preempted_at = self.wait_moving()[0]
+        second = self.send(self.pose(-2.5, 6.3, 0.0))  # further along the same aisle
+        self.assertEqual(self.wait_done(first)[0], "PREEMPTED")
+        self.wait_sim_until(preempted_at + 1.0)
+        with self.lock:
+            speeds = [abs(v) for t, v, _ in self.odom if preempted_at <= t <= preempted_at + 1.0]
+        self.assertGreater(min(speeds), 0.1, "the robot slowed down to %.3f m/s for the new goal" % min(speeds))
+        state, text = self.wait_done(second)
+        self.assertEqual(state, "SUCCEEDED", text)
+        self.assert_reached(-2.5, 6.3)
+
+    def test_5_preempted_by_a_goal_in_odom(self):
         first = self.send(self.pose(-2.0, 4.4, 0.0))
         self.wait_moving()
         # The second goal, (-4, 5, pi/2) in map, given in odom: the navigator transforms it with tf.
@@ -276,7 +290,7 @@ class NavigatorTest(unittest.TestCase):
         self.assertAlmostEqual(navigator[-1].goal.pose.position.y, 5.0, places=6)
         self.assertLess(navigator[-1].distance_remaining, 0.01)
 
-    def test_5_refused_second_goal_stops(self):
+    def test_6_refused_second_goal_stops(self):
         first = self.send(self.pose(*FAR_EAST))
         requested = self.wait_moving()[0]
         refused = self.send(self.pose(*self.occupied_goal(), 0.0))
@@ -290,7 +304,7 @@ class NavigatorTest(unittest.TestCase):
         self.assertEqual(self.wait_done(first)[0], "PREEMPTED")
         self.assert_at_rest_in_time(requested)
 
-    def test_6_localization_lost_aborts(self):
+    def test_7_localization_lost_aborts(self):
         handle = self.send(self.pose(-6.0, 4.4, math.pi))
         requested = self.wait_moving()[0]
         self.localization.publish(LocalizationStatus(state=LocalizationStatus.LOST, message="test: no scan match"))
@@ -298,7 +312,7 @@ class NavigatorTest(unittest.TestCase):
         self.assertEqual((state, text), ("ABORTED", "localization lost: test: no scan match"))
         self.assert_at_rest_in_time(requested)
 
-    def test_7_rviz_goal_goes_through_the_action(self):
+    def test_8_rviz_goal_goes_through_the_action(self):
         with self.lock:
             before = len(self.results)
         self.simple_goal.publish(self.pose(-6.5, 6.3, 0.0))
