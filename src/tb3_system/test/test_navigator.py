@@ -37,7 +37,7 @@ from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
 from tb3_fsr.planar import relative
 
 EXAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "examples", "send_goals.py")
-# The Burger's acceleration limits (design.md: burger.yaml max_linear_accel, max_angular_accel).
+# The Burger's acceleration limits (burger.yaml max_linear_accel, max_angular_accel; docs/architecture.md).
 MAX_LINEAR_ACCEL, MAX_ANGULAR_ACCEL = 2.5, 3.2
 REST = 1e-3
 MAX_STOP_LATENCY = 1.0          # simulated s from a request to the navigator's stop
