@@ -15,7 +15,9 @@
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/navigation.rviz"/>
 
-  <node pkg="tb3_fsr" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
+  <node pkg="tb3_fsr" type="map_server" name="map_server" args="$(arg map_file)" required="true">
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
+  </node>
 
   <include file="$(find tb3_fsr)/launch/planner.launch">
     <arg name="seed" value="$(arg seed)"/>

@@ -80,6 +80,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_kinematics.cpp
     test/test_limits.cpp
     test/test_map_io.cpp
+    test/test_caps.cpp
   )
   target_compile_definitions(test_core PRIVATE
     TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"

@@ -73,7 +73,7 @@ TEST_F(MapIoTest, TrinaryPgm) {
   const OccupancyGrid g = loadMap(yaml("m.pgm"));
   EXPECT_EQ(g.width, 6);
   EXPECT_EQ(g.height, 2);
-  EXPECT_DOUBLE_EQ(g.resolution, 0.05);
+  EXPECT_EQ(g.resolution, static_cast<double>(0.05f));  // what /map's float32 carries
   EXPECT_DOUBLE_EQ(g.origin.x, -1.0);
   EXPECT_DOUBLE_EQ(g.origin.y, 2.0);
   // 205 is just above free_thresh (50/255 = 0.19608 > 0.196): unknown, as map_server says.
@@ -125,8 +125,9 @@ TEST_F(MapIoTest, CellCoordinates) {
   EXPECT_EQ(c.x, 2);
   EXPECT_EQ(c.y, 1);
   const Point2D p = g.cellToWorld(c);
-  EXPECT_NEAR(p.x, -1.0 + 0.125, 1e-12);
-  EXPECT_NEAR(p.y, 2.0 + 0.075, 1e-12);
+  const double res = 0.05f;  // the YAML's 0.05 as /map carries it
+  EXPECT_NEAR(p.x, -1.0 + 2.5 * res, 1e-12);
+  EXPECT_NEAR(p.y, 2.0 + 1.5 * res, 1e-12);
   EXPECT_FALSE(g.containsWorld(-1.01, 2.0));
 }
 
@@ -144,6 +145,9 @@ TEST_F(MapIoTest, MalformedInputsNameFileAndField) {
   expectError(yaml("m.pgm", "", "0", "-0.05"), "resolution");
   expectError(yaml("m.pgm", "", "0", "0"), "resolution");
   expectError(yaml("m.pgm", "", "0", "abc"), "resolution");
+  // Positive doubles that /map's float32 cannot carry: 0 and infinity once rounded.
+  expectError(yaml("m.pgm", "", "0", "1e-300"), "resolution");
+  expectError(yaml("m.pgm", "", "0", "1e300"), "resolution");
   expectError(yaml("missing.pgm"), "image");
   write("garbage.pgm", "this is not an image");
   expectError(yaml("garbage.pgm"), "image");
@@ -174,4 +178,16 @@ TEST(SharedMap, BookstoreGmappingCounts) {
   EXPECT_EQ(occupied, 4909);
   EXPECT_EQ(free, 62036);
   EXPECT_EQ(unknown, 80511);
+}
+
+TEST_F(MapIoTest, ImagesBeyondTheCellCapAreRefused) {
+  writeImage("m.pgm", greyImage());  // 12 cells
+  EXPECT_EQ(loadMap(yaml("m.pgm"), 12).data.size(), 12u);
+  try {
+    loadMap(yaml("m.pgm"), 11);
+    FAIL() << "a 12-cell image loaded under a cap of 11";
+  } catch (const MapLoadError& e) {
+    EXPECT_EQ(e.field(), "image");
+    EXPECT_NE(std::string(e.what()).find("exceed max_map_cells (11)"), std::string::npos) << e.what();
+  }
 }

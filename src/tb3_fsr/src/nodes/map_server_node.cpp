@@ -1,12 +1,16 @@
 // map_server work-alike: `rosrun tb3_fsr map_server FILE.yaml` publishes the map latched on /map and
-// /map_metadata and serves static_map (nav_msgs/GetMap).
+// /map_metadata and serves static_map (nav_msgs/GetMap). What it publishes is what the loader validated: the
+// resolution rounded to /map's float32, at most ~max_map_cells cells (config/caps.yaml).
+#include <algorithm>
+
 #include <nav_msgs/GetMap.h>
 #include <nav_msgs/MapMetaData.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 
-#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/ros/conversions.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "map_server");
@@ -16,16 +20,24 @@ int main(int argc, char** argv) {
     ROS_FATAL("usage: map_server MAP.yaml");
     return 2;
   }
-  // Load before contacting the master, so a bad map fails at once and publishes nothing.
+  // Load before contacting the master, so a bad map fails at once and publishes nothing (the compiled cap
+  // here, a lower ~max_map_cells once the parameters can be read).
   nav_msgs::OccupancyGrid map;
   try {
-    map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1]));
+    map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1], tb3_fsr::caps::kMaxMapCells));
   } catch (const tb3_fsr::MapLoadError& e) {
     ROS_FATAL("map_server: %s", e.what());
     return 1;
   }
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
+  const int max_map_cells = pnh.param("max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells));
+  if (const std::string why = tb3_fsr::cellCountError(map.info.width, map.info.height,
+                                                      static_cast<std::size_t>(std::max(max_map_cells, 0)));
+      !why.empty()) {
+    ROS_FATAL("map_server: %s: %s", args[1].c_str(), why.c_str());
+    return 1;
+  }
   const std::string frame_id = pnh.param<std::string>("frame_id", "map");
   map.header.frame_id = frame_id;
   map.header.stamp = ros::Time::now();

@@ -1,5 +1,6 @@
 """The map server refuses a bad map with one clear line naming the file and the field, and a non-zero
-exit, before it ever contacts a master (none runs here)."""
+exit, before it ever contacts a master (none runs here); among them resolutions that /map's float32 cannot
+carry."""
 import os
 import subprocess
 
@@ -20,6 +21,11 @@ def run_map_server(*args):
                            "occupied_thresh: 0.65\nfree_thresh: 0.196\n", "image"),
     ("bad_thresh.yaml", "image: small_map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
                         "occupied_thresh: 2\nfree_thresh: 0.196\n", "occupied_thresh"),
+    # Positive doubles that /map's float32 resolution cannot carry (0 and infinity once rounded).
+    ("tiny_resolution.yaml", "image: small_map.pgm\nresolution: 1e-300\norigin: [0, 0, 0]\nnegate: 0\n"
+                             "occupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution"),
+    ("huge_resolution.yaml", "image: small_map.pgm\nresolution: 1e300\norigin: [0, 0, 0]\nnegate: 0\n"
+                             "occupied_thresh: 0.65\nfree_thresh: 0.196\n", "resolution"),
 ])
 def test_bad_map_exits_with_named_field(tmp_path, name, content, field):
     if content is None:

@@ -2,8 +2,10 @@
 // the map server node, the planner CLI and the simulator's bitmap worlds.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/file_error.h"
 #include "tb3_fsr/common/occupancy_grid.h"
 
@@ -29,7 +31,8 @@ class MapLoadError : public FileError {
 };
 
 // Parses and validates the YAML only (required: image, resolution > 0, origin [x, y, yaw], negate,
-// occupied_thresh and free_thresh in [0, 1] with free < occupied; optional mode trinary|scale|raw).
+// occupied_thresh and free_thresh in [0, 1] with free < occupied; optional mode trinary|scale|raw). The
+// resolution is rounded to float32, the type /map carries, and must stay finite and > 0 after rounding.
 MapMetadata loadMapMetadata(const std::string& yaml_path);
 
 // Converts image pixels to cell values with map_server's rules (image row 0 is the top of the map).
@@ -38,7 +41,8 @@ MapMetadata loadMapMetadata(const std::string& yaml_path);
 OccupancyGrid gridFromPixels(const MapMetadata& meta, const unsigned char* pixels, int width, int height,
                              int channels);
 
-// Loads YAML and image (PGM, PNG, or anything OpenCV reads) into a grid.
-OccupancyGrid loadMap(const std::string& yaml_path);
+// Loads YAML and image (PGM, PNG, or anything OpenCV reads) into a grid; an image of more than max_cells
+// pixels is refused.
+OccupancyGrid loadMap(const std::string& yaml_path, std::size_t max_cells = caps::kMaxMapCells);
 
 }  // namespace tb3_fsr

@@ -2,7 +2,9 @@
 // lower-left corner `origin`, values 0 (free) .. 100 (occupied), -1 unknown.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -40,5 +42,13 @@ struct OccupancyGrid {
   Point2D cellToWorld(const Cell& c) const;
   bool containsWorld(double x, double y) const { return contains(worldToCell(x, y)); }
 };
+
+// Empty when a width x height grid (both > 0) has at most max_cells cells, else why not. Takes 64-bit sizes so
+// that a message's uint32 width and height are checked before they become ints.
+std::string cellCountError(uint64_t width, uint64_t height, std::size_t max_cells);
+
+// Empty when the grid is usable (cellCountError, width * height data values, resolution finite and > 0,
+// origin finite), else what is wrong with it.
+std::string gridError(const OccupancyGrid& grid, std::size_t max_cells);
 
 }  // namespace tb3_fsr

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 
 namespace tb3_fsr {
@@ -44,9 +45,17 @@ MapMetadata loadMapMetadata(const std::string& yaml_path) {
   if (image.empty()) throw MapLoadError(yaml_path, "image", "empty");
   meta.image_path = image.front() == '/' ? image : folderOf(yaml_path) + "/" + image;
 
-  meta.resolution = required<double>(root, yaml_path, "resolution");
-  if (!(meta.resolution > 0.0) || !std::isfinite(meta.resolution))
-    throw MapLoadError(yaml_path, "resolution", "must be a positive number");
+  // nav_msgs/MapMetaData carries a float32: every consumer (map_server's /map, the plan CLI, bitmap worlds)
+  // works with the rounded value, so that all build the same grid. Validated after rounding: 1e-300 becomes 0
+  // and 1e300 infinity.
+  const double resolution = required<double>(root, yaml_path, "resolution");
+  meta.resolution = static_cast<float>(resolution);
+  if (!(meta.resolution > 0.0) || !std::isfinite(meta.resolution)) {
+    std::ostringstream why;
+    why << "must be a positive number that a float32 holds (" << resolution << " is " << meta.resolution
+        << " as float32)";
+    throw MapLoadError(yaml_path, "resolution", why.str());
+  }
 
   const auto origin = required<std::vector<double>>(root, yaml_path, "origin");
   if (origin.size() != 3 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]) || !std::isfinite(origin[2]))
@@ -110,7 +119,7 @@ OccupancyGrid gridFromPixels(const MapMetadata& meta, const unsigned char* pixel
   return grid;
 }
 
-OccupancyGrid loadMap(const std::string& yaml_path) {
+OccupancyGrid loadMap(const std::string& yaml_path, std::size_t max_cells) {
   const MapMetadata meta = loadMapMetadata(yaml_path);
   if (!std::ifstream(meta.image_path).good())
     throw MapLoadError(yaml_path, "image", "cannot open image '" + meta.image_path + "'");
@@ -121,6 +130,8 @@ OccupancyGrid loadMap(const std::string& yaml_path) {
     throw MapLoadError(yaml_path, "image", "cannot read image '" + meta.image_path + "': " + e.what());
   }
   if (img.empty()) throw MapLoadError(yaml_path, "image", "cannot decode image '" + meta.image_path + "'");
+  if (const std::string why = cellCountError(img.cols, img.rows, max_cells); !why.empty())
+    throw MapLoadError(yaml_path, "image", "image '" + meta.image_path + "': " + why);
   if (img.depth() != CV_8U) img.convertTo(img, CV_8U, img.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
   // OpenCV stores colour as BGR(A); map_server averages channels, so only alpha's position matters.
   if (!img.isContinuous()) img = img.clone();

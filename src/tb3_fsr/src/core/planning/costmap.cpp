@@ -18,10 +18,8 @@ constexpr double kEps = 1e-9;
 }  // namespace
 
 Costmap::Costmap(const OccupancyGrid& grid, const CostmapParams& params) : grid_(grid), params_(params) {
-  if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution > 0.0) ||
-      grid.data.size() != static_cast<size_t>(grid.width) * grid.height) {
-    throw std::invalid_argument("costmap: grid size, resolution and data do not agree");
-  }
+  if (const std::string why = gridError(grid, std::numeric_limits<std::size_t>::max()); !why.empty())
+    throw std::invalid_argument("costmap: " + why);
   if (!(params.inflation_radius >= 0.0) || !(params.footprint_radius >= 0.0)) {
     throw std::invalid_argument("costmap: inflation and footprint radii must be >= 0");
   }
