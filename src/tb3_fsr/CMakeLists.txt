@@ -88,6 +88,10 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
   target_link_libraries(test_core tb3_fsr_common ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs GTest::gtest_main)
 
+  # The ROS glue's input rules (conversions), without a master.
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp)
+  target_link_libraries(test_ros_conversions tb3_fsr_ros GTest::gtest_main)
+
   add_rostest(test/map_server.test)
   add_rostest(test/map_server_gmapping.test)
 endif()

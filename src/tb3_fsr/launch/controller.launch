@@ -11,6 +11,7 @@
         required="$(arg required)">
     <rosparam command="load" file="$(find tb3_fsr)/config/burger.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/controller_common.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/$(arg controller).yaml"/>
     <rosparam if="$(eval profile == 'real_robot')" command="load"
               file="$(find tb3_fsr)/config/controller_real_robot.yaml"/>

@@ -7,6 +7,7 @@ uint8 INVALID_REQUEST=4
 uint8 NO_PATH=5
 uint8 TIMEOUT=6
 uint8 NO_MAP=7
+uint8 INVALID_MAP=8     # a /map the planner cannot use (message says why); it keeps planning on the last good one
 
 Header header
 uint8 code

@@ -3,7 +3,8 @@
 (exact arcs) and publishes tf map -> base_footprint and /odom, then checks the node's contract: a plan runs
 once per stamp, GOAL_REACHED ends with one zero command and silence, a non-finite or wrongly framed plan
 fails with a reason, a stale pose gives zero commands, an empty plan stops, /cmd_vel is always finite and
-within the Burger's limits."""
+within the Burger's limits. A plan with a quaternion that is no rotation, or longer than max_plan_poses, stops a
+driving robot with FAILED and the reason; a near-unit quaternion is normalised."""
 import math
 import threading
 import unittest
@@ -213,6 +214,42 @@ class ControllerNodeTest(unittest.TestCase):
         self.assertLess(after[-1][0] - t_stop, 0.2, "the zero command comes at once")
         self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "then silence")
         self.check_commands(self.base.commands_since(0.0))
+
+
+    def test_4_plans_with_bad_quaternions_or_too_many_poses_stop_the_robot(self):
+        cases = (("zero", lambda msg: setattr(msg.poses[1].pose, "orientation", type(msg.poses[1].pose.orientation)()),
+                  ("plan pose 1: orientation quaternion", "norm 0,")),
+                 ("too long", lambda msg: msg.poses.extend([msg.poses[-1]] * 10000),
+                  ("exceeds max_plan_poses (10000)",)))
+        for name, spoil, words in cases:
+            x, y, _ = self.base.pose()
+            self.plan([(x + 1.0, y)], 0.0)
+            self.wait_state([ControllerStatus.TRACKING], 5.0)
+            rospy.sleep(0.5)
+            msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
+            spoil(msg)
+            msg.header.stamp = rospy.Time.now()
+            t_bad = rospy.get_time()
+            self.plan_pub.publish(msg)
+            st = self.wait_state([ControllerStatus.FAILED], 5.0)
+            for w in words:
+                self.assertIn(w, st.message, name)
+            rospy.sleep(0.5)
+            after = self.base.commands_since(t_bad)
+            self.assertTrue(after, name)
+            self.assertEqual(after[-1][1:], (0.0, 0.0), "%s: the robot is stopped" % name)
+            self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "%s: then silence" % name)
+        # Norm 1.05: a rotation, normalised.
+        x, y, _ = self.base.pose()
+        msg = self.plan([(x + 0.2, y)], 0.5)
+        q = msg.poses[-1].pose.orientation
+        q.z, q.w = 1.05 * q.z, 1.05 * q.w
+        msg.header.stamp = rospy.Time.now()
+        self.plan_pub.publish(msg)
+        self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
+        st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
+        self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
+        self.assertLess(abs(math.remainder(self.base.pose()[2] - 0.5, 2 * math.pi)), math.radians(1.2))
 
 
 if __name__ == "__main__":

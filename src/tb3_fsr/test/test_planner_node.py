@@ -2,10 +2,14 @@
 """rostest node for the planner: publishes map -> base_footprint at a free start cell taken from /costmap,
 sends a reachable free goal and an occupied goal taken from /map on /move_base_simple/goal, and checks
 the /plan (endpoints, yaw convention, collision-free on /costmap) and the GOAL_OCCUPIED status with no
-new plan. Also checks the make_plan service. Skips when the map file is absent."""
+new plan. Also checks the make_plan service, and that the node's costmap from /map has exactly as many free cells
+as the `plan` CLI's from the same YAML (both build from the resolution rounded to /map's float32). Skips when
+the map file is absent."""
 import collections
 import math
 import os
+import re
+import subprocess
 import threading
 import unittest
 
@@ -138,6 +142,16 @@ class PlannerNodeTest(unittest.TestCase):
                 x, y = ax + (bx - ax) * t, ay + (by - ay) * t
                 self.assertEqual(self.costmap.value(x, y), 0, "path crosses a blocked cell at (%.3f, %.3f)" % (x, y))
         return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(pts, pts[1:]))
+
+    def test_costmap_from_map_equals_the_clis(self):
+        node_free = sum(1 for v in self.costmap.data if v == 0)
+        cli = subprocess.run(["rosrun", "tb3_fsr", "plan", "--map", self.map_file, "--inflation-radius",
+                              str(rospy.get_param("/planner/inflation_radius")), "--start", "0", "0", "--goal", "0", "0"],
+                             capture_output=True, text=True, timeout=30)
+        found = re.search(r"(\d+) free cells", cli.stderr)
+        self.assertIsNotNone(found, cli.stderr)
+        rospy.loginfo("free cells: planner node %d, plan CLI %s (%s)", node_free, found.group(1), self.map_file)
+        self.assertEqual(node_free, int(found.group(1)))
 
     def test_goals_and_service(self):
         start, goal, reach = self.pick_start_and_goal()

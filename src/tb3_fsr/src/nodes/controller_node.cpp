@@ -7,6 +7,7 @@
 
 #include "tb3_fsr/ControllerReference.h"
 #include "tb3_fsr/ControllerStatus.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/ros/conversions.h"
 
 namespace tb3_fsr {
@@ -55,6 +56,9 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   pose_timeout_ = positiveParam(pnh, "pose_timeout", 0.5);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
   const double rate = positiveParam(pnh, "rate", 100.0);
+  const int max_plan_poses = pnh.param("max_plan_poses", static_cast<int>(caps::kMaxPlanPoses));
+  if (max_plan_poses <= 0) throw std::invalid_argument(pnh.resolveName("max_plan_poses") + " must be > 0");
+  max_plan_poses_ = static_cast<std::size_t>(max_plan_poses);
 
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 100);
@@ -89,22 +93,24 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   }
   have_plan_ = true;
   plan_stamp_ = msg->header.stamp;
-  pending_plan_ = msg;
+  pending_plan_.reset();
   const ros::Time now = ros::Time::now();
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
-    pending_plan_.reset();
-    controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
-    ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
+  std::vector<Pose2D> plan;
+  const std::string error = planFromMsg(*msg, plan);
+  if (!error.empty()) {
+    // Whatever ran before stops: FAILED sends one zero command.
+    controller_->fail(error);
+    ROS_ERROR("%s: plan rejected: %s", ros::this_node::getName().c_str(), error.c_str());
     publishStatus(now);
     return;
   }
-  if (msg->poses.empty()) {
-    pending_plan_.reset();
+  if (plan.empty()) {
     controller_->setPlan({}, {}, now.toSec());
     ROS_INFO("%s: empty plan: stopping", ros::this_node::getName().c_str());
     publishStatus(now);
     return;
   }
+  pending_plan_ = std::move(plan);
   Pose2D pose;
   std::string reason;
   if (currentPose(now, pose, reason)) {
@@ -115,9 +121,23 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   }
 }
 
+std::string ControllerNode::planFromMsg(const nav_msgs::Path& msg, std::vector<Pose2D>& plan) const {
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_)
+    return "plan in frame '" + msg.header.frame_id + "', expected '" + global_frame_ + "'";
+  if (msg.poses.size() > max_plan_poses_) {
+    return "plan of " + std::to_string(msg.poses.size()) + " poses exceeds max_plan_poses (" +
+           std::to_string(max_plan_poses_) + ")";
+  }
+  plan.resize(msg.poses.size());
+  for (std::size_t i = 0; i < msg.poses.size(); ++i) {
+    if (const std::string why = poseFromMsg(msg.poses[i].pose, plan[i]); !why.empty())
+      return "plan pose " + std::to_string(i) + ": " + why;
+  }
+  return "";
+}
+
 void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
-  std::vector<Pose2D> plan;
-  for (const auto& p : pending_plan_->poses) plan.push_back(toPose2D(p.pose));
+  const std::vector<Pose2D> plan = std::move(*pending_plan_);
   pending_plan_.reset();
   controller_->setPlan(plan, pose, now.toSec());
   if (controller_->state() == ControllerState::kFailed) {

@@ -3,11 +3,16 @@
 // runs the controller on a ROS-time timer (simulated time when use_sim_time is set), publishes /cmd_vel while
 // driving, /controller/reference every step and /controller/status on every change and at status_rate.
 // Safety: no pose update for pose_timeout -> zero commands and a warning; NaN anywhere -> zero command and an
-// error; /cmd_vel never carries a NaN.
+// error; /cmd_vel never carries a NaN. A plan in another frame, of more than max_plan_poses poses, or with a
+// pose that poseFromMsg refuses (position not finite, quaternion that is no rotation) ends in FAILED with the
+// reason and stops the robot.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -33,6 +38,8 @@ class ControllerNode {
   void onPlan(const nav_msgs::Path::ConstPtr& msg);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
+  // The plan's poses: empty when it may run, else why not.
+  std::string planFromMsg(const nav_msgs::Path& msg, std::vector<Pose2D>& plan) const;
   // The pose at `now`: tf's latest, advanced by the odometry twist over the tf age. False with a reason when
   // none is fresh.
   bool currentPose(const ros::Time& now, Pose2D& pose, std::string& reason);
@@ -44,6 +51,7 @@ class ControllerNode {
   std::unique_ptr<PathController> controller_;
   std::string global_frame_, base_frame_;
   double pose_timeout_ = 0.5;
+  std::size_t max_plan_poses_ = 0;
   ros::Duration status_period_;
 
   tf2_ros::Buffer tf_buffer_;
@@ -52,7 +60,7 @@ class ControllerNode {
   ros::Publisher cmd_pub_, reference_pub_, status_pub_;
   ros::Timer timer_;
 
-  nav_msgs::Path::ConstPtr pending_plan_;  // waits for a pose
+  std::optional<std::vector<Pose2D>> pending_plan_;  // checked, waits for a pose
   ros::Time plan_stamp_;
   bool have_plan_ = false;
   nav_msgs::Odometry::ConstPtr odom_;

@@ -2,7 +2,8 @@
 //   in:  /map (latched), /move_base_simple/goal, tf map -> base_footprint (the start)
 //   out: /plan (latched nav_msgs/Path), /costmap (latched), /planner/markers, /planner/status
 //   service ~make_plan (nav_msgs/GetPlan): plans between two given poses (returns the path, no /plan)
-// Parameters: config/planner.yaml. Bad requests never stop the node: ROS_ERROR, status, no path.
+// Parameters: config/planner.yaml, config/caps.yaml (max_map_cells). Bad requests never stop the node:
+// ROS_ERROR, status, no path. A map it cannot use is INVALID_MAP, and planning goes on with the last good one.
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "tb3_fsr/PlannerStatus.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
@@ -50,6 +52,9 @@ class PlannerNode {
     costmap_params_.inflation_radius = pnh.param("inflation_radius", costmap_params_.inflation_radius);
     costmap_params_.footprint_radius = pnh.param("footprint_radius", costmap_params_.footprint_radius);
     costmap_params_.allow_unknown = pnh.param("allow_unknown", costmap_params_.allow_unknown);
+    const int max_map_cells = pnh.param("max_map_cells", static_cast<int>(caps::kMaxMapCells));
+    if (max_map_cells <= 0) throw std::invalid_argument("max_map_cells must be > 0");
+    max_map_cells_ = static_cast<std::size_t>(max_map_cells);
     PlannerParams p;
     p.time_budget = pnh.param("time_budget", p.time_budget);
     p.shortcut = pnh.param("shortcut", p.shortcut);
@@ -82,13 +87,12 @@ class PlannerNode {
 
  private:
   void onMap(const nav_msgs::OccupancyGrid& msg) {
-    try {
-      costmap_.emplace(fromMsg(msg), costmap_params_);
-    } catch (const std::invalid_argument& e) {
-      costmap_.reset();
-      ROS_ERROR("planner: map rejected: %s", e.what());
-      return;
+    OccupancyGrid grid;
+    if (const std::string why = gridFromMsg(msg, max_map_cells_, grid); !why.empty()) {
+      return reject(PlanStatus::kInvalidMap, "map on " + map_sub_.getTopic() + " rejected: " + why +
+                                                 (costmap_ ? "; planning on the last good map" : "; no map yet"));
     }
+    costmap_.emplace(grid, costmap_params_);  // cannot throw: grid and parameters are checked
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
     out.header.frame_id = global_frame_;
     out.header.stamp = ros::Time::now();
@@ -99,18 +103,14 @@ class PlannerNode {
 
   // A pose in the global frame, or an error message.
   std::optional<Pose2D> inGlobalFrame(const geometry_msgs::PoseStamped& pose, std::string* error) {
-    geometry_msgs::PoseStamped out = pose;
-    if (!pose.header.frame_id.empty() && pose.header.frame_id != global_frame_) {
-      try {
-        out = tf_buffer_.transform(pose, global_frame_, ros::Duration(tf_timeout_));
-      } catch (const tf2::TransformException& e) {
-        *error = "cannot transform the pose from '" + pose.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
-        return std::nullopt;
-      }
-    }
-    const auto& q = out.pose.orientation;
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
-      *error = "the orientation is not finite";
+    Pose2D planar;
+    if (*error = poseFromMsg(pose.pose, planar); !error->empty()) return std::nullopt;
+    if (pose.header.frame_id.empty() || pose.header.frame_id == global_frame_) return planar;
+    geometry_msgs::PoseStamped out;
+    try {
+      out = tf_buffer_.transform(pose, global_frame_, ros::Duration(tf_timeout_));
+    } catch (const tf2::TransformException& e) {
+      *error = "cannot transform the pose from '" + pose.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
       return std::nullopt;
     }
     return toPose2D(out.pose);
@@ -235,6 +235,7 @@ class PlannerNode {
   std::string planner_name_, global_frame_, robot_frame_;
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
+  std::size_t max_map_cells_ = caps::kMaxMapCells;
   std::unique_ptr<Planner> planner_;
   std::optional<Costmap> costmap_;
   ros::Publisher plan_pub_, costmap_pub_, markers_pub_, status_pub_;

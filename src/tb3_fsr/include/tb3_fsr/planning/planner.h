@@ -20,10 +20,11 @@ enum class PlanStatus : uint8_t {
   kStartOccupied = 1,
   kGoalOccupied = 2,   // also a goal in unknown space unless allow_unknown
   kOutsideMap = 3,
-  kInvalidRequest = 4,  // NaN or infinite coordinates
+  kInvalidRequest = 4,  // NaN or infinite coordinates, a quaternion that is no rotation
   kNoPath = 5,          // start and goal lie in different free components
   kTimeout = 6,         // no path within the time budget
   kNoMap = 7,
+  kInvalidMap = 8,      // a map that cannot be used (the last good one stays)
 };
 
 // "ok", "start_occupied", ... (the CLI's status strings).
@@ -37,8 +38,8 @@ struct PlannerParams {
   BiRRTParams birrt;            // its seed is the planners' seed
   double anytime_budget = 0.25;  // s, fixed planning time of the anytime OMPL planners (RRT*, PRM*)
   double ompl_range = 0.8;       // m, OMPL's tree step (RRTConnect, RRT*)
-  // Fill PlanDebug (for RViz). Off in the benchmark: copying a dense OMPL roadmap out costs more than
-  // planning; OMPL's node count is then only known for PRM* (its milestones).
+  // Fill PlanDebug (for RViz; PRM* gives only its route). Off in the benchmark: copying an OMPL tree out
+  // costs time; OMPL's node count is then only known for PRM* (its milestones).
   bool debug = true;
 };
 

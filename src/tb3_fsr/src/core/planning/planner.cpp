@@ -36,6 +36,7 @@ const char* statusName(PlanStatus status) {
     case PlanStatus::kNoPath: return "no_path";
     case PlanStatus::kTimeout: return "timeout";
     case PlanStatus::kNoMap: return "no_map";
+    case PlanStatus::kInvalidMap: return "invalid_map";
   }
   return "unknown";
 }
