@@ -15,6 +15,7 @@
   <node pkg="tb3_sim2d" type="sim2d" name="sim2d" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(find tb3_sim2d)/config/sim.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/burger.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
     <rosparam if="$(arg noise)" command="load" file="$(find tb3_sim2d)/config/noise.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg rate)"/>

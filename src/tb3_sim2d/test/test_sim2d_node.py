@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""rostest node for sim2d: watchdog, non-finite commands, /initialpose teleport, /sim/reset, contact with a
-wall and /collision, and the frames and message fields of the published topics. Times are simulated;
+"""rostest node for sim2d: watchdog, non-finite commands, /initialpose teleport (refused outside the world or
+with a quaternion that is no rotation; normalised near 1), /sim/reset, contact with a wall and /collision, and
+the frames and message fields of the published topics. Times are simulated;
 tolerances allow for message delivery (a few steps)."""
 import math
 import threading
@@ -82,12 +83,14 @@ class Sim2dNodeTest(unittest.TestCase):
         with self.lock:
             return self.truth[-1]
 
-    def teleport(self, x, y, yaw):
+    def teleport(self, x, y, yaw, scale=1.0):
+        """Sends /initialpose (x, y, yaw) with the quaternion multiplied by scale."""
         msg = PoseWithCovarianceStamped()
         msg.header.frame_id = "map"
         msg.header.stamp = rospy.Time.now()
         msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
-        msg.pose.pose.orientation.z, msg.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        msg.pose.pose.orientation.z = scale * math.sin(yaw / 2)
+        msg.pose.pose.orientation.w = scale * math.cos(yaw / 2)
         while self.initial.get_num_connections() == 0:
             rospy.sleep(0.01)
         self.initial.publish(msg)
@@ -166,6 +169,20 @@ class Sim2dNodeTest(unittest.TestCase):
         rospy.sleep(0.2)
         self.assertAlmostEqual(self.latest_truth().pose.pose.position.x, 0.0, places=9)
         self.assertAlmostEqual(self.latest_truth().pose.pose.position.y, 0.0, places=9)
+
+    def test_initialpose_outside_the_world_or_not_a_rotation_is_refused(self):
+        self.teleport(1.0, 1.0, 0.5, scale=1.05)  # norm 1.05: normalised
+        truth = self.latest_truth().pose.pose
+        self.assertAlmostEqual(truth.position.x, 1.0, places=6)
+        self.assertAlmostEqual(yaw_of(truth.orientation), 0.5, places=6)
+        for x, y, scale in ((50.0, 50.0, 1.0),   # out of the building (the room spans +-3.05 m)
+                            (-1.0, 2.0, 0.0),    # all-zero quaternion
+                            (-1.0, 2.0, 1.2)):   # norm 1.2
+            self.teleport(x, y, 0.0, scale=scale)
+            truth = self.latest_truth().pose.pose
+            self.assertAlmostEqual(truth.position.x, 1.0, places=6, msg="(%s, %s) scale %s" % (x, y, scale))
+            self.assertAlmostEqual(truth.position.y, 1.0, places=6)
+            self.assertAlmostEqual(yaw_of(truth.orientation), 0.5, places=6)
 
     def test_driving_into_a_wall_stops_at_contact(self):
         self.teleport(self.wall_x - 0.6, 0.0, 0.0)

@@ -70,7 +70,7 @@ TEST(Simulator, TeleportKeepsOdometryContinuous) {
   }
   const tb3_fsr::Pose2D odom_before = sim.odomPose();
   const tb3_fsr::Pose2D target{-1.0, 2.0, -2.5};
-  ASSERT_TRUE(sim.teleport(target));
+  ASSERT_EQ(sim.teleport(target), TeleportStatus::kDone);
   EXPECT_EQ(sim.odomPose().x, odom_before.x);  // odometry does not jump
   EXPECT_EQ(sim.odomPose().y, odom_before.y);
   const tb3_fsr::Pose2D seen = tb3_fsr::compose(sim.mapToOdom(), sim.odomPose());
@@ -78,10 +78,13 @@ TEST(Simulator, TeleportKeepsOdometryContinuous) {
   EXPECT_NEAR(seen.y, target.y, 1e-12);
   EXPECT_NEAR(tb3_fsr::angleDiff(seen.theta, target.theta), 0.0, 1e-12);
   EXPECT_EQ(sim.twist().v, 0.0);
-  // Into a wall or not finite: refused, nothing changes.
-  EXPECT_FALSE(sim.teleport({2.95, 0.0, 0.0}));
-  EXPECT_FALSE(sim.teleport({NAN, 0.0, 0.0}));
+  // Into a wall, not finite, or out of the building (the room's walls span +-3.1 m): refused, nothing changes.
+  EXPECT_EQ(sim.teleport({2.95, 0.0, 0.0}), TeleportStatus::kCollides);
+  EXPECT_EQ(sim.teleport({NAN, 0.0, 0.0}), TeleportStatus::kNotFinite);
+  EXPECT_EQ(sim.teleport({50.0, 50.0, 0.0}), TeleportStatus::kOutsideWorld);
+  EXPECT_EQ(sim.teleport({0.0, -3.2, 0.0}), TeleportStatus::kOutsideWorld);
   EXPECT_EQ(sim.pose().x, target.x);
+  EXPECT_EQ(sim.pose().y, target.y);
   // Reset: back at the start, stopped, no command.
   sim.setCommand({0.2, 0.0});
   sim.reset();

@@ -152,11 +152,35 @@ TEST(WorldFile, LoadsAMapServerBitmap) {
   const WorldFile f = loadWorld(yaml);
   EXPECT_TRUE(f.bitmap);
   EXPECT_FALSE(f.start.has_value());
-  EXPECT_NEAR(f.world->castRay({0.0, 0.05}, 0.0, kRange), 1.0, 1e-9);
+  const double res = 0.1f;  // the map's resolution as /map carries it (float32), 1.5e-9 m above 0.1
+  const double wall_x = -2.0 + 30 * res;
+  EXPECT_NEAR(f.world->castRay({0.0, 0.05}, 0.0, kRange), wall_x, 1e-9);
   for (double a = -0.5; a <= 0.5; a += 0.1)
-    EXPECT_NEAR(f.world->castRay({0.0, 0.05}, a, kRange), 1.0 / std::cos(a), 1e-9);
+    EXPECT_NEAR(f.world->castRay({0.0, 0.05}, a, kRange), wall_x / std::cos(a), 1e-9);
   // Pixel (row 5, column 10) is the cell x -1.0..-0.9, y 0.4..0.5 (rows count from the top).
-  EXPECT_NEAR(f.world->castRay({-0.95, 0.0}, M_PI / 2, kRange), 0.4, 1e-9);
+  EXPECT_NEAR(f.world->castRay({-0.95, 0.0}, M_PI / 2, kRange), -1.0 + 14 * res, 1e-9);
+  // The world ends with the grid.
+  const Bounds b = f.world->bounds();
+  EXPECT_EQ(b.min.x, -2.0);
+  EXPECT_EQ(b.min.y, -1.0);
+  EXPECT_NEAR(b.max.x, -2.0 + 40 * res, 1e-12);
+  EXPECT_NEAR(b.max.y, -1.0 + 20 * res, 1e-12);
+  // A bitmap beyond the cell cap is refused (800 cells).
+  EXPECT_THROW(loadWorld(yaml, 799), tb3_fsr::MapLoadError);
+}
+
+TEST(PrimitiveWorld, BoundsHoldEveryShape) {
+  PrimitiveWorld w;
+  EXPECT_TRUE(w.bounds().contains({1e300, -1e300}));  // no shapes: the whole plane
+  w.addPolygon(wallPolygon({-3.0, 0.0}, {3.0, 0.0}, 0.2));
+  w.addCircle({{1.0, 4.0}, 0.5});
+  const Bounds b = w.bounds();
+  EXPECT_DOUBLE_EQ(b.min.x, -3.0);
+  EXPECT_DOUBLE_EQ(b.min.y, -0.1);
+  EXPECT_DOUBLE_EQ(b.max.x, 3.0);
+  EXPECT_DOUBLE_EQ(b.max.y, 4.5);
+  EXPECT_TRUE(b.contains({0.0, 2.0}));
+  EXPECT_FALSE(b.contains({50.0, 50.0}));
 }
 
 TEST(WorldFile, LoadsOurWorldsWithFreeStarts) {

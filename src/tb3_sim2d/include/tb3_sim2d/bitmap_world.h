@@ -26,6 +26,8 @@ class BitmapWorld : public World {
   // the first obstacle cell.
   double castRay(const Point2D& origin, double angle, double max_range) const override;
   bool discCollides(const Point2D& centre, double radius) const override;
+  // The grid's extent.
+  Bounds bounds() const override;
 
  private:
   tb3_fsr::OccupancyGrid grid_;

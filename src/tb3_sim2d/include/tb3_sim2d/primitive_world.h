@@ -40,6 +40,8 @@ class PrimitiveWorld : public World {
   std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
                                double max_range) const override;
   bool discCollides(const Point2D& centre, double radius) const override;
+  // The box of every shape; the whole plane for a world without shapes.
+  Bounds bounds() const override;
 
  private:
   struct Shape {

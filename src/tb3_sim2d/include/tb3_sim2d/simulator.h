@@ -26,6 +26,10 @@ struct SimulatorConfig {
 
 enum class CommandStatus { kAccepted, kLimited, kRejected };
 
+// The outcome of a teleport: done, or why nothing changed.
+enum class TeleportStatus { kDone, kNotFinite, kOutsideWorld, kCollides };
+const char* toString(TeleportStatus status);
+
 class Simulator {
  public:
   // Throws std::invalid_argument for a bad configuration or a start pose that is not finite or collides.
@@ -40,8 +44,9 @@ class Simulator {
   std::vector<float> scan();
 
   // Moves the robot to `pose` (map frame) keeping odometry continuous: map -> odom changes so that
-  // map -> odom -> base_footprint is the new pose. False (and nothing changes) when it would collide.
-  bool teleport(const Pose2D& pose);
+  // map -> odom -> base_footprint is the new pose. Nothing changes for a pose that is not finite, lies outside
+  // the world's bounds (out of the building) or collides.
+  TeleportStatus teleport(const Pose2D& pose);
   // Back to the start pose, stopped, without a command.
   void reset();
 
@@ -58,6 +63,9 @@ class Simulator {
   const World& world() const { return *world_; }
 
  private:
+  // Puts the robot at a checked pose, stopped, odometry continuous.
+  void place(const Pose2D& pose);
+
   std::shared_ptr<const World> world_;
   SimulatorConfig config_;
   Laser laser_;

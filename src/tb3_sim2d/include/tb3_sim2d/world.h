@@ -2,6 +2,7 @@
 // laser and disc collision for the robot's footprint.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -9,6 +10,13 @@
 namespace tb3_sim2d {
 
 using tb3_fsr::Point2D;
+
+// An axis-aligned box, closed; the default holds the whole plane.
+struct Bounds {
+  Point2D min{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Point2D max{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  bool contains(const Point2D& p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+};
 
 class World {
  public:
@@ -25,6 +33,10 @@ class World {
 
   // True when the open disc (centre, radius) overlaps an obstacle (touching at exactly `radius` is free).
   virtual bool discCollides(const Point2D& centre, double radius) const = 0;
+
+  // The box that holds the world (every obstacle; a bitmap's grid): beyond it lies no building, only the
+  // empty plane, and no pose there is meant to be simulated.
+  virtual Bounds bounds() const = 0;
 };
 
 }  // namespace tb3_sim2d

@@ -2,10 +2,12 @@
 // which becomes a bitmap world through tb3_fsr's map_server loader.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/file_error.h"
 #include "tb3_fsr/common/pose.h"
 #include "tb3_sim2d/world.h"
@@ -26,7 +28,8 @@ struct WorldFile {
   std::optional<tb3_fsr::Pose2D> start;  // the file's `start: [x, y, yaw]` hint: a free pose
 };
 
-// Throws WorldLoadError (or tb3_fsr::MapLoadError for a bitmap's map_server fields).
-WorldFile loadWorld(const std::string& path);
+// Throws WorldLoadError (or tb3_fsr::MapLoadError for a bitmap's map_server fields, or a bitmap of more than
+// max_map_cells cells).
+WorldFile loadWorld(const std::string& path, std::size_t max_map_cells = tb3_fsr::caps::kMaxMapCells);
 
 }  // namespace tb3_sim2d

@@ -21,6 +21,11 @@ BitmapWorld::BitmapWorld(const tb3_fsr::OccupancyGrid& grid, int occupied_thresh
     obstacle_[i] = grid_.data[i] < 0 || grid_.data[i] >= occupied_threshold;
 }
 
+Bounds BitmapWorld::bounds() const {
+  return {{grid_.origin.x, grid_.origin.y},
+          {grid_.origin.x + grid_.width * grid_.resolution, grid_.origin.y + grid_.height * grid_.resolution}};
+}
+
 double BitmapWorld::castRay(const Point2D& o, double angle, double max_range) const {
   const double res = grid_.resolution;
   const double gx = (o.x - grid_.origin.x) / res, gy = (o.y - grid_.origin.y) / res;

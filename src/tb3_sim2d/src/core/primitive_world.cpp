@@ -1,5 +1,6 @@
 #include "tb3_sim2d/primitive_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -72,6 +73,23 @@ void PrimitiveWorld::addPolygon(const Polygon& polygon) {
     if (t != 0) sign = t;
   }
   shapes_.push_back(s);
+}
+
+Bounds PrimitiveWorld::bounds() const {
+  if (shapes_.empty()) return {};
+  Bounds b{{kInf, kInf}, {-kInf, -kInf}};
+  auto add = [&b](double x, double y) {
+    b.min = {std::min(b.min.x, x), std::min(b.min.y, y)};
+    b.max = {std::max(b.max.x, x), std::max(b.max.y, y)};
+  };
+  for (const Shape& s : shapes_) {
+    if (s.is_circle) {
+      add(s.centre.x - s.radius, s.centre.y - s.radius);
+      add(s.centre.x + s.radius, s.centre.y + s.radius);
+    }
+    for (const Point2D& p : s.points) add(p.x, p.y);
+  }
+  return b;
 }
 
 std::vector<std::vector<Point2D>> PrimitiveWorld::outlines(int circle_sides) const {

@@ -53,17 +53,33 @@ bool Simulator::step() {
 
 std::vector<float> Simulator::scan() { return laser_.scan(*world_, pose_); }
 
-bool Simulator::teleport(const Pose2D& pose) {
-  if (!tb3_fsr::isFinite(pose) || world_->discCollides({pose.x, pose.y}, config_.robot.radius)) return false;
+const char* toString(TeleportStatus status) {
+  switch (status) {
+    case TeleportStatus::kDone: return "done";
+    case TeleportStatus::kNotFinite: return "not finite";
+    case TeleportStatus::kOutsideWorld: return "outside the world";
+    case TeleportStatus::kCollides: return "in collision";
+  }
+  return "unknown";
+}
+
+TeleportStatus Simulator::teleport(const Pose2D& pose) {
+  if (!tb3_fsr::isFinite(pose)) return TeleportStatus::kNotFinite;
+  if (!world_->bounds().contains({pose.x, pose.y})) return TeleportStatus::kOutsideWorld;
+  if (world_->discCollides({pose.x, pose.y}, config_.robot.radius)) return TeleportStatus::kCollides;
+  place(pose);
+  return TeleportStatus::kDone;
+}
+
+void Simulator::place(const Pose2D& pose) {
   pose_ = {pose.x, pose.y, tb3_fsr::normalizeAngle(pose.theta)};
   map_to_odom_ = tb3_fsr::compose(pose_, tb3_fsr::inverse(odometry_.pose()));
   twist_ = {};
   in_collision_ = world_->discCollides({pose_.x, pose_.y}, config_.robot.radius + config_.contact_margin);
-  return true;
 }
 
 void Simulator::reset() {
-  teleport(start_);  // the start pose was checked collision-free
+  place(start_);  // checked by the constructor
   command_ = {};
   command_time_.reset();
 }

@@ -116,7 +116,7 @@ std::shared_ptr<PrimitiveWorld> primitives(const YAML::Node& root, const Reader&
 
 }  // namespace
 
-WorldFile loadWorld(const std::string& path) {
+WorldFile loadWorld(const std::string& path, std::size_t max_map_cells) {
   if (!std::ifstream(path).good()) throw WorldLoadError(path, "", "cannot open the world file");
   YAML::Node root;
   try {
@@ -145,7 +145,7 @@ WorldFile loadWorld(const std::string& path) {
   if (root["image"]) {
     out.bitmap = true;
     try {
-      out.world = std::make_shared<BitmapWorld>(tb3_fsr::loadMap(path));
+      out.world = std::make_shared<BitmapWorld>(tb3_fsr::loadMap(path, max_map_cells));
     } catch (const std::invalid_argument& e) {
       throw WorldLoadError(path, "origin", e.what());
     }

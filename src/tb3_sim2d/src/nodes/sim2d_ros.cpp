@@ -98,7 +98,9 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::string world_path;
   if (!pnh.getParam("world", world_path) || world_path.empty())
     throw std::runtime_error("parameter ~world (a world YAML or a map_server YAML) is required");
-  const WorldFile world = loadWorld(world_path);
+  const int max_map_cells = param(pnh, "max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells));
+  if (max_map_cells <= 0) throw std::runtime_error("parameter ~max_map_cells must be > 0");
+  const WorldFile world = loadWorld(world_path, static_cast<std::size_t>(max_map_cells));
 
   // The start pose: parameters override the world's hint; without either, the origin.
   tb3_fsr::Pose2D start = world.start.value_or(tb3_fsr::Pose2D{});
@@ -173,10 +175,15 @@ void Sim2dNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& ms
              frames_.map.c_str());
     return;
   }
-  const tb3_fsr::Pose2D pose = tb3_fsr::toPose2D(msg.pose.pose);
-  if (!sim_->teleport(pose)) {
-    ROS_WARN("sim2d: initialpose (%.3f, %.3f, %.3f) ignored: not finite or in collision", pose.x, pose.y,
-             pose.theta);
+  tb3_fsr::Pose2D pose;
+  if (const std::string why = tb3_fsr::poseFromMsg(msg.pose.pose, pose); !why.empty()) {
+    ROS_WARN("sim2d: initialpose ignored: %s", why.c_str());
+    return;
+  }
+  if (const TeleportStatus status = sim_->teleport(pose); status != TeleportStatus::kDone) {
+    const Bounds b = sim_->world().bounds();
+    ROS_WARN("sim2d: initialpose (%.3f, %.3f, %.3f) ignored: %s (the world spans [%.2f, %.2f] x [%.2f, %.2f])",
+             pose.x, pose.y, pose.theta, toString(status), b.min.x, b.max.x, b.min.y, b.max.y);
     return;
   }
   ROS_INFO("sim2d: teleported to (%.3f, %.3f, %.3f)", pose.x, pose.y, pose.theta);
