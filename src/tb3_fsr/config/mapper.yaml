@@ -1,6 +1,8 @@
 # Parameters of the mapper node (private namespace): see scripts/mapper.
 resolution: 0.05          # m per cell
 grow_margin: 2.0          # m of unknown cells added around the area a scan reaches when the grid grows
+max_range: 3.5            # m, the sensor model's range (LDS-01): beams count up to this whatever /scan's range_max
+max_extent: 50.0          # m, widest and highest the grid grows; a scan beyond is rejected with a warning
 publish_period: 0.5       # s (wall clock) between /map updates
 tf_timeout: 0.5           # s to wait for the sensor pose of a scan
 transform_tolerance: 0.3  # s, map -> odom is dated this far ahead (a scan period and a bit)

@@ -6,6 +6,7 @@
   <arg name="save_on_shutdown" default="true"/>
   <node pkg="tb3_fsr" type="mapper" name="mapper" output="screen">
     <rosparam command="load" file="$(find tb3_fsr)/config/mapper.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
     <param name="output" value="$(arg output)"/>
     <param name="scan_matching" value="$(arg scan_matching)"/>
     <param name="initial_pose_topic" value="$(arg initial_pose_topic)"/>

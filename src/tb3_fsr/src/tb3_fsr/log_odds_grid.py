@@ -15,6 +15,10 @@ OCCUPIED = 100
 UNKNOWN = -1
 
 
+class GridLimitError(ValueError):
+    """Growing the grid as asked would exceed its maximum extent or cell count; the grid is unchanged."""
+
+
 def logit(p):
     return math.log(p / (1.0 - p))
 
@@ -58,12 +62,14 @@ class ScanBeams:
                          end_y=pose[1] + s * self.end_x + c * self.end_y, hit=self.hit)
 
 
-def beams_from_scan(sensor_pose, ranges, angle_min, angle_increment, range_min, range_max):
+def beams_from_scan(sensor_pose, ranges, angle_min, angle_increment, range_min, range_max, max_range=math.inf):
     """Turns LaserScan ranges into world end points from the sensor pose (x, y, yaw).
 
     A finite range in [range_min, range_max] is a return; +inf (no return, REP 117) clears the beam up to
     range_max; 0, NaN, -inf and finite ranges outside the limits (what a real LDS-01 sends for bad readings)
-    are ignored."""
+    are ignored. max_range (the sensor model's own range) caps range_max: a scan cannot claim to see
+    farther than the sensor does."""
+    range_max = min(range_max, max_range)
     r = np.asarray(ranges, dtype=np.float64)
     angles = angle_min + angle_increment * np.arange(r.size)
     hit = np.isfinite(r) & (r > 0.0) & (r >= range_min) & (r <= range_max)
@@ -81,10 +87,15 @@ class LogOddsGrid:
     of the positions of the returns that fell in it, which puts the surface within the cell for the scan
     matcher (a wall along a cell edge is otherwise half a cell off)."""
 
-    def __init__(self, resolution, params=None, grow_margin=2.0):
+    def __init__(self, resolution, params=None, grow_margin=2.0, max_extent=math.inf, max_cells=None):
+        """max_extent (m) bounds the grid's width and height, max_cells its cell count (None: no bound)."""
         if not resolution > 0.0:
             raise ValueError("resolution must be positive, got %r" % resolution)
+        if not max_extent > 0.0 or (max_cells is not None and not max_cells > 0):
+            raise ValueError("max_extent and max_cells must be positive, got %r and %r" % (max_extent, max_cells))
         self.resolution = float(resolution)
+        self.max_extent = float(max_extent)
+        self.max_cells = max_cells
         self.params = params or LogOddsParams()
         self.params.validate()
         self.grow_margin = float(grow_margin)
@@ -123,18 +134,43 @@ class LogOddsGrid:
         return cx - self.offset[0], cy - self.offset[1]
 
     def ensure_contains(self, xmin, ymin, xmax, ymax):
-        """Grows the grid (unknown cells) so that the box lies inside it, with grow_margin to spare."""
+        """Grows the grid (unknown cells) so that the box lies inside it, with grow_margin to spare (less near
+        max_extent). Raises GridLimitError, and changes nothing, when the grid cannot hold the box within
+        max_extent (m, width and height) and max_cells."""
+        box = (xmin, ymin, xmax, ymax)
+        if not all(math.isfinite(v) for v in box):
+            raise GridLimitError("the scan's box %s is not finite" % (box,))
+        if self.log_odds.size:
+            x0, y0 = self.origin
+            box = (min(xmin, x0), min(ymin, y0), max(xmax, x0 + self.width * self.resolution),
+                   max(ymax, y0 + self.height * self.resolution))
+        # In metres first: lattice indices of far-away points would overflow int64.
+        if max(box[2] - box[0], box[3] - box[1]) > self.max_extent:
+            raise GridLimitError("the map would grow to %.1f m x %.1f m, beyond max_extent %.1f m" % (
+                box[2] - box[0], box[3] - box[1], self.max_extent))
         lo = np.array(self.lattice_index(xmin, ymin))
         hi = np.array(self.lattice_index(xmax, ymax))
         if self.log_odds.size and np.all(lo >= self.offset) and np.all(hi < self.offset + [self.width, self.height]):
             return False
-        margin = int(math.ceil(self.grow_margin / self.resolution))
-        if self.log_odds.size:
-            new_lo = np.minimum(self.offset, lo - margin)
-            new_hi = np.maximum(self.offset + [self.width, self.height], hi + 1 + margin)
-        else:
-            new_lo, new_hi = lo - margin, hi + 1 + margin
-        shape = (new_hi[1] - new_lo[1], new_hi[0] - new_lo[0])
+
+        def bounds_with(m):
+            if self.log_odds.size:
+                return np.minimum(self.offset, lo - m), np.maximum(self.offset + [self.width, self.height], hi + 1 + m)
+            return lo - m, hi + 1 + m
+
+        max_side = math.floor(self.max_extent / self.resolution + 1e-9) if math.isfinite(self.max_extent) else math.inf
+        new_lo, new_hi = bounds_with(int(math.ceil(self.grow_margin / self.resolution)))
+        # Near the limit an axis grows only as far as the box needs.
+        tight_lo, tight_hi = bounds_with(0)
+        too_wide = new_hi - new_lo > max_side
+        new_lo, new_hi = np.where(too_wide, tight_lo, new_lo), np.where(too_wide, tight_hi, new_hi)
+        shape = (int(new_hi[1] - new_lo[1]), int(new_hi[0] - new_lo[0]))
+        if max(shape) > max_side:
+            raise GridLimitError("the map would grow to %d x %d cells, beyond max_extent %.1f m (%d cells)" % (
+                shape[1], shape[0], self.max_extent, max_side))
+        if self.max_cells is not None and shape[0] * shape[1] > self.max_cells:
+            raise GridLimitError("the map would grow to %d x %d cells, beyond max_map_cells %d" % (
+                shape[1], shape[0], self.max_cells))
         dx, dy = self.offset - new_lo
         for name in ("log_odds", "hit_count", "hit_sum_x", "hit_sum_y"):
             layer = getattr(self, name)

@@ -1,11 +1,13 @@
 """The log-odds grid: a hand-made scan updates exactly the expected cells; bad readings are ignored; the grid
-grows without moving cells."""
+grows without moving cells, and never beyond its maximum extent or cell count; a scan cannot claim a longer
+range than the sensor model's."""
 import math
 
 import numpy as np
 import pytest
 
-from tb3_fsr.log_odds_grid import FREE, OCCUPIED, UNKNOWN, LogOddsGrid, LogOddsParams, beams_from_scan, logit, ray_cells
+from tb3_fsr.log_odds_grid import (FREE, OCCUPIED, UNKNOWN, GridLimitError, LogOddsGrid, LogOddsParams,
+                                   beams_from_scan, logit, ray_cells)
 
 # One miss already classifies a cell free, one hit occupied: the classes show single updates.
 PARAMS = LogOddsParams(p_hit=0.7, p_miss=0.1, p_min=0.05, p_max=0.97)
@@ -119,3 +121,34 @@ def test_beams_in_the_sensor_frame_moved_to_the_pose_match_beams_at_the_pose():
     np.testing.assert_allclose(moved.end_y, direct.end_y, atol=1e-12)
     np.testing.assert_array_equal(moved.hit, direct.hit)
     np.testing.assert_allclose(local.returns(), [[0.4, 0.0], [0.3, -0.3]], atol=1e-12)
+
+
+def test_range_max_is_capped_by_the_sensor_models_range():
+    # A scan claiming range_max 60 m: no-return beams clear only to the model's 3.5 m, a 10 m return is dropped.
+    beams = beams_from_scan((0.0, 0.0, 0.0), [math.inf, 10.0, 2.0], 0.0, math.pi / 2, 0.12, 60.0, max_range=3.5)
+    np.testing.assert_allclose(np.hypot(beams.end_x, beams.end_y), [3.5, 2.0], atol=1e-12)
+    np.testing.assert_array_equal(beams.hit, [False, True])
+
+
+def test_growth_beyond_the_maximum_extent_is_refused_and_changes_nothing():
+    grid = LogOddsGrid(0.1, PARAMS, grow_margin=2.0, max_extent=10.0)
+    integrate(grid, RANGES)
+    assert grid.width * grid.resolution <= 10.0 + 1e-9 and grid.height * grid.resolution <= 10.0 + 1e-9
+    before = (grid.offset.copy(), grid.log_odds.copy())
+    for far in ((12.0, 0.05), (1e300, 0.0), (-1e4, 1e4)):
+        with pytest.raises(GridLimitError, match="max_extent 10.0 m"):
+            integrate(grid, RANGES, pose=(far[0], far[1], 0.0))
+        np.testing.assert_array_equal(grid.offset, before[0])
+        np.testing.assert_array_equal(grid.log_odds, before[1])
+    # Close to the limit the grid still grows, without its margin, as far as the scan needs.
+    integrate(grid, RANGES, pose=(7.05, 0.05, 0.0))
+    assert (74, 0) in lattice_cells(grid, grid.classify() == OCCUPIED)
+    assert 9.0 < grid.width * grid.resolution <= 10.0 + 1e-9
+
+
+def test_growth_beyond_the_cell_cap_is_refused():
+    grid = LogOddsGrid(0.1, PARAMS, grow_margin=0.0, max_cells=50)
+    integrate(grid, RANGES)  # 8 x 9 cells
+    with pytest.raises(GridLimitError, match="max_map_cells 50"):
+        integrate(grid, RANGES, pose=(2.05, 0.05, 0.0))
+
