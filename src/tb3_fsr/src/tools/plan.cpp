@@ -2,11 +2,22 @@
 //   plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]
 //        [--inflation-radius R] [--connections K] [--no-shortcut] [--time-budget T]
 //        (--start X Y --goal X Y | --queries FILE)
-// FILE holds one "sx sy gx gy" per line ('#' comments and blank lines skipped). Map loading and inflation
-// are timed once on stderr; a map that cannot be loaded prints {"status": "bad_map", ...} and exits 2.
+// FILE holds one "sx sy gx gy" per line ('#' comments and blank lines skipped); numbers are plain decimals
+// ("0x10", "inf", "nan" are errors). Output is always valid JSON (bytes that are not UTF-8 become U+FFFD).
+// Map loading and inflation are timed once on stderr, with the free-cell count.
+// Exit status: 0 when at least one query was well-formed (planning failures are results, in the JSON);
+// 1 for a usage error or a queries file that cannot be read (a directory, say); 2 for a map that cannot be
+// loaded (after printing {"status": "bad_map", ...}); 3 when no line of the queries file is a well-formed
+// query (each malformed line prints an invalid_request object naming the file and the line).
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -26,19 +37,50 @@ struct Query {
   std::string error;  // a malformed line
 };
 
+// Length of the well-formed UTF-8 sequence (RFC 3629: no overlong forms, surrogates or code points beyond
+// U+10FFFF) that starts s[i], or 0 when the byte there starts none.
+size_t utf8SequenceLength(const std::string& s, size_t i) {
+  const auto byte = [&s](size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0u; };
+  const auto in = [](unsigned v, unsigned lo, unsigned hi) { return v >= lo && v <= hi; };
+  const unsigned b0 = byte(i), b1 = byte(i + 1);
+  if (b0 < 0x80) return 1;
+  size_t n = 0;
+  bool second_ok = in(b1, 0x80, 0xBF);
+  if (in(b0, 0xC2, 0xDF)) n = 2;
+  else if (b0 == 0xE0) n = 3, second_ok = in(b1, 0xA0, 0xBF);
+  else if (in(b0, 0xE1, 0xEC) || in(b0, 0xEE, 0xEF)) n = 3;
+  else if (b0 == 0xED) n = 3, second_ok = in(b1, 0x80, 0x9F);
+  else if (b0 == 0xF0) n = 4, second_ok = in(b1, 0x90, 0xBF);
+  else if (in(b0, 0xF1, 0xF3)) n = 4;
+  else if (b0 == 0xF4) n = 4, second_ok = in(b1, 0x80, 0x8F);
+  if (n == 0 || !second_ok) return 0;
+  for (size_t k = 2; k < n; ++k)
+    if (!in(byte(i + k), 0x80, 0xBF)) return 0;
+  return n;
+}
+
+// A JSON string literal; a byte that is not part of well-formed UTF-8 becomes U+FFFD.
 std::string jsonString(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const size_t n = utf8SequenceLength(s, i);
+    if (n == 0) {
+      out += "\\ufffd";
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\\') {
       out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
       char buffer[8];
       std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
       out += buffer;
     } else {
-      out += c;
+      out.append(s, i, n);
     }
+    i += n;
   }
   return out + "\"";
 }
@@ -58,6 +100,11 @@ void printResult(const tb3_fsr::PlanResult& r) {
   std::cout << out.str() << std::flush;
 }
 
+[[noreturn]] void fatal(const std::string& why) {
+  std::cerr << "plan: " << why << "\n";
+  std::exit(1);
+}
+
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "plan: " << why << "\n"
             << "usage: plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]\n"
@@ -66,16 +113,52 @@ void printResult(const tb3_fsr::PlanResult& r) {
   std::exit(1);
 }
 
+// A plain decimal ([+-]digits[.digits][e[+-]digits]) that a double holds: no hex, inf or nan, which strtod
+// would take. Empty when `text` is one (then `value` is set), else why not.
+std::string parseDecimal(const std::string& text, double& value) {
+  const auto digits = [&text](size_t& i) {
+    const size_t from = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    return i - from;
+  };
+  size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  size_t mantissa = digits(i);
+  if (i < text.size() && text[i] == '.') ++i, mantissa += digits(i);
+  bool ok = mantissa > 0;
+  if (ok && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    ok = digits(i) > 0;
+  }
+  if (!ok || i != text.size()) return "not a decimal number: '" + text + "'";
+  errno = 0;
+  value = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE && std::abs(value) > 1.0) return "out of range: '" + text + "'";
+  return "";
+}
+
 double number(const char* text, const std::string& option) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') usage("not a number for " + option + ": " + text);
+  double v = 0.0;
+  if (const std::string why = parseDecimal(text, v); !why.empty()) usage(option + ": " + why);
+  return v;
+}
+
+// An integer in [0, max] in plain decimal digits.
+uint64_t integer(const char* text, const std::string& option, uint64_t max) {
+  const std::string t = text;
+  errno = 0;
+  const uint64_t v = std::strtoull(text, nullptr, 10);
+  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || v > max)
+    usage(option + ": not an integer in [0, " + std::to_string(max) + "]: '" + t + "'");
   return v;
 }
 
 std::vector<Query> readQueries(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) fatal("the queries file " + file + " is a directory");
   std::ifstream in(file);
-  if (!in) usage("cannot read the queries file " + file);
+  if (!in) fatal("cannot open the queries file " + file);
   std::vector<Query> queries;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
@@ -86,19 +169,18 @@ std::vector<Query> readQueries(const std::string& file) {
     std::vector<double> v;
     std::string word;
     Query q;
-    while (fields >> word) {
-      char* end = nullptr;
-      const double x = std::strtod(word.c_str(), &end);
-      if (*end != '\0') {
-        q.error = "line " + std::to_string(n) + ": not a number: " + word;
-        break;
-      }
+    const std::string where = file + ":" + std::to_string(n) + ": ";
+    while (q.error.empty() && fields >> word) {
+      double x = 0.0;
+      if (const std::string why = parseDecimal(word, x); !why.empty()) q.error = where + why;
       v.push_back(x);
     }
-    if (q.error.empty() && v.size() != 4) q.error = "line " + std::to_string(n) + ": expected 'sx sy gx gy'";
+    if (q.error.empty() && v.size() != 4)
+      q.error = where + "expected 'sx sy gx gy', got " + std::to_string(v.size()) + " numbers";
     if (q.error.empty()) q.start = {v[0], v[1]}, q.goal = {v[2], v[3]};
     queries.push_back(q);
   }
+  if (in.bad()) fatal("error reading the queries file " + file);
   return queries;
 }
 
@@ -117,9 +199,9 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--map") need(i, 1, a), map_file = argv[++i];
     else if (a == "--planner") need(i, 1, a), planner_name = argv[++i];
-    else if (a == "--seed") need(i, 1, a), params.birrt.seed = static_cast<uint64_t>(number(argv[++i], a));
+    else if (a == "--seed") need(i, 1, a), params.birrt.seed = integer(argv[++i], a, UINT64_MAX);
     else if (a == "--inflation-radius") need(i, 1, a), costmap_params.inflation_radius = number(argv[++i], a);
-    else if (a == "--connections") need(i, 1, a), params.birrt.connections = static_cast<int>(number(argv[++i], a));
+    else if (a == "--connections") need(i, 1, a), params.birrt.connections = static_cast<int>(integer(argv[++i], a, INT_MAX));
     else if (a == "--time-budget") need(i, 1, a), params.time_budget = number(argv[++i], a);
     else if (a == "--no-shortcut") params.shortcut = false;
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];
@@ -164,20 +246,27 @@ int main(int argc, char** argv) {
   const auto t1 = Clock::now();
   const tb3_fsr::Costmap costmap(grid, costmap_params);
   const auto t2 = Clock::now();
-  std::fprintf(stderr, "plan: map %s (%dx%d at %.3f m) loaded in %.1f ms, inflated by %.3f m in %.1f ms\n",
+  std::fprintf(stderr, "plan: map %s (%dx%d at %.3f m) loaded in %.1f ms, inflated by %.3f m in %.1f ms, %zu free cells\n",
                map_file.c_str(), grid.width, grid.height, grid.resolution,
                std::chrono::duration<double, std::milli>(t1 - t0).count(), costmap_params.inflation_radius,
-               std::chrono::duration<double, std::milli>(t2 - t1).count());
+               std::chrono::duration<double, std::milli>(t2 - t1).count(), costmap.freeCellCount());
 
+  size_t well_formed = 0;
   for (const Query& q : queries) {
     if (!q.error.empty()) {
+      std::cerr << "plan: " << q.error << "\n";
       tb3_fsr::PlanResult bad;
       bad.status = tb3_fsr::PlanStatus::kInvalidRequest;
       bad.message = q.error;
       printResult(bad);
       continue;
     }
+    ++well_formed;
     printResult(planner->plan(costmap, q.start, q.goal));
+  }
+  if (well_formed == 0) {
+    std::cerr << "plan: no well-formed query in " << queries_file << "\n";
+    return 3;
   }
   return 0;
 }
