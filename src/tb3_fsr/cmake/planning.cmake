@@ -30,11 +30,16 @@ target_compile_definitions(bench_planner PRIVATE
   TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
 target_link_libraries(bench_planner tb3_fsr_tools tb3_fsr_ompl)
 
+# The anytime OMPL planners against their budget, as the node runs them (issue 11, item 13).
+add_executable(bench_anytime_budget src/tools/bench_anytime_budget.cpp)
+target_compile_definitions(bench_anytime_budget PRIVATE TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+target_link_libraries(bench_anytime_budget tb3_fsr_ompl)
+
 add_executable(planner src/nodes/planner_node.cpp)
 target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)
 add_dependencies(planner ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS tb3_fsr_planning tb3_fsr_ompl tb3_fsr_plan bench_planner planner
+install(TARGETS tb3_fsr_planning tb3_fsr_ompl tb3_fsr_plan bench_planner bench_anytime_budget planner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

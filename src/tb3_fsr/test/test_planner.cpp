@@ -8,6 +8,7 @@
 #include "planning_test_util.h"
 #include "tb3_fsr/tools/grid_search.h"
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/planning/ompl_planner.h"
 #include "tb3_fsr/planning/planner_factory.h"
 #include "tb3_fsr/planning/shortcut.h"
 
@@ -46,8 +47,27 @@ TEST(Planner, StatusCodesMatchPlannerStatusMsg) {
   EXPECT_EQ(static_cast<int>(PlanStatus::kNoPath), 5);
   EXPECT_EQ(static_cast<int>(PlanStatus::kTimeout), 6);
   EXPECT_EQ(static_cast<int>(PlanStatus::kNoMap), 7);
+  EXPECT_EQ(static_cast<int>(PlanStatus::kInvalidMap), 8);
   EXPECT_STREQ(statusName(PlanStatus::kGoalOccupied), "goal_occupied");
   EXPECT_STREQ(statusName(PlanStatus::kInvalidRequest), "invalid_request");
+  EXPECT_STREQ(statusName(PlanStatus::kInvalidMap), "invalid_map");
+}
+
+TEST(OmplSchedule, TheSimplifierGetsWhatIsLeftOfTheBudget) {
+  using std::chrono::milliseconds;
+  const Deadline now{};
+  // Anytime planners: the budget from now; the simplifier runs in its last fifth, not after it.
+  OmplSchedule s = omplSchedule(true, 0.25, now, now + milliseconds(1000));
+  EXPECT_EQ(s.end, now + milliseconds(250));
+  EXPECT_EQ(s.solve_end, now + milliseconds(200));
+  // A request deadline that comes first ends both.
+  s = omplSchedule(true, 0.25, now, now + milliseconds(100));
+  EXPECT_EQ(s.end, now + milliseconds(100));
+  EXPECT_EQ(s.solve_end, now + milliseconds(80));
+  // RRTConnect stops at its first solution; the simplifier may use the rest of the request's deadline.
+  s = omplSchedule(false, 0.25, now, now + milliseconds(1000));
+  EXPECT_EQ(s.solve_end, now + milliseconds(1000));
+  EXPECT_EQ(s.end, now + milliseconds(1000));
 }
 
 TEST(Planner, EveryTypedErrorWithAMessage) {

@@ -55,7 +55,19 @@ class GridMotionValidator : public ob::MotionValidator {
   const MotionCheck& check_;
 };
 
+// The seconds left until `end` (0 when past).
+double secondsUntil(Deadline end) {
+  return std::max(std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count(), 0.0);
+}
+
 }  // namespace
+
+OmplSchedule omplSchedule(bool anytime, double anytime_budget, Deadline now, Deadline deadline) {
+  if (!anytime) return {deadline, deadline};
+  const auto budget = std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(anytime_budget));
+  const Deadline end = std::min(deadline, now + budget);
+  return {end - std::chrono::duration_cast<Deadline::duration>((end - now) * kFinishShare), end};
+}
 
 OmplPlanner::OmplPlanner(Kind kind, const PlannerParams& params) : Planner(params), kind_(kind) {
   static std::once_flag once;
@@ -113,13 +125,15 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
       break;
   }
   ss.setup();
-  const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
-  // Anytime planners improve until their fixed budget; RRTConnect stops at its first solution.
-  const double budget = anytime ? std::min(left, params().anytime_budget) : left;
-  const ob::PlannerStatus solved = ss.solve(std::max(budget, 0.0));
+  const OmplSchedule schedule = omplSchedule(anytime, params().anytime_budget, std::chrono::steady_clock::now(), deadline);
+  const ob::PlannerStatus solved = ss.solve(ob::timedPlannerTerminationCondition(secondsUntil(schedule.solve_end)));
 
   PlanResult r;
-  if (params().debug) {
+  if (kind_ == Kind::kPRMStar) {
+    // PRM*'s roadmap is not copied for RViz: after 0.25 s it holds ~10^4 milestones and ~5 10^5 edges, and
+    // copying them took 230-720 ms (a marker nobody can read, beyond every time budget).
+    r.nodes = ss.getPlanner()->as<og::PRM>()->milestoneCount();
+  } else if (params().debug) {
     ob::PlannerData data(si);
     ss.getPlannerData(data);
     r.nodes = data.numVertices();
@@ -129,8 +143,6 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
       auto& tree = data.getVertex(i).getTag() == 2 ? r.debug.goal_tree : r.debug.start_tree;
       for (unsigned int j : out) tree.emplace_back(toPoint(data.getVertex(i).getState()), toPoint(data.getVertex(j).getState()));
     }
-  } else if (kind_ == Kind::kPRMStar) {
-    r.nodes = ss.getPlanner()->as<og::PRM>()->milestoneCount();
   }
   if (!solved || !ss.haveExactSolutionPath()) {
     r.status = PlanStatus::kTimeout;
@@ -140,7 +152,8 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   if (params().debug) {
     for (const ob::State* st : ss.getSolutionPath().getStates()) r.debug.route.push_back(toPoint(st));
   }
-  ss.simplifySolution();
+  // The simplifier stops at the schedule's end, mid-way if need be (it keeps the path valid at every step).
+  ss.simplifySolution(ob::timedPlannerTerminationCondition(secondsUntil(schedule.end)));
   for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
   r.status = PlanStatus::kOk;
   return r;
