@@ -35,7 +35,7 @@ add_executable(bench_anytime_budget src/tools/bench_anytime_budget.cpp)
 target_compile_definitions(bench_anytime_budget PRIVATE TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 target_link_libraries(bench_anytime_budget tb3_fsr_ompl)
 
-add_executable(planner src/nodes/planner_node.cpp)
+add_executable(planner src/nodes/planner_node.cpp src/nodes/planner_params.cpp)
 target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)
 add_dependencies(planner ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -1,8 +1,6 @@
 // map_server work-alike: `rosrun tb3_fsr map_server FILE.yaml` publishes the map latched on /map and
 // /map_metadata and serves static_map (nav_msgs/GetMap). What it publishes is what the loader validated: the
 // resolution rounded to /map's float32, at most ~max_map_cells cells (config/caps.yaml).
-#include <algorithm>
-
 #include <nav_msgs/GetMap.h>
 #include <nav_msgs/MapMetaData.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -11,13 +9,18 @@
 #include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
+
+namespace {
+constexpr char kLog[] = "map_server";
+}  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "map_server");
   std::vector<std::string> args;
   ros::removeROSArgs(argc, argv, args);
   if (args.size() != 2) {
-    ROS_FATAL("usage: map_server MAP.yaml");
+    ROS_FATAL_NAMED(kLog, "usage: map_server MAP.yaml");
     return 2;
   }
   // Load before contacting the master, so a bad map fails at once and publishes nothing (the compiled cap
@@ -26,20 +29,24 @@ int main(int argc, char** argv) {
   try {
     map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1], tb3_fsr::caps::kMaxMapCells));
   } catch (const tb3_fsr::MapLoadError& e) {
-    ROS_FATAL("map_server: %s", e.what());
+    ROS_FATAL_NAMED(kLog, "%s", e.what());
     return 1;
   }
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  const int max_map_cells = pnh.param("max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells));
-  if (const std::string why = tb3_fsr::cellCountError(map.info.width, map.info.height,
-                                                      static_cast<std::size_t>(std::max(max_map_cells, 0)));
-      !why.empty()) {
-    ROS_FATAL("map_server: %s: %s", args[1].c_str(), why.c_str());
+  try {
+    map.header.frame_id = tb3_fsr::stringParam(pnh, "frame_id", "map");
+    const int max_map_cells =
+        tb3_fsr::positiveIntParam(pnh, "max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells));
+    if (const std::string why = tb3_fsr::cellCountError(map.info.width, map.info.height, max_map_cells);
+        !why.empty()) {
+      ROS_FATAL_NAMED(kLog, "%s: %s", args[1].c_str(), why.c_str());
+      return 1;
+    }
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED(kLog, "invalid parameter: %s", e.what());
     return 1;
   }
-  const std::string frame_id = pnh.param<std::string>("frame_id", "map");
-  map.header.frame_id = frame_id;
   map.header.stamp = ros::Time::now();
   map.info.map_load_time = map.header.stamp;
 
@@ -52,8 +59,8 @@ int main(int argc, char** argv) {
       });
   meta_pub.publish(map.info);
   map_pub.publish(map);
-  ROS_INFO("map_server: %s: %ux%u cells at %.3f m/cell, origin (%.3f, %.3f)", args[1].c_str(), map.info.width,
-           map.info.height, map.info.resolution, map.info.origin.position.x, map.info.origin.position.y);
+  ROS_INFO_NAMED(kLog, "%s: %ux%u cells at %.3f m/cell, origin (%.3f, %.3f)", args[1].c_str(), map.info.width,
+                 map.info.height, map.info.resolution, map.info.origin.position.x, map.info.origin.position.y);
   ros::spin();
   return 0;
 }

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (n < 1 || !invalidParams(params).empty()) {
+  if (n < 1 || !validate(params).empty()) {
     std::fprintf(stderr, "bench_anytime_budget: need --queries >= 1 and valid parameters\n");
     return 1;
   }

@@ -10,11 +10,11 @@
 // loaded (after printing {"status": "bad_map", ...}); 3 when no line of the queries file is a well-formed
 // query (each malformed line prints an invalid_request object naming the file and the line).
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
   if (map_file.empty()) usage("--map is required");
   if (queries_file.empty() == !(have_start && have_goal)) usage("give either --start X Y --goal X Y or --queries FILE");
   if (!(costmap_params.inflation_radius >= 0.0)) usage("--inflation-radius must be >= 0");
-  if (const std::string why = tb3_fsr::invalidParams(params); !why.empty()) usage(why);
+  if (const std::string why = tb3_fsr::validate(params); !why.empty()) usage(why);
 
   std::unique_ptr<tb3_fsr::Planner> planner;
   try {
