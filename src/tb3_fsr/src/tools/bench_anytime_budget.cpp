@@ -46,22 +46,24 @@ int main(int argc, char** argv) {
   std::string map = std::string(TB3_FSR_REPO_DIR) + "/maps/bookstore.yaml";
   int n = 12;
   uint64_t seed = 1;
-  PlannerParams params;  // the node's defaults (config/planner.yaml), debug output on as in the node
-  for (int i = 1; i + 1 < argc; i += 2) {
+  PlannerConfig config;  // the node's defaults (config/planner.yaml), debug output on as in the node
+  for (int i = 1; i < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--out") continue;
+    if (i + 1 == argc) n = 0;  // an option without its value: usage
+    else if (a == "--out") continue;
     else if (a == "--map") map = argv[i + 1];
     else if (a == "--queries") n = std::atoi(argv[i + 1]);
     else if (a == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (a == "--anytime-budget") params.anytime_budget = std::atof(argv[i + 1]);
-    else {
+    else if (a == "--anytime-budget") config.ompl.anytime_budget = std::atof(argv[i + 1]);
+    else n = 0;
+    if (n < 1) {
       std::fprintf(stderr, "usage: bench_anytime_budget [--out DIR] [--map M.yaml] [--queries N] [--seed S] "
                            "[--anytime-budget T]\n");
       return 1;
     }
   }
-  if (n < 1 || !validate(params).empty()) {
-    std::fprintf(stderr, "bench_anytime_budget: need --queries >= 1 and valid parameters\n");
+  if (const std::string why = validate(config); !why.empty()) {
+    std::fprintf(stderr, "bench_anytime_budget: %s\n", why.c_str());
     return 1;
   }
   Costmap costmap;
@@ -71,15 +73,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_anytime_budget: %s\n", e.what());
     return 2;
   }
-  params.birrt.seed = seed;
+  config.common.seed = seed;
   const auto pairs = queries(costmap, n, seed);
-  const double limit = params.anytime_budget * 1000.0 + kMarginMs;
+  const double limit = config.ompl.anytime_budget * 1000.0 + kMarginMs;
   std::printf("bench_anytime_budget: %s, %d queries, anytime_budget %.0f ms, limit %.0f ms\n", map.c_str(), n,
-              params.anytime_budget * 1000.0, limit);
+              config.ompl.anytime_budget * 1000.0, limit);
   std::printf("%-14s %8s %10s %10s %10s %8s\n", "planner", "success", "t_med ms", "t_max ms", "limit ms", "verdict");
   bool all_met = true;
   for (const char* name : {"ompl_rrtstar", "ompl_prmstar"}) {
-    auto planner = makePlanner(name, params);
+    auto planner = makePlanner(name, config);
     std::vector<double> times;
     int ok = 0;
     for (const auto& [s, g] : pairs) {

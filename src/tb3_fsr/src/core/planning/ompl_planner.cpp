@@ -55,35 +55,30 @@ class GridMotionValidator : public ob::MotionValidator {
   const MotionCheck& check_;
 };
 
-// The seconds left until `end` (0 when past).
-double secondsUntil(Deadline end) {
-  return std::max(std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count(), 0.0);
-}
+// What OMPL's termination condition takes: the seconds left, 0 once past.
+double secondsUntil(Deadline end) { return std::max(secondsLeft(end), 0.0); }
 
 }  // namespace
 
+std::string validate(const OmplParams& p) {
+  if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
+  if (!(p.range > 0.0)) return "ompl_range must be > 0";
+  return {};
+}
+
 OmplSchedule omplSchedule(bool anytime, double anytime_budget, Deadline now, Deadline deadline) {
   if (!anytime) return {deadline, deadline};
-  const auto budget = std::chrono::duration_cast<Deadline::duration>(std::chrono::duration<double>(anytime_budget));
-  const Deadline end = std::min(deadline, now + budget);
+  const Deadline end = std::min(deadline, deadlineAfter(now, anytime_budget));
   return {end - std::chrono::duration_cast<Deadline::duration>((end - now) * kFinishShare), end};
 }
 
-OmplPlanner::OmplPlanner(Kind kind, const PlannerParams& params) : Planner(params), kind_(kind) {
+OmplPlanner::OmplPlanner(Kind kind, const PlannerParams& common, const OmplParams& params)
+    : Planner(common), kind_(kind), ompl_(params) {
   static std::once_flag once;
-  std::call_once(once, [&params] {
+  std::call_once(once, [&common] {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(params.birrt.seed));
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(common.seed));
   });
-}
-
-std::string OmplPlanner::name() const {
-  switch (kind_) {
-    case Kind::kRRTConnect: return "ompl_rrtconnect";
-    case Kind::kRRTStar: return "ompl_rrtstar";
-    case Kind::kPRMStar: return "ompl_prmstar";
-  }
-  return "ompl";
 }
 
 PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal, Deadline deadline) {
@@ -109,14 +104,14 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   switch (kind_) {
     case Kind::kRRTConnect: {
       auto p = std::make_shared<og::RRTConnect>(si);
-      p->setRange(params().ompl_range);
+      p->setRange(ompl_.range);
       ss.setPlanner(p);
       anytime = false;
       break;
     }
     case Kind::kRRTStar: {
       auto p = std::make_shared<og::RRTstar>(si);
-      p->setRange(params().ompl_range);
+      p->setRange(ompl_.range);
       ss.setPlanner(p);
       break;
     }
@@ -125,7 +120,7 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
       break;
   }
   ss.setup();
-  const OmplSchedule schedule = omplSchedule(anytime, params().anytime_budget, std::chrono::steady_clock::now(), deadline);
+  const OmplSchedule schedule = omplSchedule(anytime, ompl_.anytime_budget, std::chrono::steady_clock::now(), deadline);
   const ob::PlannerStatus solved = ss.solve(ob::timedPlannerTerminationCondition(secondsUntil(schedule.solve_end)));
 
   PlanResult r;
