@@ -25,7 +25,8 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   pose_timeout_ = positiveParam(pnh, "pose_timeout", 0.5);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
   const double rate = positiveParam(pnh, "rate", 100.0);
-  max_plan_poses_ = static_cast<std::size_t>(positiveIntParam(pnh, "max_plan_poses", static_cast<int>(caps::kMaxPlanPoses)));
+  max_plan_poses_ =
+      static_cast<std::size_t>(positiveIntParam(pnh, "max_plan_poses", static_cast<int>(caps::kMaxPlanPoses)));
 
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 100);

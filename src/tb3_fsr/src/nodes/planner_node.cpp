@@ -56,7 +56,8 @@ class PlannerNode {
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
     costmap_params_ = loadCostmapParams(pnh);
     const PlannerConfig config = loadPlannerConfig(pnh);
-    max_map_cells_ = static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
+    max_map_cells_ =
+        static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
     try {
       planner_ = makePlanner(planner_name_, config);
     } catch (const std::invalid_argument& e) {

@@ -247,7 +247,8 @@ int main(int argc, char** argv) {
   const auto t1 = Clock::now();
   const tb3_fsr::Costmap costmap(grid, costmap_params);
   const auto t2 = Clock::now();
-  std::fprintf(stderr, "plan: map %s (%dx%d at %.3f m) loaded in %.1f ms, inflated by %.3f m in %.1f ms, %zu free cells\n",
+  std::fprintf(stderr,
+               "plan: map %s (%dx%d at %.3f m) loaded in %.1f ms, inflated by %.3f m in %.1f ms, %zu free cells\n",
                map_file.c_str(), grid.width, grid.height, grid.resolution,
                std::chrono::duration<double, std::milli>(t1 - t0).count(), costmap_params.inflation_radius,
                std::chrono::duration<double, std::milli>(t2 - t1).count(), costmap.freeCellCount());
