@@ -49,17 +49,6 @@ std::string plannerCodeName(uint8_t code) {
   return name == "UNKNOWN" ? "planner code " + std::to_string(code) : name;
 }
 
-// Why a goal orientation is unusable, empty when it is a rotation (norm within [0.9, 1.1], issue 11 item 1).
-// Stands in for the shared quaternion check of the ROS glue (rel-input) until that is merged.
-std::string goalOrientationError(const geometry_msgs::Quaternion& q) {
-  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (std::isfinite(norm) && norm >= 0.9 && norm <= 1.1) return {};
-  char text[160];
-  std::snprintf(text, sizeof text, "goal orientation (%g, %g, %g, %g) has norm %g, not within [0.9, 1.1]", q.x, q.y,
-                q.z, q.w, norm);
-  return text;
-}
-
 }  // namespace
 
 class NavigatorNode {
@@ -243,13 +232,13 @@ class NavigatorNode {
   // The goal in the global frame (the latest transform, as move_base does), or why not.
   std::optional<geometry_msgs::PoseStamped> inGlobalFrame(const geometry_msgs::PoseStamped& goal,
                                                           std::string& reason) {
-    const auto& p = goal.pose.position;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      reason = "goal position is not finite";
+    Pose2D planar;
+    if (const std::string why = poseFromMsg(goal.pose, planar); !why.empty()) {
+      reason = "goal: " + why;
       return std::nullopt;
     }
-    if (reason = goalOrientationError(goal.pose.orientation); !reason.empty()) return std::nullopt;
     geometry_msgs::PoseStamped out = goal;
+    out.pose.orientation = quaternionFromYaw(planar.theta);  // normalised
     out.header.stamp = ros::Time();
     if (!goal.header.frame_id.empty() && goal.header.frame_id != global_frame_) {
       try {

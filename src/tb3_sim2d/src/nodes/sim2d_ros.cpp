@@ -14,6 +14,7 @@
 
 #include "sim2d_markers.h"
 #include "sim2d_params.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 #include "tb3_sim2d/primitive_world.h"
@@ -48,7 +49,9 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (world_path.empty())
     throw tb3_fsr::ParamError("parameter " + pnh.resolveName("world") +
                               " (a world YAML or a map_server YAML) is required");
-  const WorldFile world = loadWorld(world_path);
+  const WorldFile world =
+      loadWorld(world_path, static_cast<std::size_t>(tb3_fsr::positiveIntParam(
+                                pnh, "max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells))));
 
   // The start pose: parameters override the world's hint; without either, the origin.
   tb3_fsr::Pose2D start = world.start.value_or(tb3_fsr::Pose2D{});
@@ -122,10 +125,15 @@ void Sim2dNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& ms
                    frames_.map.c_str());
     return;
   }
-  const tb3_fsr::Pose2D pose = tb3_fsr::toPose2D(msg.pose.pose);
-  if (!sim_->teleport(pose)) {
-    ROS_WARN_NAMED(kLog, "initialpose (%.3f, %.3f, %.3f) ignored: not finite or in collision", pose.x, pose.y,
-                   pose.theta);
+  tb3_fsr::Pose2D pose;
+  if (const std::string why = tb3_fsr::poseFromMsg(msg.pose.pose, pose); !why.empty()) {
+    ROS_WARN_NAMED(kLog, "initialpose ignored: %s", why.c_str());
+    return;
+  }
+  if (const TeleportStatus status = sim_->teleport(pose); status != TeleportStatus::kDone) {
+    const Bounds b = sim_->world().bounds();
+    ROS_WARN_NAMED(kLog, "initialpose (%.3f, %.3f, %.3f) ignored: %s (the world spans [%.2f, %.2f] x [%.2f, %.2f])",
+                   pose.x, pose.y, pose.theta, toString(status), b.min.x, b.max.x, b.min.y, b.max.y);
     return;
   }
   ROS_INFO_NAMED(kLog, "teleported to (%.3f, %.3f, %.3f)", pose.x, pose.y, pose.theta);
