@@ -77,8 +77,10 @@ class PlannerNode {
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     OccupancyGrid grid;
     if (const std::string why = gridFromMsg(msg, max_map_cells_, grid); !why.empty()) {
-      return reject(PlanStatus::kInvalidMap, "map on " + map_sub_.getTopic() + " rejected: " + why +
-                                                 (costmap_ ? "; planning on the last good map" : "; no map yet"));
+      // No goal of the navigator's is concerned: an empty goal_id.
+      reject("", PlanStatus::kInvalidMap, "map on " + map_sub_.getTopic() + " rejected: " + why +
+                                              (costmap_ ? "; planning on the last good map" : "; no map yet"));
+      return;
     }
     costmap_.emplace(grid, costmap_params_);  // cannot throw: grid and parameters are checked
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
