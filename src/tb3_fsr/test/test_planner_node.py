@@ -19,15 +19,9 @@ import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from tb3_fsr.msg import PlannerStatus
+from tb3_fsr.orientation import set_yaw, yaw_of
+from tb3_fsr.planar import angle_diff
 from tb3_fsr.srv import MakePlan
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def angle_diff(a, b):
-    return math.atan2(math.sin(a - b), math.cos(a - b))
 
 
 class Grid(object):
@@ -95,7 +89,7 @@ class PlannerNodeTest(unittest.TestCase):
         p = PoseStamped()
         p.header.frame_id = "map"
         p.pose.position.x, p.pose.position.y = x, y
-        p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        set_yaw(p.pose.orientation, yaw)
         return p
 
     def latched_status(self):

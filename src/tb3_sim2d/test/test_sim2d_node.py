@@ -17,9 +17,8 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
 
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+from tb3_fsr.burger import load_burger
+from tb3_fsr.orientation import set_yaw, yaw_of
 
 
 class Sim2dNodeTest(unittest.TestCase):
@@ -43,7 +42,7 @@ class Sim2dNodeTest(unittest.TestCase):
         while not rospy.is_shutdown() and rospy.Time.now().is_zero():
             rospy.sleep(0.01)
         cls.wall_x = rospy.get_param("~wall_x")
-        cls.radius = rospy.get_param("~radius")
+        cls.radius = load_burger().radius  # what sim2d.launch loads from burger.yaml
 
     @classmethod
     def on_odom(cls, msg):

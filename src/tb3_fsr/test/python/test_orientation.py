@@ -1,11 +1,23 @@
-"""The pose rule of the Python nodes (tb3_fsr.orientation.pose_from_msg), the same as the C++ poseFromMsg:
-finite position, quaternion norm in [0.9, 1.1] (normalised), anything else refused with a reason."""
+"""tb3_fsr.orientation: the yaw <-> quaternion helpers of the Python tools, and the pose rule of the Python
+nodes (pose_from_msg), the same as the C++ poseFromMsg: finite position, quaternion norm in [0.9, 1.1]
+(normalised), anything else refused with a reason."""
 import math
+from types import SimpleNamespace
 
 import pytest
 from geometry_msgs.msg import Pose
 
-from tb3_fsr.orientation import pose_from_msg
+from tb3_fsr.orientation import pose_from_msg, quaternion_from_yaw, set_yaw, yaw_of
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.5, -2.0, math.pi, -math.pi / 2])
+def test_yaw_round_trip(yaw):
+    q = set_yaw(SimpleNamespace(x=1.0, y=1.0, z=0.0, w=0.0), yaw)
+    assert (q.x, q.y) == (0.0, 0.0)
+    assert math.hypot(q.z, q.w) == pytest.approx(1.0)
+    assert math.remainder(yaw_of(q) - yaw, 2 * math.pi) == pytest.approx(0.0, abs=1e-12)
+    assert quaternion_from_yaw(yaw) == (q.x, q.y, q.z, q.w)
+
 
 
 def pose(x, y, qx=0.0, qy=0.0, qz=0.0, qw=1.0):
