@@ -18,7 +18,7 @@ from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
 
 from tb3_fsr.burger import load_burger
-from tb3_fsr.orientation import yaw_of
+from tb3_fsr.orientation import set_yaw, yaw_of
 
 
 class Sim2dNodeTest(unittest.TestCase):

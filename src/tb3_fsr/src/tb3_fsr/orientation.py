@@ -18,12 +18,6 @@ def quaternion_from_yaw(yaw):
     return 0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw)
 
 
-def set_yaw(q, yaw):
-    """Sets a geometry_msgs/Quaternion (anything with x, y, z, w) to the rotation by yaw about z; returns it."""
-    q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw)
-    return q
-
-
 def quaternion_error(q):
     """None when q passes the rule, else why not (names the quaternion and its norm)."""
     norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
@@ -45,3 +39,9 @@ def pose_from_msg(pose):
     n2 = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w
     yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y) / n2, 1.0 - 2.0 * (q.y * q.y + q.z * q.z) / n2)
     return (p.x, p.y, yaw), None
+
+
+def set_yaw(q, yaw):
+    """Sets a geometry_msgs/Quaternion (anything with x, y, z, w) to the rotation by yaw about z; returns it."""
+    q.x, q.y, q.z, q.w = quaternion_from_yaw(yaw)
+    return q
