@@ -4,7 +4,7 @@
 #include <set>
 #include <random>
 
-#include "tb3_fsr/astar.h"
+#include "tb3_fsr/planning/astar.h"
 
 namespace tb3_fsr {
 namespace {
@@ -113,6 +113,46 @@ TEST(AStar, CandidateEdgesCountOnlyWhenValid) {
       if (r.found) {
         EXPECT_NEAR(r.cost, d[0][t], 1e-9);
         for (size_t i = 1; i < r.route.size(); ++i) EXPECT_TRUE(edge_valid(r.route[i - 1], r.route[i]));
+      }
+    }
+  }
+}
+
+TEST(AStar, LazyChecksEqualBruteForceOnManyRoadmaps) {
+  // Many small roadmaps of added edges and links, half the links invalid: every search equals Dijkstra on the
+  // added edges and valid links alone (the deferred checks, the ways found invalid and re-queued).
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> coord(0.0, 10.0);
+  constexpr int kVertices = 30;
+  for (int trial = 0; trial < 400; ++trial) {
+    Roadmap candidates, valid_only;
+    for (int i = 0; i < kVertices; ++i) {
+      const Point2D p{coord(rng), coord(rng)};
+      candidates.addVertex(p);
+      valid_only.addVertex(p);
+    }
+    std::set<std::pair<int, int>> added, invalid;
+    for (int k = 0; k < 25; ++k) {
+      const int a = static_cast<int>(rng() % kVertices), b = static_cast<int>(rng() % kVertices);
+      if (a == b || !added.insert({std::min(a, b), std::max(a, b)}).second) continue;
+      candidates.addEdge(a, b);
+      valid_only.addEdge(a, b);
+    }
+    for (int a = 0; a < kVertices; ++a) {
+      for (int b = a + 1; b < kVertices; ++b) {
+        if (added.count({a, b}) || distance(candidates.vertex(a), candidates.vertex(b)) > 3.0) continue;
+        if (rng() % 2) valid_only.addEdge(a, b);
+        else invalid.insert({a, b});
+      }
+    }
+    candidates.link(3.0);
+    auto edge_valid = [&](int a, int b) { return invalid.count({std::min(a, b), std::max(a, b)}) == 0; };
+    for (int t = 1; t < kVertices; ++t) {
+      const AStarResult r = aStar(candidates, 0, t, true, edge_valid);
+      const AStarResult reference = aStar(valid_only, 0, t, false);
+      ASSERT_EQ(r.found, reference.found) << trial << " -> " << t;
+      if (r.found) {
+        ASSERT_NEAR(r.cost, reference.cost, 1e-9) << trial << " -> " << t;
       }
     }
   }

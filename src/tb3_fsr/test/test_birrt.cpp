@@ -1,11 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "planning_test_util.h"
-#include "tb3_fsr/astar.h"
-#include "tb3_fsr/benchmark_maps.h"
-#include "tb3_fsr/birrt_planner.h"
-#include "tb3_fsr/shortcut.h"
-#include "tb3_fsr/uniform_random.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/common/random.h"
+#include "tb3_fsr/planning/astar.h"
+#include "tb3_fsr/planning/birrt_planner.h"
+#include "tb3_fsr/planning/shortcut.h"
+#include "tb3_fsr/tools/building_maps.h"
 
 namespace tb3_fsr {
 namespace {
@@ -57,10 +58,10 @@ TEST(BiRRT, SolvesTheMaze) {
   const Point2D start{0.5, 0.5}, goal{4.5, 4.5};
   for (bool shortcut : {false, true}) {
     for (int k : {1, 5}) {
-      PlannerParams p;
+      BiRRTPipelineParams p;
       p.shortcut = shortcut;
-      p.birrt.connections = k;
-      BiRRTPlanner planner(p);
+      p.trees.connections = k;
+      BiRRTPlanner planner(PlannerParams{}, p);
       const PlanResult r = planner.plan(costmap, start, goal);
       expectValidPath(costmap, r, start, goal);
       EXPECT_GT(r.length, 4 * 4.0);  // the serpentine crosses the map four times
@@ -73,9 +74,9 @@ TEST(BiRRT, SolvesTheNarrowPassage) {
   const Point2D start{-2.0, -1.0}, goal{2.0, 1.0};
   for (uint64_t seed : {1, 2, 3}) {
     PlannerParams p;
-    p.birrt.seed = seed;
+    p.seed = seed;
     p.time_budget = 2.0;
-    BiRRTPlanner planner(p);
+    BiRRTPlanner planner(p, BiRRTPipelineParams{});
     expectValidPath(costmap, planner.plan(costmap, start, goal), start, goal);
   }
 }
@@ -83,9 +84,9 @@ TEST(BiRRT, SolvesTheNarrowPassage) {
 TEST(BiRRT, SameSeedSamePath) {
   const Costmap costmap(maze(), CostmapParams{});
   PlannerParams p;
-  p.birrt.seed = 11;
-  const PlanResult a = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
-  const PlanResult b = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  p.seed = 11;
+  const PlanResult a = BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  const PlanResult b = BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t i = 0; i < a.path.size(); ++i) {
@@ -94,13 +95,13 @@ TEST(BiRRT, SameSeedSamePath) {
   }
   EXPECT_EQ(a.nodes, b.nodes);
   // One planner object re-seeds for every request.
-  BiRRTPlanner planner(p);
+  BiRRTPlanner planner(p, BiRRTPipelineParams{});
   const PlanResult first = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   const PlanResult second = planner.plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   EXPECT_EQ(first.nodes, second.nodes);
   EXPECT_EQ(first.length, second.length);
-  p.birrt.seed = 12;
-  EXPECT_NE(BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5}).nodes, a.nodes);
+  p.seed = 12;
+  EXPECT_NE(BiRRTPlanner(p, BiRRTPipelineParams{}).plan(costmap, {0.5, 0.5}, {4.5, 4.5}).nodes, a.nodes);
 }
 
 TEST(BiRRT, TreesFollowTheSeedsParameters) {
@@ -110,7 +111,7 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
   BiRRTParams p;
   p.connections = 4;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  const BiRRTResult r = growBiRRT(check, start, goal, p, deadline);
+  const BiRRTResult r = growBiRRT(check, start, goal, p, 1, deadline);
   ASSERT_FALSE(r.timed_out);
   EXPECT_EQ(r.connections.size(), 4u);
   EXPECT_GE(r.start_tree.nodes.size(), 50u);
@@ -165,11 +166,11 @@ TEST(BiRRT, TreesFollowTheSeedsParameters) {
 
 // Queries between free points of one free region, at least 5 m apart.
 std::vector<std::pair<Point2D, Point2D>> queries(const Costmap& costmap, int n, uint64_t seed) {
-  UniformRandom rng(seed);
+  std::mt19937_64 rng(seed);
   const OccupancyGrid& g = costmap.grid();
   auto randomFree = [&] {
     while (true) {
-      const Point2D p{rng.uniform(0.0, g.width * g.resolution), rng.uniform(0.0, g.height * g.resolution)};
+      const Point2D p{uniform(rng, 0.0, g.width * g.resolution), uniform(rng, 0.0, g.height * g.resolution)};
       if (costmap.isFree(p)) return p;
     }
   };
@@ -184,12 +185,12 @@ std::vector<std::pair<Point2D, Point2D>> queries(const Costmap& costmap, int n, 
 TEST(BiRRTImprovement, ValidNeverLongerDeterministicAndStoppedByItsCriteria) {
   // A small office floor: rooms, doors and corridors, where first paths often detour.
   const Costmap costmap(officeFloorMap({30.0, 16.0, 0.05, 7}), CostmapParams{});
-  const PlannerParams p;
-  PlannerParams first_only = p;
+  const BiRRTPipelineParams p;
+  BiRRTPipelineParams first_only = p;
   first_only.improve_rounds = 0;
   int improved = 0;
   for (const auto& [start, goal] : queries(costmap, 6, 3)) {
-    const PlanResult r = BiRRTPlanner(p).plan(costmap, start, goal);
+    const PlanResult r = BiRRTPlanner(PlannerParams{}, p).plan(costmap, start, goal);
     expectValidPath(costmap, r, start, goal);
     const std::vector<double>& lengths = r.debug.lengths;
     ASSERT_GE(lengths.size(), 1u);
@@ -202,12 +203,12 @@ TEST(BiRRTImprovement, ValidNeverLongerDeterministicAndStoppedByItsCriteria) {
     const bool small_gain = rounds > 0 && lengths[rounds - 1] - lengths[rounds] < p.improve_tolerance * r.length;
     EXPECT_TRUE(rounds == p.improve_rounds || small_gain || straight) << rounds << " rounds";
     // The rounds start from the path the first connections give.
-    EXPECT_EQ(BiRRTPlanner(first_only).plan(costmap, start, goal).length, lengths.front());
+    EXPECT_EQ(BiRRTPlanner(PlannerParams{}, first_only).plan(costmap, start, goal).length, lengths.front());
     if (lengths.back() < lengths.front() * 0.99) ++improved;
     // Deterministic for the seed, whatever the budget: the clock is only a safety cap.
-    PlannerParams slack = p;
+    PlannerParams slack;
     slack.time_budget = 20.0;
-    const PlanResult again = BiRRTPlanner(slack).plan(costmap, start, goal);
+    const PlanResult again = BiRRTPlanner(slack, p).plan(costmap, start, goal);
     ASSERT_EQ(again.path.size(), r.path.size());
     for (size_t i = 0; i < r.path.size(); ++i) {
       EXPECT_EQ(again.path[i].x, r.path[i].x);
@@ -223,7 +224,7 @@ TEST(BiRRTImprovement, DensifySamplesOnlyInsideTheEllipse) {
   const Costmap costmap(warehouseMap({24.0, 16.0, 0.05, 0.65, 0.95, 2}), CostmapParams{});
   const auto [start, goal] = queries(costmap, 1, 5).front();
   const MotionCheck check(costmap, start);
-  BiRRT trees(check, start, goal, BiRRTParams{});
+  BiRRT trees(check, start, goal, BiRRTParams{}, 1);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   ASSERT_TRUE(trees.connect(8, deadline));
   const size_t before = trees.result().nodeCount();
@@ -251,18 +252,18 @@ constexpr size_t kSeedNodesMaze11 = 387;
 constexpr double kSeedLengthMaze11 = 25.196826033314235;
 
 TEST(BiRRTImprovement, ReportProfileKeepsTheSeedsPipeline) {
-  const PlannerParams seed = PlannerParams::seedReport();
-  EXPECT_EQ(seed.birrt.connections, 1);
+  const BiRRTPipelineParams seed = BiRRTPipelineParams::seedReport();
+  EXPECT_EQ(seed.trees.connections, 1);
   EXPECT_EQ(seed.roadmap_link_radius, 0.0);
   EXPECT_FALSE(seed.shortcut);
   EXPECT_EQ(seed.improve_rounds, 0);
-  EXPECT_FALSE(seed.birrt.balance);
-  EXPECT_EQ(seed.birrt.local_share, 0.0);
+  EXPECT_FALSE(seed.trees.balance);
+  EXPECT_EQ(seed.trees.local_share, 0.0);
   // The seed's figures on the maze before this project's improvements (same trees, same A* route).
   const Costmap costmap(maze(), CostmapParams{});
-  PlannerParams p = seed;
-  p.birrt.seed = 11;
-  const PlanResult r = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+  PlannerParams common;
+  common.seed = 11;
+  const PlanResult r = BiRRTPlanner(common, seed).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.nodes, kSeedNodesMaze11);
   EXPECT_NEAR(r.length, kSeedLengthMaze11, 1e-9);
@@ -271,12 +272,13 @@ TEST(BiRRTImprovement, ReportProfileKeepsTheSeedsPipeline) {
 
 TEST(Shortcut, NeverLongerAndStillValid) {
   const Costmap costmap(maze(), CostmapParams{});
-  PlannerParams p;
+  BiRRTPipelineParams p;
   p.shortcut = false;
   p.roadmap_link_radius = 0.0;
   for (uint64_t seed = 1; seed <= 5; ++seed) {
-    p.birrt.seed = seed;
-    const PlanResult raw = BiRRTPlanner(p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
+    PlannerParams common;
+    common.seed = seed;
+    const PlanResult raw = BiRRTPlanner(common, p).plan(costmap, {0.5, 0.5}, {4.5, 4.5});
     ASSERT_TRUE(raw.ok());
     const MotionCheck check(costmap, raw.path.front());
     for (double spacing : {0.0, 0.1}) {

@@ -3,7 +3,8 @@
 (exact arcs) and publishes tf map -> base_footprint and /odom, then checks the node's contract: a plan runs
 once per stamp, GOAL_REACHED ends with one zero command and silence, a non-finite or wrongly framed plan
 fails with a reason, a stale pose gives zero commands, an empty plan stops, /cmd_vel is always finite and
-within the Burger's limits."""
+within the Burger's limits. A plan with a quaternion that is no rotation, or longer than max_plan_poses, stops a
+driving robot with FAILED and the reason; a near-unit quaternion is normalised."""
 import math
 import threading
 import unittest
@@ -14,15 +15,12 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from nav_msgs.msg import Odometry, Path
 
+from tb3_fsr.burger import load_burger
 from tb3_fsr.msg import ControllerStatus
+from tb3_fsr.orientation import set_yaw
 
 PKG = "tb3_fsr"
-MAX_V, MAX_W, MAX_RIM, HALF_TRACK = 0.22, 2.84, 0.2272, 0.08
-
-
-def yaw_quaternion(msg_q, yaw):
-    msg_q.z = math.sin(yaw / 2.0)
-    msg_q.w = math.cos(yaw / 2.0)
+BURGER = load_burger()
 
 
 def arc(x, y, th, v, w, dt):
@@ -68,7 +66,7 @@ class FakeBase:
             t.header.frame_id = "map"
             t.child_frame_id = "base_footprint"
             t.transform.translation.x, t.transform.translation.y = self.x, self.y
-            yaw_quaternion(t.transform.rotation, self.th)
+            set_yaw(t.transform.rotation, self.th)
             o = Odometry()
             o.header.stamp = now
             o.header.frame_id = "odom"
@@ -131,7 +129,7 @@ class ControllerNodeTest(unittest.TestCase):
                 yaw = math.atan2(y - pts[i - 1][1], x - pts[i - 1][0])
             if i == len(pts) - 1:
                 yaw = goal_yaw
-            yaw_quaternion(p.pose.orientation, yaw)
+            set_yaw(p.pose.orientation, yaw)
             msg.poses.append(p)
         self.plan_pub.publish(msg)
         return msg
@@ -139,9 +137,9 @@ class ControllerNodeTest(unittest.TestCase):
     def check_commands(self, commands):
         for _, v, w in commands:
             self.assertTrue(math.isfinite(v) and math.isfinite(w))
-            self.assertLessEqual(abs(v), MAX_V + 1e-9)
-            self.assertLessEqual(abs(w), MAX_W + 1e-9)
-            self.assertLessEqual(abs(v) + HALF_TRACK * abs(w), MAX_RIM + 1e-9)
+            self.assertLessEqual(abs(v), BURGER.max_linear + 1e-9)
+            self.assertLessEqual(abs(w), BURGER.max_angular + 1e-9)
+            self.assertLessEqual(BURGER.wheel_rim_speed(v, w), BURGER.max_wheel_rim + 1e-9)
 
     def test_1_goal_reached_then_one_zero_and_silence(self):
         self.assertEqual(self.wait_state([ControllerStatus.IDLE], 5.0).state, ControllerStatus.IDLE)
@@ -149,7 +147,7 @@ class ControllerNodeTest(unittest.TestCase):
         msg = self.plan([(0.3, 0.0)], math.pi / 2)
         st = self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
         self.assertEqual(st.plan_stamp, msg.header.stamp)
-        self.assertGreater(st.lower_bound_time, 0.3 / MAX_V)
+        self.assertGreater(st.lower_bound_time, 0.3 / BURGER.max_linear)
         st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
         self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
         self.assertGreater(st.steps, 0)
@@ -213,6 +211,42 @@ class ControllerNodeTest(unittest.TestCase):
         self.assertLess(after[-1][0] - t_stop, 0.2, "the zero command comes at once")
         self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "then silence")
         self.check_commands(self.base.commands_since(0.0))
+
+
+    def test_4_plans_with_bad_quaternions_or_too_many_poses_stop_the_robot(self):
+        cases = (("zero", lambda msg: setattr(msg.poses[1].pose, "orientation", type(msg.poses[1].pose.orientation)()),
+                  ("plan pose 1: orientation quaternion", "norm 0,")),
+                 ("too long", lambda msg: msg.poses.extend([msg.poses[-1]] * 10000),
+                  ("exceeds max_plan_poses (10000)",)))
+        for name, spoil, words in cases:
+            x, y, _ = self.base.pose()
+            self.plan([(x + 1.0, y)], 0.0)
+            self.wait_state([ControllerStatus.TRACKING], 5.0)
+            rospy.sleep(0.5)
+            msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
+            spoil(msg)
+            msg.header.stamp = rospy.Time.now()
+            t_bad = rospy.get_time()
+            self.plan_pub.publish(msg)
+            st = self.wait_state([ControllerStatus.FAILED], 5.0)
+            for w in words:
+                self.assertIn(w, st.message, name)
+            rospy.sleep(0.5)
+            after = self.base.commands_since(t_bad)
+            self.assertTrue(after, name)
+            self.assertEqual(after[-1][1:], (0.0, 0.0), "%s: the robot is stopped" % name)
+            self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "%s: then silence" % name)
+        # Norm 1.05: a rotation, normalised.
+        x, y, _ = self.base.pose()
+        msg = self.plan([(x + 0.2, y)], 0.5)
+        q = msg.poses[-1].pose.orientation
+        q.z, q.w = 1.05 * q.z, 1.05 * q.w
+        msg.header.stamp = rospy.Time.now()
+        self.plan_pub.publish(msg)
+        self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
+        st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
+        self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
+        self.assertLess(abs(math.remainder(self.base.pose()[2] - 0.5, 2 * math.pi)), math.radians(1.2))
 
 
 if __name__ == "__main__":

@@ -6,10 +6,11 @@
 #include <sys/stat.h>
 
 #include "planning_test_util.h"
-#include "tb3_fsr/grid_search.h"
-#include "tb3_fsr/map_io.h"
-#include "tb3_fsr/planner_factory.h"
-#include "tb3_fsr/shortcut.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/planning/ompl_planner.h"
+#include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/grid_search.h"
 
 namespace tb3_fsr {
 namespace {
@@ -31,10 +32,10 @@ OccupancyGrid twoRooms() {
 }
 
 PlanResult plan(const std::string& name, const Costmap& costmap, Point2D s, Point2D g, double budget = 1.0) {
-  PlannerParams p;
-  p.time_budget = budget;
-  p.anytime_budget = 0.05;
-  return makePlanner(name, p)->plan(costmap, s, g);
+  PlannerConfig c;
+  c.common.time_budget = budget;
+  c.ompl.anytime_budget = 0.05;
+  return makePlanner(name, c)->plan(costmap, s, g);
 }
 
 TEST(Planner, StatusCodesMatchPlannerStatusMsg) {
@@ -46,8 +47,27 @@ TEST(Planner, StatusCodesMatchPlannerStatusMsg) {
   EXPECT_EQ(static_cast<int>(PlanStatus::kNoPath), 5);
   EXPECT_EQ(static_cast<int>(PlanStatus::kTimeout), 6);
   EXPECT_EQ(static_cast<int>(PlanStatus::kNoMap), 7);
+  EXPECT_EQ(static_cast<int>(PlanStatus::kInvalidMap), 8);
   EXPECT_STREQ(statusName(PlanStatus::kGoalOccupied), "goal_occupied");
   EXPECT_STREQ(statusName(PlanStatus::kInvalidRequest), "invalid_request");
+  EXPECT_STREQ(statusName(PlanStatus::kInvalidMap), "invalid_map");
+}
+
+TEST(OmplSchedule, TheSimplifierGetsWhatIsLeftOfTheBudget) {
+  using std::chrono::milliseconds;
+  const Deadline now{};
+  // Anytime planners: the budget from now; the simplifier runs in its last fifth, not after it.
+  OmplSchedule s = omplSchedule(true, 0.25, now, now + milliseconds(1000));
+  EXPECT_EQ(s.end, now + milliseconds(250));
+  EXPECT_EQ(s.solve_end, now + milliseconds(200));
+  // A request deadline that comes first ends both.
+  s = omplSchedule(true, 0.25, now, now + milliseconds(100));
+  EXPECT_EQ(s.end, now + milliseconds(100));
+  EXPECT_EQ(s.solve_end, now + milliseconds(80));
+  // RRTConnect stops at its first solution; the simplifier may use the rest of the request's deadline.
+  s = omplSchedule(false, 0.25, now, now + milliseconds(1000));
+  EXPECT_EQ(s.solve_end, now + milliseconds(1000));
+  EXPECT_EQ(s.end, now + milliseconds(1000));
 }
 
 TEST(Planner, EveryTypedErrorWithAMessage) {
@@ -84,11 +104,17 @@ TEST(Planner, EveryTypedErrorWithAMessage) {
     EXPECT_EQ(timeout.status, PlanStatus::kTimeout) << name << ": " << timeout.message;
     EXPECT_FALSE(timeout.message.empty());
   }
-  PlannerParams bad;
-  bad.birrt.connections = 0;
-  EXPECT_FALSE(invalidParams(bad).empty());
-  EXPECT_TRUE(invalidParams(PlannerParams{}).empty());
-  EXPECT_THROW(makePlanner("dijkstra", PlannerParams{}), std::invalid_argument);
+  PlannerConfig bad;
+  bad.birrt.trees.connections = 0;
+  EXPECT_FALSE(validate(bad).empty());
+  bad = PlannerConfig{};
+  bad.common.time_budget = 0.0;
+  EXPECT_FALSE(validate(bad).empty());
+  bad = PlannerConfig{};
+  bad.ompl.range = -1.0;
+  EXPECT_FALSE(validate(bad).empty());
+  EXPECT_TRUE(validate(PlannerConfig{}).empty());
+  EXPECT_THROW(makePlanner("dijkstra", PlannerConfig{}), std::invalid_argument);
 }
 
 TEST(Planner, AllPlannersGiveCollisionFreePathsWithExactEndpoints) {
@@ -151,7 +177,7 @@ TEST(Planner, PlansOnTheSharedGmappingMap) {
       if (costmap.isFree(c)) return g.cellToWorld(c);
     }
   };
-  auto planner = makePlanner("birrt", PlannerParams{});
+  auto planner = makePlanner("birrt", PlannerConfig{});
   int planned = 0;
   while (planned < 30) {
     const Point2D s = randomFree(), t = randomFree();

@@ -19,20 +19,19 @@
 #include <functional>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <time.h>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "tb3_fsr/benchmark_maps.h"
-#include "tb3_fsr/costmap.h"
-#include "tb3_fsr/grid_search.h"
-#include "tb3_fsr/map_io.h"
-#include "tb3_fsr/planner_factory.h"
-#include "tb3_fsr/random_obstacle_map.h"
-#include "tb3_fsr/shortcut.h"
-#include "tb3_fsr/uniform_random.h"
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/random.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/bench_maps.h"
+#include "tb3_fsr/tools/building_maps.h"
+#include "tb3_fsr/tools/grid_search.h"
+#include "tb3_fsr/tools/random_obstacle_map.h"
 
 namespace {
 
@@ -53,7 +52,7 @@ struct Query {
 struct Variant {
   std::string label;
   std::string planner;
-  PlannerParams params;
+  PlannerConfig config;
   int max_queries = -1;  // all
 };
 
@@ -84,11 +83,6 @@ double threadCpuMs() {
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-bool fileExists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
 // Exact endpoints and every segment free by the costmap's cell traversal.
 bool validPath(const MotionCheck& check, const std::vector<Point2D>& path, const Point2D& start, const Point2D& goal) {
   if (path.size() < 2 || path.front().x != start.x || path.front().y != start.y || path.back().x != goal.x ||
@@ -102,11 +96,12 @@ bool validPath(const MotionCheck& check, const std::vector<Point2D>& path, const
 }
 
 std::vector<Query> makeQueries(const Costmap& costmap, int n, uint64_t seed, int* rejected) {
-  UniformRandom rng(seed);
+  std::mt19937_64 rng(seed);
   const OccupancyGrid& g = costmap.grid();
   auto randomFree = [&] {
     while (true) {
-      const Point2D p{g.origin.x + rng.unit() * g.width * g.resolution, g.origin.y + rng.unit() * g.height * g.resolution};
+      const Point2D p{g.origin.x + uniform01(rng) * g.width * g.resolution,
+                      g.origin.y + uniform01(rng) * g.height * g.resolution};
       if (costmap.isFree(p)) return p;
     }
   };
@@ -152,12 +147,12 @@ void saveMap(const OccupancyGrid& g, const std::string& dir, const std::string& 
 
 std::vector<BenchMap> builtinMaps() {
   std::vector<BenchMap> maps;
-  const std::string repo = TB3_FSR_REPO_DIR;
   // The project's bookstore map and the seed author's gmapping map beside the clone, when present.
-  for (const auto& [name, file] : {std::make_pair(std::string("bookstore"), repo + "/maps/bookstore.yaml"),
-                                   std::make_pair(std::string("bookstore_gmapping"), repo + "/../shared/maps/bookstore_gmapping.yaml")}) {
-    if (fileExists(file)) maps.push_back({name, [file] { return loadMap(file); }});
-    else std::printf("bench_planner: %s absent, skipped\n", file.c_str());
+  const std::vector<std::string> bookstores = bookstoreMaps(TB3_FSR_REPO_DIR);
+  if (bookstores.size() < 2) std::printf("bench_planner: %zu of the 2 bookstore maps found\n", bookstores.size());
+  for (const std::string& file : bookstores) {
+    const std::string name = file.substr(file.find_last_of('/') + 1);
+    maps.push_back({name.substr(0, name.rfind('.')), [file] { return loadMap(file); }});
   }
   maps.push_back({"office_60m", [] { return officeFloorMap({60.0, 36.0, 0.05, 1}); }});
   maps.push_back({"office_80m", [] { return officeFloorMap({80.0, 48.0, 0.05, 2}); }});
@@ -179,7 +174,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   double rrtstar_budget = 1.0;
   bool save_maps = false, only_birrt = false;
-  PlannerParams tuned;  // the default BiRRT, changed by the tuning options
+  PlannerConfig tuned;  // the default BiRRT, changed by the tuning options
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -191,18 +186,18 @@ int main(int argc, char** argv) {
     else if (a == "--rrtstar-queries" && has_value) rrtstar_queries = std::atoi(argv[++i]);
     else if (a == "--rrtstar-budget" && has_value) rrtstar_budget = std::atof(argv[++i]);
     else if (a == "--save-maps") save_maps = true;
-    else if (a == "--tree-size" && has_value) tuned.birrt.tree_size = std::atoi(argv[++i]);
-    else if (a == "--connections" && has_value) tuned.birrt.connections = std::atoi(argv[++i]);
-    else if (a == "--step" && has_value) tuned.birrt.step = tuned.birrt.max_connect_edge = std::atof(argv[++i]);
-    else if (a == "--link-radius" && has_value) tuned.roadmap_link_radius = std::atof(argv[++i]);
-    else if (a == "--improve-rounds" && has_value) tuned.improve_rounds = std::atoi(argv[++i]);
-    else if (a == "--improve-tolerance" && has_value) tuned.improve_tolerance = std::atof(argv[++i]);
-    else if (a == "--local-share" && has_value) tuned.birrt.local_share = std::atof(argv[++i]);
-    else if (a == "--local-margin" && has_value) tuned.birrt.local_margin = std::atof(argv[++i]);
-    else if (a == "--no-balance") tuned.birrt.balance = false;
-    else if (a == "--improve-density" && has_value) tuned.improve_density = std::atof(argv[++i]);
-    else if (a == "--link-neighbours" && has_value) tuned.roadmap_link_neighbours = std::atoi(argv[++i]);
-    else if (a == "--time-budget" && has_value) tuned.time_budget = std::atof(argv[++i]);
+    else if (a == "--tree-size" && has_value) tuned.birrt.trees.tree_size = std::atoi(argv[++i]);
+    else if (a == "--connections" && has_value) tuned.birrt.trees.connections = std::atoi(argv[++i]);
+    else if (a == "--step" && has_value) tuned.birrt.trees.step = tuned.birrt.trees.max_connect_edge = std::atof(argv[++i]);
+    else if (a == "--link-radius" && has_value) tuned.birrt.roadmap_link_radius = std::atof(argv[++i]);
+    else if (a == "--improve-rounds" && has_value) tuned.birrt.improve_rounds = std::atoi(argv[++i]);
+    else if (a == "--improve-tolerance" && has_value) tuned.birrt.improve_tolerance = std::atof(argv[++i]);
+    else if (a == "--local-share" && has_value) tuned.birrt.trees.local_share = std::atof(argv[++i]);
+    else if (a == "--local-margin" && has_value) tuned.birrt.trees.local_margin = std::atof(argv[++i]);
+    else if (a == "--no-balance") tuned.birrt.trees.balance = false;
+    else if (a == "--improve-density" && has_value) tuned.birrt.improve_density = std::atof(argv[++i]);
+    else if (a == "--link-neighbours" && has_value) tuned.birrt.roadmap_link_neighbours = std::atoi(argv[++i]);
+    else if (a == "--time-budget" && has_value) tuned.common.time_budget = std::atof(argv[++i]);
     else if (a == "--only-birrt") only_birrt = true;
     else {
       std::fprintf(stderr, "usage: bench_planner [--out DIR] [--maps a,b,...] [--map M.yaml]... [--queries N] [--seed S]\n"
@@ -224,24 +219,28 @@ int main(int argc, char** argv) {
     maps.push_back({file.substr(file.find_last_of('/') + 1), [file] { return loadMap(file); }});
   }
 
-  const PlannerParams defaults;
+  const PlannerConfig defaults;
   std::vector<Variant> variants{{"birrt", "birrt", tuned}};
-  variants.push_back({"birrt_seed_k1", "birrt", PlannerParams::seedReport()});
+  Variant report{"birrt_seed_k1", "birrt", defaults};
+  report.config.birrt = BiRRTPipelineParams::seedReport();
+  variants.push_back(report);
   Variant connect{"ompl_rrtconnect_shortcut", "ompl_rrtconnect", defaults};
-  connect.params.ompl_shortcut = true;
+  connect.config.ompl.shortcut = true;
+  connect.config.ompl.shortcut_spacing = defaults.birrt.shortcut_spacing;
   variants.push_back(connect);
   if (only_birrt) variants.resize(1);
   if (rrtstar_queries > 0 && !only_birrt) {
     Variant star{"ompl_rrtstar_shortcut", "ompl_rrtstar", defaults};
-    star.params.ompl_shortcut = true;
-    star.params.anytime_budget = rrtstar_budget;
-    star.params.time_budget = rrtstar_budget + 1.0;
+    star.config.ompl.shortcut = true;
+    star.config.ompl.shortcut_spacing = defaults.birrt.shortcut_spacing;
+    star.config.ompl.anytime_budget = rrtstar_budget;
+    star.config.common.time_budget = rrtstar_budget + 1.0;
     star.max_queries = rrtstar_queries;
     variants.push_back(star);
   }
   for (Variant& v : variants) {
-    v.params.birrt.seed = seed;
-    v.params.debug = false;
+    v.config.common.seed = seed;
+    v.config.common.debug = false;
   }
 
   std::ofstream raw(out_dir + "/planner_bench_queries.csv");
@@ -271,7 +270,7 @@ int main(int argc, char** argv) {
     std::printf("%-26s %5s %8s %8s %9s %9s %9s %9s %8s %8s\n", "variant", "n", "success", "invalid", "t_med ms", "t_p90 ms",
                 "cpu_med", "cpu_p90", "len_med", "len_p90");
     for (const Variant& v : variants) {
-      auto planner = makePlanner(v.planner, v.params);
+      auto planner = makePlanner(v.planner, v.config);
       std::vector<double> times, cpu_times, ratios;
       Summary s{m.name, v.label};
       const size_t count = v.max_queries < 0 ? queries.size() : std::min<size_t>(queries.size(), v.max_queries);

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tb3_fsr/occupancy_grid.h"
+#include "tb3_fsr/common/occupancy_grid.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {
@@ -26,6 +26,8 @@ class BitmapWorld : public World {
   // the first obstacle cell.
   double castRay(const Point2D& origin, double angle, double max_range) const override;
   bool discCollides(const Point2D& centre, double radius) const override;
+  // The grid's extent.
+  Bounds bounds() const override;
 
  private:
   tb3_fsr::OccupancyGrid grid_;

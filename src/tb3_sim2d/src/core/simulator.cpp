@@ -6,12 +6,18 @@
 
 namespace tb3_sim2d {
 
+std::string validate(const SimulatorConfig& config) {
+  if (!(config.step > 0.0) || !std::isfinite(config.step)) return "simulator: step must be positive";
+  if (!(config.command_timeout > 0.0)) return "simulator: command_timeout must be positive";
+  if (!(config.robot.radius > 0.0)) return "simulator: robot radius must be positive";
+  if (std::string why = validate(config.laser); !why.empty()) return why;
+  return validate(config.odometry);
+}
+
 Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start)
     : world_(std::move(world)), config_(config), laser_(config.laser), odometry_(config.odometry), start_(start) {
   if (!world_) throw std::invalid_argument("simulator: no world");
-  if (!(config_.step > 0.0) || !std::isfinite(config_.step)) throw std::invalid_argument("simulator: step must be positive");
-  if (!(config_.command_timeout > 0.0)) throw std::invalid_argument("simulator: command_timeout must be positive");
-  if (!(config_.robot.radius > 0.0)) throw std::invalid_argument("simulator: robot radius must be positive");
+  if (const std::string why = validate(config_); !why.empty()) throw std::invalid_argument(why);
   if (!tb3_fsr::isFinite(start)) throw std::invalid_argument("simulator: the start pose must be finite");
   start_.theta = tb3_fsr::normalizeAngle(start_.theta);
   if (world_->discCollides({start_.x, start_.y}, config_.robot.radius))
@@ -53,17 +59,33 @@ bool Simulator::step() {
 
 std::vector<float> Simulator::scan() { return laser_.scan(*world_, pose_); }
 
-bool Simulator::teleport(const Pose2D& pose) {
-  if (!tb3_fsr::isFinite(pose) || world_->discCollides({pose.x, pose.y}, config_.robot.radius)) return false;
+const char* toString(TeleportStatus status) {
+  switch (status) {
+    case TeleportStatus::kDone: return "done";
+    case TeleportStatus::kNotFinite: return "not finite";
+    case TeleportStatus::kOutsideWorld: return "outside the world";
+    case TeleportStatus::kCollides: return "in collision";
+  }
+  return "unknown";
+}
+
+TeleportStatus Simulator::teleport(const Pose2D& pose) {
+  if (!tb3_fsr::isFinite(pose)) return TeleportStatus::kNotFinite;
+  if (!world_->bounds().contains({pose.x, pose.y})) return TeleportStatus::kOutsideWorld;
+  if (world_->discCollides({pose.x, pose.y}, config_.robot.radius)) return TeleportStatus::kCollides;
+  place(pose);
+  return TeleportStatus::kDone;
+}
+
+void Simulator::place(const Pose2D& pose) {
   pose_ = {pose.x, pose.y, tb3_fsr::normalizeAngle(pose.theta)};
   map_to_odom_ = tb3_fsr::compose(pose_, tb3_fsr::inverse(odometry_.pose()));
   twist_ = {};
   in_collision_ = world_->discCollides({pose_.x, pose_.y}, config_.robot.radius + config_.contact_margin);
-  return true;
 }
 
 void Simulator::reset() {
-  teleport(start_);  // the start pose was checked collision-free
+  place(start_);  // checked by the constructor
   command_ = {};
   command_time_.reset();
 }
