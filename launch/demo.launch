@@ -5,11 +5,11 @@
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/navigation.rviz"/>
-  <arg name="record" default="true"/>
   <arg name="bag" default="$(dirname)/../results/demo/mission.bag" doc="absolute path of the recorded bag"/>
   <arg name="world" default="$(find tb3_sim2d)/worlds/bookstore.yaml"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
-  <arg name="rate" default="10.0" doc="real-time factor: simulated seconds per wall second (0: flat out)"/>
+  <arg name="rate" default="10.0"
+       doc="real-time factor: simulated seconds per wall second (0: lockstep with the controller, as fast as the CPU allows)"/>
   <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one. -->
   <arg name="start_x" default="-6.5"/>
   <arg name="start_y" default="6.3"/>
@@ -21,6 +21,9 @@
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
   <arg name="send_goal" default="true" doc="false: no mission_runner (a test or RViz gives the goal)"/>
+  <arg name="record" default="$(arg send_goal)"
+       doc="bag of the run; without a sent mission (goals from RViz, no end) in four 1 GB splits at most"/>
+  <arg name="record_limits" value="$(eval '' if arg('send_goal') else '--split --size=1024 --max-splits=4')"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -38,6 +41,8 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
+    <arg name="lockstep_nodes"
+         value="$(eval ['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -51,7 +56,7 @@
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
+        args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
               /planner/markers /planner/status /controller/reference /controller/status /collision"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>

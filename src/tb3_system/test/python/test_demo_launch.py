@@ -1,0 +1,39 @@
+"""demo.launch's recording rule (issue 11 item 12), read with roslaunch's own loader (nothing is started):
+a sent mission records by default, unbounded since it ends; without one nothing is recorded unless asked, and
+then in at most four 1 GB splits (goals from RViz have no end)."""
+import os
+
+import pytest
+
+roslaunch = pytest.importorskip("roslaunch")
+from roslaunch.config import ROSLaunchConfig  # noqa: E402
+from roslaunch.xmlloader import XmlLoader  # noqa: E402
+
+DEMO = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..", "launch", "demo.launch"))
+LIMITS = "--split --size=1024 --max-splits=4"
+
+
+def nodes(*args):
+    config = ROSLaunchConfig()
+    XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
+    return {n.name: n for n in config.nodes}
+
+
+def test_sent_mission_records_whole_run():
+    n = nodes()
+    assert "mission_runner" in n and "recorder" in n
+    assert LIMITS not in n["recorder"].args and "--split" not in n["recorder"].args
+    assert "-O" in n["recorder"].args
+
+
+def test_no_mission_records_nothing_by_default():
+    n = nodes("send_goal:=false")
+    assert "mission_runner" not in n
+    assert "recorder" not in n
+
+
+def test_no_mission_with_record_is_split_and_capped():
+    n = nodes("send_goal:=false", "record:=true")
+    assert n["recorder"].args.startswith(LIMITS + " -O ")
+    # An explicit record:=false with a mission still wins.
+    assert "recorder" not in nodes("record:=false")
