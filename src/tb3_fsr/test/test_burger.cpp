@@ -14,6 +14,8 @@ TEST(Burger, HeaderMatchesYaml) {
   EXPECT_DOUBLE_EQ(robot["max_linear"].as<double>(), burger::kMaxLinear);
   EXPECT_DOUBLE_EQ(robot["max_angular"].as<double>(), burger::kMaxAngular);
   EXPECT_NEAR(robot["max_wheel_rim"].as<double>(), burger::kMaxWheelRim, 1e-12);
+  EXPECT_DOUBLE_EQ(robot["max_linear_accel"].as<double>(), burger::kMaxLinearAccel);
+  EXPECT_DOUBLE_EQ(robot["max_angular_accel"].as<double>(), burger::kMaxAngularAccel);
 }
 
 TEST(Burger, WheelRimLimitIsReachableAlone) {

@@ -1,4 +1,4 @@
-// Small worlds and files for the core tests.
+// Small worlds, files and configurations for the core tests.
 #pragma once
 
 #include <unistd.h>
@@ -9,8 +9,17 @@
 #include <vector>
 
 #include "tb3_fsr/common/occupancy_grid.h"
+#include "tb3_sim2d/simulator.h"
 
 namespace tb3_sim2d_test {
+
+// A drive that reaches any command within one step (acceleration limits far beyond the Burger's), for the
+// tests of kinematics, limits and bookkeeping that compare against closed forms of constant velocity.
+inline tb3_sim2d::SimulatorConfig idealDrive() {
+  tb3_sim2d::SimulatorConfig c;
+  c.robot.accel = {1e6, 1e6};
+  return c;
+}
 
 // A temporary folder removed at the end of the test.
 class TempDir {

@@ -9,8 +9,10 @@
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/robot.h"
 #include "tb3_sim2d/simulator.h"
+#include "test_helpers.h"
 
 using namespace tb3_sim2d;
+using tb3_sim2d_test::idealDrive;
 
 namespace {
 
@@ -32,11 +34,13 @@ void drive(Simulator& sim, const Twist2D& cmd, double seconds) {
 }  // namespace
 
 TEST(Robot, ArcMatchesClosedFormOverManySteps) {
+  // The Burger's acceleration limits: omega binds (0.8 rad/s at 3.2 rad/s^2 takes 25 steps at k/25 of the
+  // command) and the ramp keeps the curvature, so the robot is on the closed-form arc, 12 steps behind it.
   Simulator sim(wallAt(100.0), {}, {0.5, -0.2, 0.3});
   const double v = 0.15, w = 0.8;  // within the limits: 0.15 + 0.08 * 0.8 = 0.214 <= 0.2272
   drive(sim, {v, w}, 7.0);
-  const double t = sim.time(), r = v / w, th0 = 0.3;
-  EXPECT_NEAR(t, 7.0, 1e-12);
+  EXPECT_NEAR(sim.time(), 7.0, 1e-12);
+  const double t = sim.time() - 0.12, r = v / w, th0 = 0.3;
   EXPECT_NEAR(sim.pose().x, 0.5 + r * (std::sin(th0 + w * t) - std::sin(th0)), 1e-9);
   EXPECT_NEAR(sim.pose().y, -0.2 - r * (std::cos(th0 + w * t) - std::cos(th0)), 1e-9);
   EXPECT_NEAR(std::remainder(sim.pose().theta - (th0 + w * t), 2 * M_PI), 0.0, 1e-9);
@@ -49,7 +53,7 @@ TEST(Robot, ArcMatchesClosedFormOverManySteps) {
 }
 
 TEST(Robot, StraightLineAndSpinOnTheSpot) {
-  Simulator sim(wallAt(100.0), {}, {});
+  Simulator sim(wallAt(100.0), idealDrive(), {});
   drive(sim, {0.2, 0.0}, 2.0);
   EXPECT_NEAR(sim.pose().x, 0.4, 1e-12);
   EXPECT_NEAR(sim.pose().y, 0.0, 1e-12);
@@ -59,7 +63,7 @@ TEST(Robot, StraightLineAndSpinOnTheSpot) {
 }
 
 TEST(Robot, CommandsOutsideTheLimitsAreScaledKeepingCurvature) {
-  Simulator sim(wallAt(100.0), {}, {});
+  Simulator sim(wallAt(100.0), idealDrive(), {});
   EXPECT_EQ(sim.setCommand({1.0, 0.0}), CommandStatus::kLimited);
   sim.step();
   EXPECT_NEAR(sim.twist().v, tb3_fsr::burger::kMaxLinear, 1e-12);
@@ -77,24 +81,36 @@ TEST(Robot, CommandsOutsideTheLimitsAreScaledKeepingCurvature) {
   EXPECT_NEAR(sim.twist().v, 0.1, 1e-12);
 }
 
-TEST(Robot, AccelerationLimits) {
-  SimulatorConfig c;
-  c.robot.max_linear_accel = 1.0;
-  c.robot.max_angular_accel = 2.0;
-  Simulator sim(wallAt(100.0), c, {});
-  drive(sim, {0.2, 1.0}, 0.05);  // 5 steps: v 0.05, omega 0.1
-  EXPECT_NEAR(sim.twist().v, 0.05, 1e-12);
-  EXPECT_NEAR(sim.twist().omega, 0.1, 1e-12);
-  drive(sim, {0.2, 1.0}, 1.0);
+TEST(Robot, AccelerationLimitsOnByDefaultKeepCurvature) {
+  // The Burger's 2.5 m/s^2 and 3.2 rad/s^2 (burger.h) with no configuration.
+  Simulator sim(wallAt(100.0), {}, {});
   // The target is the command scaled to the wheel limit: 0.2 + 0.08 * 1.0 = 0.28 > 0.2272.
   const double scale = tb3_fsr::burger::kMaxWheelRim / 0.28;
+  drive(sim, {0.2, 1.0}, 0.05);  // 5 steps of 0.032 rad/s (omega binds), v along the same arc
+  EXPECT_NEAR(sim.twist().omega, 0.16, 1e-12);
+  EXPECT_NEAR(sim.twist().v, 0.032, 1e-12);
+  drive(sim, {0.2, 1.0}, 1.0);
   EXPECT_NEAR(sim.twist().v, 0.2 * scale, 1e-12);
   EXPECT_NEAR(sim.twist().omega, 1.0 * scale, 1e-12);
+  // Stopping (the watchdog, then no command) brakes within the limits too, along the arc.
+  Twist2D before = sim.twist();
+  for (int i = 0; i < 100; ++i) {
+    sim.step();
+    EXPECT_TRUE(tb3_fsr::withinAcceleration(before, sim.twist(), sim.config().step));
+    EXPECT_NEAR(sim.twist().omega * 0.2, sim.twist().v * 1.0, 1e-12);
+    before = sim.twist();
+  }
+  EXPECT_EQ(sim.twist().v, 0.0);
+  EXPECT_EQ(sim.twist().omega, 0.0);
+  // Bad limits are refused.
+  SimulatorConfig bad;
+  bad.robot.accel.max_angular = 0.0;
+  EXPECT_THROW(Simulator(wallAt(100.0), bad, {}), std::invalid_argument);
 }
 
 TEST(Robot, StopsAtContactAndReportsCollision) {
   const double face = 1.0, r = tb3_fsr::burger::kRadius;
-  Simulator sim(wallAt(face), {}, {0.0, 0.0, 0.0});
+  Simulator sim(wallAt(face), idealDrive(), {0.0, 0.0, 0.0});
   drive(sim, {0.22, 0.0}, 6.0);  // would travel 1.32 m
   EXPECT_NEAR(sim.pose().x, face - r, 1e-5);
   EXPECT_LE(sim.pose().x, face - r);

@@ -10,8 +10,10 @@
 #include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/simulator.h"
 #include "tb3_sim2d/step_pacer.h"
+#include "test_helpers.h"
 
 using namespace tb3_sim2d;
+using tb3_sim2d_test::idealDrive;
 
 namespace {
 
@@ -29,7 +31,7 @@ std::shared_ptr<PrimitiveWorld> room() {
 }  // namespace
 
 TEST(Simulator, WatchdogStopsHalfASecondAfterTheLastCommand) {
-  Simulator sim(room(), {}, {});
+  Simulator sim(room(), idealDrive(), {});
   sim.setCommand({0.2, 0.0});
   int moving_steps = 0;
   for (int i = 0; i < 100; ++i) {
@@ -141,7 +143,7 @@ TEST(Simulator, LaserNoiseIsSeededAndCloseReturnsAreMinusInfinity) {
 }
 
 TEST(Simulator, OdometryNoiseGrowsWithDistanceAndIsSeeded) {
-  SimulatorConfig c;
+  SimulatorConfig c = idealDrive();
   c.odometry.enabled = true;
   c.odometry.alpha1 = 0.02;
   c.odometry.alpha2 = 0.01;

@@ -1,5 +1,5 @@
 // The simulated Burger: a disc on unicycle kinematics (seed eq. 2.2, integrated exactly over each step)
-// under the Burger's velocity and wheel limits, optional acceleration limits, stopping at contact.
+// under the Burger's velocity, wheel and acceleration limits (the core's limiters), stopping at contact.
 #pragma once
 
 #include "tb3_fsr/common/burger.h"
@@ -15,13 +15,8 @@ using tb3_fsr::Twist2D;
 struct RobotConfig {
   double radius = tb3_fsr::burger::kRadius;
   tb3_fsr::VelocityLimits limits;
-  double max_linear_accel = 0.0;   // m/s^2, 0: none
-  double max_angular_accel = 0.0;  // rad/s^2, 0: none
+  tb3_fsr::AccelerationLimits accel;  // the drive reaches a command through tb3_fsr::limitAcceleration
 };
-
-// The twist the robot reaches in one step of dt from `current` towards `target` (already within the
-// velocity limits) under the acceleration limits of `config`.
-Twist2D accelerationLimited(const Twist2D& target, const Twist2D& current, const RobotConfig& config, double dt);
 
 struct Motion {
   Pose2D pose;

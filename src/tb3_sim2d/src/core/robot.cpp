@@ -4,19 +4,6 @@
 
 namespace tb3_sim2d {
 
-namespace {
-double towards(double target, double current, double max_accel, double dt) {
-  if (max_accel <= 0.0) return target;
-  const double max_change = max_accel * dt;
-  return current + std::clamp(target - current, -max_change, max_change);
-}
-}  // namespace
-
-Twist2D accelerationLimited(const Twist2D& target, const Twist2D& current, const RobotConfig& config, double dt) {
-  return {towards(target.v, current.v, config.max_linear_accel, dt),
-          towards(target.omega, current.omega, config.max_angular_accel, dt)};
-}
-
 Motion moveUntilContact(const World& world, const Pose2D& pose, const Twist2D& twist, double dt, double radius,
                         double tolerance) {
   const Pose2D end = tb3_fsr::integrateArc(pose, twist, dt);

@@ -12,6 +12,8 @@ Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& 
   if (!(config_.step > 0.0) || !std::isfinite(config_.step)) throw std::invalid_argument("simulator: step must be positive");
   if (!(config_.command_timeout > 0.0)) throw std::invalid_argument("simulator: command_timeout must be positive");
   if (!(config_.robot.radius > 0.0)) throw std::invalid_argument("simulator: robot radius must be positive");
+  if (!(config_.robot.accel.max_linear > 0.0) || !(config_.robot.accel.max_angular > 0.0))
+    throw std::invalid_argument("simulator: acceleration limits must be positive");
   if (!tb3_fsr::isFinite(start)) throw std::invalid_argument("simulator: the start pose must be finite");
   start_.theta = tb3_fsr::normalizeAngle(start_.theta);
   if (world_->discCollides({start_.x, start_.y}, config_.robot.radius))
@@ -38,7 +40,7 @@ bool Simulator::commandTimedOut() const {
 bool Simulator::step() {
   const double dt = config_.step;
   const Twist2D target = commandTimedOut() ? Twist2D{} : command_;
-  const Twist2D applied = accelerationLimited(target, twist_, config_.robot, dt);
+  const Twist2D applied = tb3_fsr::limitAcceleration(target, twist_, dt, config_.robot.accel).twist;
   const Pose2D before = pose_;
   const Motion motion = moveUntilContact(*world_, pose_, applied, dt, config_.robot.radius);
   pose_ = motion.pose;

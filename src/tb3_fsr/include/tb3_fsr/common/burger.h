@@ -13,6 +13,9 @@ constexpr double kMaxAngular = 2.84;        // rad/s
 // Rim speed of one wheel when spinning on the spot at kMaxAngular: the wheel limit behind both published
 // limits, |v| + (d/2)|omega| <= kMaxWheelRim, so each published limit is reachable alone.
 constexpr double kMaxWheelRim = kMaxAngular * kWheelSeparation / 2.0;  // 0.2272 m/s
+// Acceleration limits: ROBOTIS turtlebot3_navigation2 burger.yaml, velocity_smoother max_accel [2.5, 0.0, 3.2].
+constexpr double kMaxLinearAccel = 2.5;   // m/s^2
+constexpr double kMaxAngularAccel = 3.2;  // rad/s^2
 
 }  // namespace burger
 }  // namespace tb3_fsr
