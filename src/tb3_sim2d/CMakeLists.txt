@@ -32,6 +32,7 @@ add_library(tb3_sim2d_core
   src/core/odometry.cpp
   src/core/simulator.cpp
   src/core/step_pacer.cpp
+  src/core/lockstep.cpp
 )
 target_include_directories(tb3_sim2d_core PUBLIC include ${tb3_fsr_INCLUDE_DIRS})
 target_include_directories(tb3_sim2d_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
@@ -62,6 +63,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_worlds.cpp
     test/test_robot.cpp
     test/test_simulator.cpp
+    test/test_lockstep.cpp
   )
   target_compile_definitions(test_sim2d_core PRIVATE
     TB3_SIM2D_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds"

@@ -1,8 +1,11 @@
-# Parameters of the sim2d node (private namespace). The Burger's velocity limits and radius come from
-# tb3_fsr/config/burger.yaml (loaded by launch/sim2d.launch under robot/); the world and start pose are
-# launch arguments.
+# Parameters of the sim2d node (private namespace). The Burger's velocity and acceleration limits and radius
+# come from tb3_fsr/config/burger.yaml (loaded by launch/sim2d.launch under robot/); the world and start pose
+# are launch arguments.
 step: 0.01               # s, integration step: /odom, tf and /clock at 100 Hz
-real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time); 0: as fast as possible
+real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time); 0: as fast as possible,
+                         # in lockstep with lockstep_nodes when that list is not empty
+lockstep_nodes: []       # nodes that answer every step on /sim/lockstep_ack (launch files set it at rate 0)
+lockstep_timeout: 0.1    # wall s a step waits for their answers, then a warning and the next step
 cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
 contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle
 publish_map_odom: true   # false when a localiser or scan matcher publishes map -> odom
@@ -14,10 +17,6 @@ base_frame: base_footprint
 base_link_frame: base_link
 laser_frame: base_scan
 base_link_height: 0.010  # m, base_link above base_footprint (TurtleBot3 Burger URDF)
-
-robot:
-  max_linear_accel: 0.0   # m/s^2, 0: none (the acceleration limits are optional)
-  max_angular_accel: 0.0  # rad/s^2, 0: none
 
 laser:                   # LDS-01
   beams: 360

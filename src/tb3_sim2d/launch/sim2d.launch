@@ -7,6 +7,8 @@
   <arg name="y" default=""/>
   <arg name="yaw" default=""/>
   <arg name="rate" default="1.0"/>             <!-- real-time factor (simulated time only); 0: as fast as possible -->
+  <!-- At rate 0: the nodes every step waits for (/sim/lockstep_ack), a YAML list, e.g. [/io_linearization]. -->
+  <arg name="lockstep_nodes" default="[]"/>
   <arg name="noise" default="false"/>          <!-- laser and odometry noise from config/noise.yaml -->
   <arg name="seed" default="1"/>
   <arg name="publish_map_odom" default="true"/>
@@ -18,6 +20,7 @@
     <rosparam if="$(arg noise)" command="load" file="$(find tb3_sim2d)/config/noise.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
+    <rosparam param="lockstep_nodes" subst_value="true">$(arg lockstep_nodes)</rosparam>
     <param name="publish_map_odom" value="$(arg publish_map_odom)"/>
     <param name="laser/seed" value="$(arg seed)"/>
     <param name="odom_noise/seed" value="$(arg seed)"/>

@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
@@ -71,8 +72,8 @@ SimulatorConfig readConfig(ros::NodeHandle& pnh) {
   c.robot.limits.max_wheel_rim = positive(pnh, "robot/max_wheel_rim", c.robot.limits.max_wheel_rim);
   c.robot.limits.half_wheel_separation =
       positive(pnh, "robot/wheel_separation", 2.0 * c.robot.limits.half_wheel_separation) / 2.0;
-  c.robot.max_linear_accel = nonNegative(pnh, "robot/max_linear_accel", 0.0);
-  c.robot.max_angular_accel = nonNegative(pnh, "robot/max_angular_accel", 0.0);
+  c.robot.accel.max_linear = positive(pnh, "robot/max_linear_accel", c.robot.accel.max_linear);
+  c.robot.accel.max_angular = positive(pnh, "robot/max_angular_accel", c.robot.accel.max_angular);
 
   c.laser.beams = param(pnh, "laser/beams", c.laser.beams);
   c.laser.range_min = nonNegative(pnh, "laser/range_min", c.laser.range_min);
@@ -128,6 +129,14 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   real_time_factor_ = factor;
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
+  std::vector<std::string> lockstep_nodes = param(pnh, "lockstep_nodes", std::vector<std::string>{});
+  if (factor == 0.0 && publish_clock_ && !lockstep_nodes.empty()) {
+    for (std::string& n : lockstep_nodes) n = ros::names::resolve(n);
+    lockstep_ = std::make_unique<LockstepBarrier>(lockstep_nodes);
+    lockstep_timeout_ = positive(pnh, "lockstep_timeout", lockstep_timeout_);
+    lockstep_sub_ = nh.subscribe("sim/lockstep_ack", 100, &Sim2dNode::onLockstepAnswer, this,
+                                 ros::TransportHints().tcpNoDelay());
+  }
 
   // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
@@ -147,12 +156,20 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("sim2d: world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, real-time factor %.3g%s",
            world.name.c_str(), world.bitmap ? "bitmap" : "primitives", world_path.c_str(), start.x, start.y,
            start.theta, config.step, publish_clock_ ? "simulated" : "wall-clock", factor,
-           factor == 0.0 ? " (as fast as possible)" : "");
+           lockstep_ ? " (lockstep)" : factor == 0.0 ? " (as fast as possible)" : "");
+  if (lockstep_) {
+    std::string names;
+    for (const std::string& n : lockstep_->nodes()) names += " " + n;
+    ROS_INFO("sim2d: lockstep: every step waits up to %.3f s of wall time for an answer from%s", lockstep_timeout_,
+             names.c_str());
+  }
 }
 
 ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
 
-void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
+void Sim2dNode::onCommand(const ros::MessageEvent<const geometry_msgs::Twist>& event) {
+  const geometry_msgs::Twist& msg = *event.getConstMessage();
+  if (lockstep_) lockstep_->onCommand(event.getPublisherName());
   switch (sim_->setCommand({msg.linear.x, msg.angular.z})) {
     case CommandStatus::kRejected:
       ROS_WARN_THROTTLE(1.0, "sim2d: non-finite cmd_vel (v %f, omega %f) rejected: robot stopped", msg.linear.x,
@@ -164,6 +181,29 @@ void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
       break;
     case CommandStatus::kAccepted:
       break;
+  }
+}
+
+void Sim2dNode::onLockstepAnswer(const ros::MessageEvent<const std_msgs::Header>& event) {
+  const std_msgs::Header& h = *event.getConstMessage();
+  lockstep_->onAnswer(event.getPublisherName(), static_cast<int64_t>(h.stamp.toNSec()),
+                      h.frame_id == "cmd_vel" ? h.seq : 0);
+}
+
+void Sim2dNode::waitForLockstep() {
+  const int64_t step = static_cast<int64_t>(stamp().toNSec());
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_);
+  while (ros::ok() && !lockstep_->complete(step)) {
+    const ros::WallDuration left = deadline - ros::WallTime::now();
+    if (left <= ros::WallDuration(0)) {
+      std::string names;
+      for (const std::string& n : lockstep_->missing(step)) names += " " + n;
+      ROS_WARN_THROTTLE(1.0, "sim2d: lockstep: no answer to step %.2f s within %.3f s of wall time from%s: stepping on",
+                        sim_->time(), lockstep_timeout_, names.c_str());
+      return;
+    }
+    // Commands, teleports and resets that arrive meanwhile apply before the next step, as in spinOnce.
+    ros::getGlobalCallbackQueue()->callAvailable(left);
   }
 }
 
@@ -315,6 +355,7 @@ void Sim2dNode::run(uint64_t max_steps) {
     ros::spinOnce();  // commands, teleports and resets apply before the step
     const bool scan_due = sim_->step();
     publishStep(scan_due);
+    if (lockstep_) waitForLockstep();
     pacer.advance();
   }
 }

@@ -1,11 +1,13 @@
 // The sim2d node: parameters and topics around tb3_sim2d::Simulator (see ../shared/design.md for the
 // topics and frames). It owns the step loop: one step, then everything of that step is published with the
-// step's stamp, and /clock advances by exactly one step.
+// step's stamp, and /clock advances by exactly one step. At real_time_factor 0 with ~lockstep_nodes it runs
+// in lockstep (tb3_sim2d/lockstep.h): each step waits for those nodes' answers, at most lockstep_timeout.
 #pragma once
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -13,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "tb3_sim2d/lockstep.h"
 #include "tb3_sim2d/simulator.h"
 #include "tb3_sim2d/step_pacer.h"
 
@@ -32,7 +35,10 @@ class Sim2dNode {
                 laser = "base_scan";
   };
 
-  void onCommand(const geometry_msgs::Twist& msg);
+  void onCommand(const ros::MessageEvent<const geometry_msgs::Twist>& event);
+  void onLockstepAnswer(const ros::MessageEvent<const std_msgs::Header>& event);
+  // Lockstep: processes callbacks until every node answered the step just published, or the timeout.
+  void waitForLockstep();
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
 
@@ -50,9 +56,11 @@ class Sim2dNode {
   double base_link_height_ = 0.010;
   double laser_height_ = 0.172;
   uint64_t steps_per_marker_ = 10;
+  std::unique_ptr<LockstepBarrier> lockstep_;  // null unless in lockstep
+  double lockstep_timeout_ = 0.1;              // wall s per step
 
   ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_;
-  ros::Subscriber cmd_sub_, initial_pose_sub_;
+  ros::Subscriber cmd_sub_, initial_pose_sub_, lockstep_sub_;
   ros::ServiceServer reset_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
