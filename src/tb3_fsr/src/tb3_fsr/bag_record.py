@@ -40,6 +40,7 @@ class BagRecord:
     reference: list = field(default_factory=list)          # [(t, ControllerReference)]
     cmd_vel: np.ndarray = None        # rows (t, v, omega)
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
+    ground_truth_twist: np.ndarray = None  # rows (t, v, omega): the velocity the simulated robot had
     collision: np.ndarray = None      # rows (t, 0|1)
     start_time: float = None
     end_time: float = None
@@ -87,5 +88,7 @@ def read_bag(path):
                 rec.reference.append((_stamp(msg, t), msg))
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
+    rec.ground_truth_twist = np.array([(t, m.twist.twist.linear.x, m.twist.twist.angular.z) for t, m in gt],
+                                      dtype=float).reshape(-1, 3)
     rec.collision = np.array(coll, dtype=float).reshape(-1, 2)
     return rec

@@ -73,6 +73,19 @@ def _max_or_none(values):
     return float(np.max(values)) if len(values) else None
 
 
+def max_rates(rows):
+    """rows (t, v, omega) -> (largest |dv/dt|, largest |domega/dt|) between consecutive samples with
+    increasing t, or (None, None) without two such samples."""
+    if len(rows) < 2:
+        return None, None
+    dt = np.diff(rows[:, 0])
+    keep = dt > 0.0
+    if not np.any(keep):
+        return None, None
+    rates = np.abs(np.diff(rows[:, 1:], axis=0))[keep] / dt[keep, None]
+    return float(rates[:, 0].max()), float(rates[:, 1].max())
+
+
 def compute_metrics(rec, burger, wall_time_s=None):
     """Flat dict of the run's metrics (see module docstring)."""
     run = Run(rec)
@@ -113,6 +126,13 @@ def compute_metrics(rec, burger, wall_time_s=None):
         np.all(np.abs(v) <= burger.max_linear + 1e-9) and np.all(np.abs(w) <= burger.max_angular + 1e-9)
         and np.all(burger.wheel_rim_speed(v, w) <= burger.max_wheel_rim + 1e-9)) if len(v) else None
 
+    # Accelerations: of the robot (ground truth twist), and of the commands (/controller/reference: /cmd_vel
+    # has no stamp, the reference of every control step carries the command with the step's stamp).
+    m["max_linear_accel"], m["max_angular_accel"] = max_rates(rec.ground_truth_twist)
+    cmd = np.array([(t, r.command.linear.x, r.command.angular.z) for t, r in rec.reference],
+                   dtype=float).reshape(-1, 3)
+    m["max_linear_accel_cmd"], m["max_angular_accel_cmd"] = max_rates(cmd)
+
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
     m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
@@ -126,7 +146,8 @@ SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
            ("time_to_goal_s", "time s", "%.1f"), ("lower_bound_time_s", "bound s", "%.1f"),
            ("final_position_error_m", "err mm", None), ("final_heading_error_rad", "err deg", None),
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
-           ("max_wheel_speed", "wheel max", "%.4f"), ("collisions", "coll.", "%d"),
+           ("max_wheel_speed", "wheel max", "%.4f"), ("max_linear_accel", "acc max", "%.2f"),
+           ("max_angular_accel", "ang.acc max", "%.2f"), ("collisions", "coll.", "%d"),
            ("wall_time_s", "wall s", "%.1f"))
 
 

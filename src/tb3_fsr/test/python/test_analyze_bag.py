@@ -87,7 +87,7 @@ def drive(controller):
 
 def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
     """Records one synthetic run; returns the facts the analysis must recover."""
-    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
+    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0)}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
         bag.write("/map", grid_msg(0.0), stamp(0.0))
@@ -126,6 +126,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
                     o.header.stamp, o.header.frame_id = stamp(t), "map" if "truth" in topic else "odom"
                     o.pose.pose.position.x, o.pose.pose.position.y = x, y
                     o.pose.pose.orientation = quat(th)
+                    o.twist.twist.linear.x, o.twist.twist.angular.z = v, w
                     bag.write(topic, o, stamp(t))
                 if k % 10 == 0 or collision_at is not None:
                     hit = collision_at is not None and collision_at <= t < collision_at + 0.05
@@ -156,8 +157,11 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
                 cs.position_error, cs.heading_error = ref.position_error, ref.heading_error
                 cs.header.stamp = stamp(t)
                 bag.write("/controller/status", cs, stamp(t))
-            last = (t, x, y, th)
-    t, x, y, th = last
+            if last is not None:
+                facts["accel"] = (max(facts["accel"][0], abs(v - last[4]) / DT),
+                                  max(facts["accel"][1], abs(w - last[5]) / DT))
+            last = (t, x, y, th, v, w)
+    t, x, y, th = last[:4]
     gx, gy, gth = PLAN[-1]
     facts.update(reached=t, err=math.hypot(x - gx, y - gy), herr=abs(normalize_angle(th - gth)))
     return facts
@@ -210,6 +214,12 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["max_abs_omega"] == pytest.approx(facts["max_w"])
     assert m["max_wheel_speed"] == pytest.approx(facts["max_rim"])
     assert m["cmd_vel_within_limits"] is True
+    # The synthetic drive steps its commands: the same steps seen in the truth and in the references.
+    assert facts["accel"][0] > 5.0 and facts["accel"][1] > 5.0
+    for key in ("max_linear_accel", "max_linear_accel_cmd"):
+        assert m[key] == pytest.approx(facts["accel"][0], rel=1e-6), key
+    for key in ("max_angular_accel", "max_angular_accel_cmd"):
+        assert m[key] == pytest.approx(facts["accel"][1], rel=1e-6), key
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
@@ -223,8 +233,10 @@ def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
-    for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s"):
+    for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s",
+                "max_linear_accel", "max_angular_accel"):
         assert m[key] is None, key
+    assert m["max_linear_accel_cmd"] > 0.0
     assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
     assert m["time_to_goal_s"] > 0 and m["max_abs_v"] > 0
 
