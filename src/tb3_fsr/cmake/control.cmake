@@ -7,6 +7,7 @@ add_library(tb3_fsr_control
   src/core/control/trapezoidal_profile.cpp
   src/core/control/trajectory.cpp
   src/core/control/time_bound.cpp
+  src/core/control/progress_monitor.cpp
   src/core/control/path_controller.cpp
   src/core/control/waypoint_controller.cpp
   src/core/control/tracking_controller.cpp

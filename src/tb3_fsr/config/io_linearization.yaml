@@ -12,6 +12,6 @@ trajectory:
   max_speed: 0.20               # m/s on lines
   max_acceleration: 0.5         # m/s^2
   max_turn_rate: 2.5            # rad/s on arcs (wheel rim 0.08 * 2.5 = 0.2 m/s)
-  max_turn_acceleration: 6.0    # rad/s^2
+  max_turn_acceleration: 3.0    # rad/s^2 (within the robot's max_angular_accel 3.2, burger.yaml)
 switch_distance: 0.01    # m, |y - y_d| at the trajectory's end before the switch to posture regulation
 settle_timeout: 10.0     # s after the trajectory's end for B to get there, else FAILED

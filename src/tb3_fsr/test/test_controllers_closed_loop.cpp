@@ -1,14 +1,18 @@
-// Both controllers in closed loop with the unicycle model (exact arcs, 100 Hz), no ROS: goal within 5 mm and
-// 1 deg, the axle within 0.05 m of the planned route, limits at every step, one zero command then silence,
-// NaN inputs, empty and replaced plans, the final-approach timeout, and the clock pausing on a stale pose.
+// Both controllers in closed loop with the unicycle model (exact arcs, 100 Hz, the Burger's acceleration limits
+// on the drive), no ROS: goal within 5 mm and 1 deg where the robot comes to rest, the axle within 0.05 m of
+// the planned route, velocity and acceleration limits at every step, one zero command then silence, NaN
+// inputs, empty and replaced plans, the final-approach timeout, the clock pausing on a stale pose; and the
+// faults of issue 11: no progress, the goal declared while still moving, a new plan while driving.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "tb3_fsr/tools/closed_loop.h"
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/tracking_controller.h"
+#include "tb3_fsr/control/progress_monitor.h"
 #include "tb3_fsr/control/waypoint_controller.h"
 
 using namespace tb3_fsr;
@@ -39,6 +43,7 @@ void expectGoalReached(const ClosedLoopResult& r, double max_cross_track = 0.05)
   EXPECT_LE(std::abs(r.final_heading_error), kDeg);
   EXPECT_LE(r.max_cross_track, max_cross_track);
   EXPECT_TRUE(r.limits_held);
+  EXPECT_TRUE(r.accel_held) << r.max_linear_accel_cmd << " m/s^2, " << r.max_angular_accel_cmd << " rad/s^2";
   EXPECT_TRUE(r.stop_command_sent);
   EXPECT_TRUE(r.silent_after_end);
 }
@@ -145,18 +150,18 @@ TEST(IoLinearizationTracking, StartsFromOffsetPosesAndStaysNearThePath) {
 TEST(PathController, NonFinitePoseGivesZeroCommandAndKeepsThePlan) {
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
   c.setPlan(lPath(), lPath().front(), 0.0);
-  c.step(lPath().front(), 0.0);
-  const ControlOutput bad = c.step({std::nan(""), 0.0, 0.0}, 0.01);
+  c.step(lPath().front(), {}, 0.0);
+  const ControlOutput bad = c.step({std::nan(""), 0.0, 0.0}, {}, 0.01);
   EXPECT_TRUE(bad.pose_invalid);
   EXPECT_TRUE(bad.publish);
   EXPECT_EQ(bad.command.v, 0.0);
   EXPECT_EQ(bad.command.omega, 0.0);
   EXPECT_EQ(bad.state, ControllerState::kTracking);
-  const ControlOutput bad_time = c.step(lPath().front(), std::nan(""));
+  const ControlOutput bad_time = c.step(lPath().front(), {}, std::nan(""));
   EXPECT_EQ(bad_time.command.v, 0.0);
   EXPECT_TRUE(c.active());
   // It goes on once the pose is good again.
-  const ControlOutput good = c.step(lPath().front(), 0.5);
+  const ControlOutput good = c.step(lPath().front(), {}, 0.5);
   EXPECT_TRUE(std::isfinite(good.command.v) && std::isfinite(good.command.omega));
 }
 
@@ -167,29 +172,29 @@ TEST(PathController, NonFinitePlanFailsWithOneZeroCommand) {
   c.setPlan(plan, plan.front(), 0.0);
   EXPECT_EQ(c.state(), ControllerState::kFailed);
   EXPECT_NE(c.message().find("pose 1"), std::string::npos) << c.message();
-  const ControlOutput first = c.step(plan.front(), 0.01);
+  const ControlOutput first = c.step(plan.front(), {}, 0.01);
   EXPECT_TRUE(first.publish);
   EXPECT_TRUE(first.state_changed);
   EXPECT_EQ(first.command.v, 0.0);
   EXPECT_EQ(first.command.omega, 0.0);
-  EXPECT_FALSE(c.step(plan.front(), 0.02).publish);
+  EXPECT_FALSE(c.step(plan.front(), {}, 0.02).publish);
 }
 
 TEST(PathController, EmptyPlanStopsAndNewPlanReplacesTheOld) {
   WaypointPostureController c(PathControllerParams{}, WaypointParams{});
   // Idle from the start: silent.
-  EXPECT_FALSE(c.step({}, 0.0).publish);
+  EXPECT_FALSE(c.step({}, {}, 0.0).publish);
   c.setPlan(lPath(), lPath().front(), 0.0);
   Pose2D pose = lPath().front();
-  for (int k = 1; k < 300; ++k) pose = integrateArc(pose, c.step(pose, k * kDt).command, kDt);
+  for (int k = 1; k < 300; ++k) pose = integrateArc(pose, c.step(pose, {}, k * kDt).command, kDt);
   EXPECT_GT(pose.x, 0.2);
   // An empty plan: IDLE, one zero command, silence.
   c.setPlan({}, pose, 3.0);
   EXPECT_EQ(c.state(), ControllerState::kIdle);
-  const ControlOutput stop = c.step(pose, 3.01);
+  const ControlOutput stop = c.step(pose, {}, 3.01);
   EXPECT_TRUE(stop.publish);
   EXPECT_EQ(stop.command.v, 0.0);
-  EXPECT_FALSE(c.step(pose, 3.02).publish);
+  EXPECT_FALSE(c.step(pose, {}, 3.02).publish);
   // A new plan from where the robot is replaces the old one and is driven to its own goal.
   const std::vector<Pose2D> back = makePlan({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
   const ClosedLoopResult r = runClosedLoop(c, back, pose, kDt, 60.0);
@@ -220,11 +225,174 @@ TEST(PathController, StalePoseStopsTheReferenceClock) {
   Pose2D pose = plan.front();
   ControlOutput out;
   for (int k = 0; k <= 100; ++k) {
-    out = c.step(pose, k * kDt);
+    out = c.step(pose, {}, k * kDt);
     pose = integrateArc(pose, out.command, kDt);
   }
   const double before = out.reference.b_reference.x;
   // Two seconds without a step (no pose): the reference resumes where it was, not 0.4 m further.
-  out = c.step(pose, 1.0 + 2.0);
+  out = c.step(pose, {}, 1.0 + 2.0);
   EXPECT_LE(out.reference.b_reference.x - before, TrackingParams{}.trajectory.max_speed * PathControllerParams{}.max_time_gap + 1e-9);
+}
+
+// --- Issue 11 item 14: both controllers plan within the acceleration limits.
+
+TEST(AccelerationLimits, PostureRegulationRampsEveryLeg) {
+  WaypointPostureController c(PathControllerParams{}, WaypointParams{});
+  int ramps = 0;
+  double last_v = 0.0;
+  const ClosedLoopResult r = runClosedLoop(c, polyline(), polyline().front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
+    if (last_v == 0.0 && s.output.command.v > 0.0) ++ramps;
+    last_v = s.output.command.v;
+  });
+  expectGoalReached(r);
+  EXPECT_GE(ramps, 4);  // starts from rest on every leg
+  EXPECT_LE(r.max_linear_accel_cmd, burger::kMaxLinearAccel + 1e-9);
+  EXPECT_LE(r.max_angular_accel_cmd, burger::kMaxAngularAccel + 1e-9);
+}
+
+TEST(AccelerationLimits, TurnsOnTheSpotBrakeWithoutOvershoot) {
+  // A half turn at the start: the braking curve ends it within the turn tolerance, without turning back.
+  WaypointPostureController c(PathControllerParams{}, WaypointParams{});
+  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {-1.0, 0.0}}, 0.0, M_PI);
+  int omega_reversals = 0;
+  double last_w = 0.0;
+  const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 60.0, [&](const ClosedLoopStep& s) {
+    const double w = s.output.command.omega;
+    if (s.output.state == ControllerState::kTracking && w * last_w < 0.0 && std::abs(w - last_w) > 0.01)
+      ++omega_reversals;
+    if (w != 0.0) last_w = w;
+  });
+  expectGoalReached(r);
+  EXPECT_EQ(omega_reversals, 0);
+}
+
+TEST(AccelerationLimits, NewPlanWhileDrivingSlowsDownWithinTheLimits) {
+  // Today a new plan dropped I/O linearization from 0.20 to 0 m/s in one step.
+  IoLinearizationController c(PathControllerParams{}, TrackingParams{});
+  const std::vector<Pose2D> first = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  c.setPlan(first, first.front(), 0.0);
+  Pose2D pose = first.front();
+  Twist2D velocity, command;
+  int k = 0;
+  for (; k < 600; ++k) {  // 6 s: cruising at 0.2 m/s
+    command = c.step(pose, velocity, k * kDt).command;
+    velocity = limitAcceleration(command, velocity, kDt).twist;
+    pose = integrateArc(pose, velocity, kDt);
+  }
+  ASSERT_GT(command.v, 0.19);
+  const std::vector<Pose2D> second = makePlan({{pose.x, pose.y}, {pose.x, pose.y + 1.0}}, pose.theta, M_PI / 2);
+  c.setPlan(second, pose, k * kDt);
+  for (int i = 0; i < 100; ++i, ++k) {
+    const Twist2D next = c.step(pose, velocity, k * kDt).command;
+    EXPECT_TRUE(withinAcceleration(command, next, kDt)) << i << ": " << command.v << " -> " << next.v;
+    command = next;
+    velocity = limitAcceleration(command, velocity, kDt).twist;
+    pose = integrateArc(pose, velocity, kDt);
+  }
+}
+
+TEST(AccelerationLimits, TrajectoryAccelerationsBeyondTheRobotAreRefused) {
+  TrackingParams p;
+  EXPECT_EQ(validate(p, VelocityLimits{}), "");
+  p.trajectory.max_turn_acceleration = 6.0;  // the old default
+  EXPECT_NE(validate(p, VelocityLimits{}).find("max_turn_acceleration"), std::string::npos);
+  PathControllerParams common;
+  common.turn_acceleration = 4.0;
+  EXPECT_NE(validate(common).find("turn_acceleration"), std::string::npos);
+}
+
+// --- Issue 11 item 6: no progress ends the plan.
+
+TEST(NoProgress, BlockedRobotFailsAfterTheProgressTimeout) {
+  // The drive does not move (against an obstacle): today posture regulation stays TRACKING for ever and I/O
+  // linearization fails only after its trajectory plus settle_timeout.
+  const Actuator blocked = [](const Twist2D&) { return Twist2D{}; };
+  WaypointPostureController posture(PathControllerParams{}, WaypointParams{});
+  IoLinearizationController iofl(PathControllerParams{}, TrackingParams{});
+  for (PathController* c : {static_cast<PathController*>(&posture), static_cast<PathController*>(&iofl)}) {
+    const ClosedLoopResult r = runClosedLoop(*c, lPath(), lPath().front(), kDt, 200.0, {}, blocked);
+    EXPECT_EQ(r.state, ControllerState::kFailed) << c->name();
+    EXPECT_NE(r.message.find("no progress for 10.0 s at (0.000, 0.000)"), std::string::npos) << r.message;
+    EXPECT_NEAR(r.time, 10.0, 0.05) << c->name();
+    EXPECT_TRUE(r.stop_command_sent);
+    EXPECT_TRUE(r.silent_after_end);
+  }
+}
+
+TEST(NoProgress, StuckHalfWayFailsThere) {
+  // A wall across the first leg at x = 1: the drive stops the robot there (it still turns).
+  WaypointPostureController c(PathControllerParams{}, WaypointParams{});
+  Pose2D pose = lPath().front();
+  Twist2D velocity;
+  c.setPlan(lPath(), pose, 0.0);
+  double t = 0.0;
+  for (; t < 100.0 && c.active(); t += kDt) {
+    const Twist2D command = c.step(pose, velocity, t).command;
+    velocity = limitAcceleration(command, velocity, kDt).twist;
+    const Pose2D next = integrateArc(pose, velocity, kDt);
+    if (next.x > 1.0) velocity.v = 0.0;
+    pose = integrateArc(pose, velocity, kDt);
+  }
+  EXPECT_EQ(c.state(), ControllerState::kFailed);
+  EXPECT_NE(c.message().find("no progress for 10.0 s at (1.000"), std::string::npos) << c.message();
+  EXPECT_LT(t, 1.0 / 0.22 + 10.5);
+}
+
+TEST(NoProgress, MonitorCountsDistanceAndHeading) {
+  ProgressMonitor m;
+  m.start();
+  EXPECT_FALSE(m.update(2.0, 0.5, 0.01));
+  for (int i = 0; i < 999; ++i) EXPECT_FALSE(m.update(2.0 - 0.009, 0.5 - 0.017, 0.01));  // < 1 cm, < 1 deg
+  EXPECT_TRUE(m.update(2.0, 0.5, 0.01));
+  m.start();
+  EXPECT_FALSE(m.update(2.0, 0.5, 0.01));
+  for (int i = 0; i < 500; ++i) EXPECT_FALSE(m.update(2.0, 0.5, 0.01));
+  EXPECT_FALSE(m.update(2.0, 0.5 - 0.018, 0.01));  // a turn of a degree is progress
+  EXPECT_NEAR(m.stalled(), 0.0, 1e-12);
+  for (int i = 0; i < 500; ++i) EXPECT_FALSE(m.update(2.0, 0.48, 0.01));
+  EXPECT_FALSE(m.update(1.989, 0.48, 0.01));  // a centimetre along the route too
+  EXPECT_NEAR(m.stalled(), 0.0, 1e-12);
+}
+
+// --- Issue 11 item 7: the goal is reached at rest.
+
+TEST(GoalAtRest, LaggingDriveStopsBeforeTheGoalIsDeclared) {
+  // A drive that answers with a first-order lag (0.3 s): when the errors first fall within tolerance the robot
+  // still turns; declared then, it would come to rest outside the tolerance.
+  for (bool tracking : {false, true}) {
+    std::unique_ptr<PathController> c;
+    if (tracking)
+      c = std::make_unique<IoLinearizationController>(PathControllerParams{}, TrackingParams{});
+    else
+      c = std::make_unique<WaypointPostureController>(PathControllerParams{}, WaypointParams{});
+    Twist2D at_end{1.0, 1.0};
+    const ClosedLoopResult r = runClosedLoop(
+        *c, lPath(), lPath().front(), kDt, 200.0,
+        [&](const ClosedLoopStep& s) {
+          if (s.output.state_changed && s.output.state == ControllerState::kGoalReached) at_end = s.velocity;
+        },
+        [state = Twist2D{}](const Twist2D& t) mutable {
+          const double a = kDt / 0.3;
+          state = {state.v + a * (t.v - state.v), state.omega + a * (t.omega - state.omega)};
+          return state;
+        });
+    EXPECT_EQ(r.state, ControllerState::kGoalReached) << r.message;
+    EXPECT_LE(std::abs(at_end.v), PathControllerParams{}.rest.linear) << c->name();
+    EXPECT_LE(std::abs(at_end.omega), PathControllerParams{}.rest.angular) << c->name();
+    // Where it comes to rest (the drive's lag runs out after the zero command): still within tolerance.
+    EXPECT_LE(r.final_position_error, 0.005) << c->name();
+    EXPECT_LE(std::abs(r.final_heading_error), kDeg) << c->name();
+  }
+}
+
+// --- Issue 11 item 11 (the core half): in an ideal loop I/O linearization tracks within half a millimetre.
+
+TEST(IoLinearizationTracking, IdealLoopTracksWithinHalfAMillimetre) {
+  IoLinearizationController c(PathControllerParams{}, TrackingParams{});
+  double max_b_error = 0.0;
+  const ClosedLoopResult r = runClosedLoop(c, polyline(), polyline().front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
+    if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
+  });
+  expectGoalReached(r);
+  EXPECT_LE(max_b_error, 0.0005);
 }

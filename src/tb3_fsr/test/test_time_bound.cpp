@@ -41,4 +41,11 @@ TEST(Path, TargetsRouteAndDistance) {
   EXPECT_NEAR(distanceToPolyline({1.3, 0.5}, route), 0.3, 1e-12);
   EXPECT_NEAR(distanceToPolyline({2.0, 2.0}, route), std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(distanceToPolyline({-1.0, 0.0}, {{0.0, 0.0}}), 1.0, 1e-12);
+  // What is left to drive from the nearest point: 0.9 m to (1, 0), then 1 m up.
+  EXPECT_NEAR(remainingLength({0.1, 0.0}, route), 1.9, 1e-12);
+  EXPECT_NEAR(remainingLength({0.5, 0.2}, route), 1.5, 1e-12);
+  EXPECT_NEAR(remainingLength({1.3, 0.5}, route), 0.5, 1e-12);
+  EXPECT_NEAR(remainingLength({-3.0, 0.0}, route), 1.9, 1e-12);  // before the start
+  EXPECT_NEAR(remainingLength({1.0, 2.0}, route), 0.0, 1e-12);   // past the end
+  EXPECT_EQ(remainingLength({5.0, 5.0}, {{0.0, 0.0}}), 0.0);
 }

@@ -168,7 +168,7 @@ void ControllerNode::onTimer(const ros::TimerEvent&) {
   } else {
     if (stale_ && have_pose) ROS_INFO("%s: pose is back", ros::this_node::getName().c_str());
     stale_ = false;
-    const ControlOutput out = controller_->step(pose, now.toSec());
+    const ControlOutput out = controller_->step(pose, odom_ ? Twist2D{odom_->twist.twist.linear.x, odom_->twist.twist.angular.z} : Twist2D{}, now.toSec());
     if (out.pose_invalid)
       ROS_ERROR_THROTTLE(1.0, "%s: pose is not finite: zero command", ros::this_node::getName().c_str());
     if (out.publish) publishCommand(out.command);

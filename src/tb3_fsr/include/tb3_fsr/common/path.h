@@ -19,6 +19,9 @@ double polylineLength(const std::vector<Point2D>& polyline);
 // Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
 double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
 
+// Length along the polyline from its point nearest to p to its end: what is left to drive.
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
+
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;
 

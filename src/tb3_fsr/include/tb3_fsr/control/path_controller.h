@@ -1,16 +1,26 @@
 // The mission logic both controllers share: take a plan, drive it, finish with posture regulation on the goal,
 // report state. A derived controller supplies only how it drives the route (waypoint posture regulation or
-// I/O linearization tracking); this class owns the final approach, the goal test, the timeout, the velocity
-// limiter on every command, the step counters and the "one zero command, then silence" rule.
+// I/O linearization tracking); this class owns the final approach, the goal test, the timeouts, the velocity
+// and acceleration limiters on every command, the step counters and the "one zero command, then silence" rule.
+//
+// Tracking: without progress along the route for progress.timeout (progress_monitor.h) the plan FAILs with
+// "no progress for N s at (x, y)" (a robot pushing against an obstacle, a drive that does not answer).
 //
 // Final approach (both controllers): when the route is done the robot is near the goal (within the switching
 // tolerance); the book's posture law regulates the full goal pose until the position error <= goal.position
-// and the heading error <= goal.heading (GOAL_REACHED), or until final_approach_timeout (FAILED, with the
-// errors in the message). Starting close keeps the law's manoeuvre small: its paths scale with rho. Once the
-// position is within tolerance, a turn on the spot removes what is left of the heading error: there the law's
-// gamma is the direction of a sub-millimetre residual, and its omega = k2 gamma spins the robot towards it
-// (measured in the simulator: 1.3 deg of extra turn in the one step before the zero command; and with the seed
-// gains rho reaches the 1e-16 m resolution of map coordinates before the slow heading mode settles).
+// and the heading error <= goal.heading; then it commands zero, and once that has taken effect (the measured
+// velocity within `rest`) with the errors still within tolerance the goal is reached (GOAL_REACHED); out of
+// tolerance again it goes on correcting. A robot still turning when the goal is declared ends off by what it
+// turns while it stops. final_approach_timeout ends it in FAILED, with the errors in the message. Starting
+// close keeps the law's manoeuvre small: its paths scale with rho. Once the position is within tolerance, a
+// turn on the spot removes what is left of the heading error: there the law's gamma is the direction of a
+// sub-millimetre residual, and its omega = k2 gamma spins the robot towards it (measured in the simulator:
+// 1.3 deg of extra turn in the one step before the zero command; and with the seed gains rho reaches the
+// 1e-16 m resolution of map coordinates before the slow heading mode settles).
+//
+// Acceleration: every command changes from the last one within `accel` (limitAcceleration), and the turns on
+// the spot brake along a curve within turn_acceleration, so the limiter never cuts a braking turn short
+// (which would overshoot the heading).
 #pragma once
 
 #include <cstddef>
@@ -21,6 +31,7 @@
 #include "tb3_fsr/common/limits.h"
 #include "tb3_fsr/common/pose.h"
 #include "tb3_fsr/control/posture_regulation.h"
+#include "tb3_fsr/control/progress_monitor.h"
 
 namespace tb3_fsr {
 
@@ -33,14 +44,24 @@ struct GoalTolerance {
   double heading = M_PI / 180.0;    // rad
 };
 
+// The robot is at rest when its measured velocity is within these.
+struct RestTolerance {
+  double linear = 0.002;   // m/s
+  double angular = 0.01;   // rad/s
+};
+
 struct PathControllerParams {
   PostureGains final_gains;             // posture law of the final approach
   GoalTolerance goal;
   double turn_gain = 4.0;               // rad/s per rad of heading error, turns on the spot
   double turn_tolerance = 0.6 * M_PI / 180.0;  // rad, a turn on the spot (at a vertex) ends below this
+  double turn_acceleration = 3.0;       // rad/s^2 turns on the spot brake with (<= accel.max_angular)
   double final_approach_timeout = 60.0; // s of final approach before FAILED
   double max_time_gap = 0.1;            // s; a longer gap between steps (stale pose) stops the clocks
+  ProgressParams progress;              // TRACKING without progress for progress.timeout: FAILED
+  RestTolerance rest;                   // GOAL_REACHED needs the robot at rest
   VelocityLimits limits;
+  AccelerationLimits accel;
 };
 
 // Empty when valid, else what is wrong.
@@ -62,7 +83,7 @@ struct ControlReference {
 struct ControlOutput {
   Twist2D command;              // limited and finite; zero when not driving
   bool publish = false;         // false: stay silent (idle, or after the one zero command)
-  bool limited = false;         // the limiter scaled this command
+  bool limited = false;         // a limiter (velocity or acceleration) scaled this command
   bool pose_invalid = false;    // the pose was not finite: zero command, nothing advanced
   bool stepped = false;         // a control step ran: `reference` is filled
   bool state_changed = false;
@@ -80,7 +101,11 @@ class PathController {
   void setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t);
   // Ends the current plan in FAILED with `reason` (one zero command follows).
   void fail(const std::string& reason);
-  ControlOutput step(const Pose2D& pose, double t);
+  // One control step with the robot's pose and measured velocity (odometry) at time t (s).
+  ControlOutput step(const Pose2D& pose, const Twist2D& velocity, double t);
+  // The robot was sent a zero command outside step() (the node held it on a stale pose): the next commands
+  // start again from rest.
+  void hold() { last_command_ = {}; }
 
   const std::string& name() const { return name_; }
   ControllerState state() const { return state_; }
@@ -116,8 +141,10 @@ class PathController {
   virtual void startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) = 0;
   // One step along the route; dt is the clock advance.
   virtual RouteStep driveRoute(const Pose2D& pose, double dt) = 0;
-  // A turn on the spot that removes heading_error = theta - target heading (unlimited).
-  Twist2D turnTowards(double heading_error) const { return {0.0, -params_.turn_gain * heading_error}; }
+  // A turn on the spot that removes heading_error = theta - target heading: omega = -turn_gain * error near
+  // zero, farther out at most the speed from which the turn brakes to rest at zero error with
+  // turn_acceleration (unlimited otherwise: the limiters cap it).
+  Twist2D turnTowards(double heading_error) const;
 
  private:
   void enter(ControllerState state, const std::string& message);
@@ -126,8 +153,8 @@ class PathController {
   // The three parts of a step: along the route (TRACKING), on the goal pose (FINAL_APPROACH), and the
   // limiter on the command. Each fills its part of `reference`.
   Twist2D track(const Pose2D& pose, double dt, ControlReference& reference);
-  Twist2D approachGoal(const Pose2D& pose, double dt, ControlReference& reference);
-  void limit(const Twist2D& raw, ControlOutput& out);
+  Twist2D approachGoal(const Pose2D& pose, const Twist2D& velocity, double dt, ControlReference& reference);
+  void limit(const Twist2D& raw, double dt, ControlOutput& out);
 
   std::string name_;
   PathControllerParams params_;
@@ -142,6 +169,9 @@ class PathController {
   std::size_t limited_steps_ = 0;
   std::size_t waypoint_index_ = 0;
   std::size_t plan_offset_ = 0;
+  std::vector<Point2D> route_;  // start and targets: the distance left for the progress test
+  ProgressMonitor progress_;
+  Twist2D last_command_;        // the acceleration limiter's reference (zero after every stop)
   double lower_bound_time_ = 0.0;
   Pose2D goal_;
   double goal_position_error_ = 0.0;

@@ -21,8 +21,10 @@ struct TrackingParams {
 };
 
 // Also checks that the trajectory keeps omega within the limits: B runs at most max(max_speed,
-// b max_turn_rate), and |omega| <= |u| / b.
-std::string validate(const TrackingParams& params, const VelocityLimits& limits);
+// b max_turn_rate), and |omega| <= |u| / b; and that its accelerations are within the robot's: the trajectory
+// plans within the acceleration limiter, which then only trims the feedback.
+std::string validate(const TrackingParams& params, const VelocityLimits& limits,
+                     const AccelerationLimits& accel = {});
 
 class IoLinearizationController : public PathController {
  public:

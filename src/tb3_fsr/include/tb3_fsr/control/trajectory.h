@@ -23,7 +23,7 @@ struct TrajectoryLimits {
   double max_speed = 0.20;              // m/s of B on lines (leaves room for feedback under 0.22)
   double max_acceleration = 0.5;        // m/s^2
   double max_turn_rate = 2.5;           // rad/s on arcs (leaves room for feedback under 2.84)
-  double max_turn_acceleration = 6.0;   // rad/s^2
+  double max_turn_acceleration = 3.0;   // rad/s^2 (leaves room for feedback under the robot's 3.2)
 };
 
 bool isValid(const TrajectoryLimits& limits);

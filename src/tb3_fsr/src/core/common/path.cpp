@@ -1,6 +1,7 @@
 #include "tb3_fsr/common/path.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tb3_fsr {
@@ -22,17 +23,41 @@ double polylineLength(const std::vector<Point2D>& polyline) {
   return length;
 }
 
-double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline) {
-  if (polyline.empty()) return std::numeric_limits<double>::infinity();
-  double best = distance(p, polyline.front());
+namespace {
+
+struct Projection {
+  double distance = std::numeric_limits<double>::infinity();  // from p to the nearest point
+  std::size_t segment = 0;  // that point lies on the segment from vertex `segment` to the next
+  double along = 0.0;       // m from vertex `segment`
+};
+
+Projection nearestPoint(const Point2D& p, const std::vector<Point2D>& polyline) {
+  Projection best;
+  if (polyline.empty()) return best;
+  best.distance = distance(p, polyline.front());
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     const Point2D& a = polyline[i - 1];
     const Point2D& b = polyline[i];
     const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
     const double u = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, distance(p, Point2D{a.x + u * dx, a.y + u * dy}));
+    const double d = distance(p, Point2D{a.x + u * dx, a.y + u * dy});
+    if (d < best.distance) best = {d, i - 1, u * std::sqrt(len2)};
   }
   return best;
+}
+
+}  // namespace
+
+double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline) {
+  return nearestPoint(p, polyline).distance;
+}
+
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline) {
+  if (polyline.size() < 2) return 0.0;
+  const Projection n = nearestPoint(p, polyline);
+  double left = -n.along;
+  for (std::size_t i = n.segment + 1; i < polyline.size(); ++i) left += distance(polyline[i - 1], polyline[i]);
+  return left;
 }
 
 }  // namespace tb3_fsr

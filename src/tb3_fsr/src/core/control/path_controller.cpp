@@ -30,17 +30,35 @@ std::string validate(const PathControllerParams& p) {
     return "goal tolerances must be finite and > 0";
   if (!positiveFinite(p.turn_gain)) return "turn_gain must be finite and > 0";
   if (!positiveFinite(p.turn_tolerance)) return "turn_tolerance must be finite and > 0";
+  if (!positiveFinite(p.turn_acceleration)) return "turn_acceleration must be finite and > 0";
   if (!positiveFinite(p.final_approach_timeout)) return "final_approach_timeout must be finite and > 0";
   if (!positiveFinite(p.max_time_gap)) return "max_time_gap must be finite and > 0";
+  if (!positiveFinite(p.progress.timeout) || !positiveFinite(p.progress.distance) ||
+      !positiveFinite(p.progress.heading))
+    return "progress timeout, distance and heading must be finite and > 0";
+  if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular))
+    return "rest tolerances must be finite and > 0";
   const VelocityLimits& l = p.limits;
   if (!positiveFinite(l.max_linear) || !positiveFinite(l.max_angular) || !positiveFinite(l.max_wheel_rim) ||
       !positiveFinite(l.half_wheel_separation))
     return "velocity limits must be finite and > 0";
+  if (!positiveFinite(p.accel.max_linear) || !positiveFinite(p.accel.max_angular))
+    return "acceleration limits must be finite and > 0";
+  if (p.turn_acceleration > p.accel.max_angular) return "turn_acceleration exceeds the robot's max_angular_accel";
   return {};
 }
 
 PathController::PathController(std::string name, const PathControllerParams& params)
-    : name_(std::move(name)), params_(params) {}
+    : name_(std::move(name)), params_(params), progress_(params.progress) {}
+
+Twist2D PathController::turnTowards(double heading_error) const {
+  // Braking from omega at turn_acceleration a takes omega^2 / (2 a) of heading; the curve
+  // omega^2 = 2 a |e| - (a / k)^2 joins omega = k |e| at |e| = a / k^2 with the same slope, and the
+  // proportional part brakes at k^2 |e| <= a there.
+  const double k = params_.turn_gain, a = params_.turn_acceleration, e = std::abs(heading_error);
+  const double speed = e <= a / (k * k) ? k * e : std::sqrt(2.0 * a * e - a * a / (k * k));
+  return {0.0, heading_error > 0.0 ? -speed : speed};
+}
 
 void PathController::enter(ControllerState state, const std::string& message) {
   if (state != state_) state_changed_ = true;
@@ -77,6 +95,8 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   plan_offset_ = plan.size() - targets.size();
   goal_ = targets.back();
   lower_bound_time_ = tb3_fsr::lowerBoundTime(pose, targets, params_.limits);
+  route_ = routeFrom(pose, targets);
+  progress_.start();
   goal_position_error_ = distance(pose, goal_);
   goal_heading_error_ = angleDiff(pose.theta, goal_.theta);
   startRoute(pose, targets);
@@ -84,15 +104,17 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   waypoint_index_ = plan_offset_;
 }
 
-ControlOutput PathController::step(const Pose2D& pose, double t) {
+ControlOutput PathController::step(const Pose2D& pose, const Twist2D& velocity, double t) {
   ControlOutput out;
   if (!active()) {
     out.publish = zero_pending_;
     zero_pending_ = false;
-  } else if (!isFinite(pose) || !std::isfinite(t)) {
+    if (out.publish) last_command_ = {};
+  } else if (!isFinite(pose) || !isFinite(velocity) || !std::isfinite(t)) {
     // Nothing advances on a bad input; the robot is held still.
     out.pose_invalid = true;
     out.publish = true;
+    last_command_ = {};
   } else {
     const double dt = advanceClock(t);
     ++steps_;
@@ -107,11 +129,11 @@ ControlOutput PathController::step(const Pose2D& pose, double t) {
     if (state_ == ControllerState::kTracking) raw = track(pose, dt, ref);
     // Also in the step that ends the route: where tracking already left the robot within tolerance the
     // posture law must not run, since at a tiny rho it turns towards the residual offset (gamma is its direction).
-    if (state_ == ControllerState::kFinalApproach) raw = approachGoal(pose, dt, ref);
+    if (state_ == ControllerState::kFinalApproach) raw = approachGoal(pose, velocity, dt, ref);
     ref.polar = polarError(pose, ref.desired);
     ref.position_error = distance(pose, ref.desired);
     ref.heading_error = angleDiff(pose.theta, ref.desired.theta);
-    limit(raw, out);
+    limit(raw, dt, out);
     out.publish = true;
   }
   out.state = state_;
@@ -144,15 +166,25 @@ Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& r
     fail(r.failure);
     return {};
   }
+  if (progress_.update(remainingLength(position(pose), route_), angleDiff(pose.theta, r.desired.theta), dt)) {
+    char msg[120];
+    std::snprintf(msg, sizeof msg, "no progress for %.1f s at (%.3f, %.3f)", progress_.stalled(), pose.x, pose.y);
+    fail(msg);
+    return {};
+  }
   return r.command;
 }
 
-Twist2D PathController::approachGoal(const Pose2D& pose, double dt, ControlReference& ref) {
+Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity, double dt,
+                                     ControlReference& ref) {
   ref.desired = goal_;
   ref.b_reference = position(goal_);
-  if (goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading) {
+  const bool within =
+      goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading;
+  const bool at_rest = std::abs(velocity.v) <= params_.rest.linear && std::abs(velocity.omega) <= params_.rest.angular;
+  if (within && at_rest) {
     char msg[160];
-    std::snprintf(msg, sizeof msg, "goal reached: position error %.4f m, heading error %.3f deg",
+    std::snprintf(msg, sizeof msg, "goal reached at rest: position error %.4f m, heading error %.3f deg",
                   goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
     enter(ControllerState::kGoalReached, msg);
     return {};
@@ -166,6 +198,7 @@ Twist2D PathController::approachGoal(const Pose2D& pose, double dt, ControlRefer
     return {};
   }
   final_elapsed_ += dt;
+  if (within) return {};  // the commanded zero: the goal is reached once the robot has stopped there
   // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at rho near
   // 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position is done there;
   // a turn on the spot (v = 0 keeps it) removes the heading error.
@@ -173,16 +206,20 @@ Twist2D PathController::approachGoal(const Pose2D& pose, double dt, ControlRefer
                                                        : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
 }
 
-void PathController::limit(const Twist2D& raw, ControlOutput& out) {
+void PathController::limit(const Twist2D& raw, double dt, ControlOutput& out) {
   if (!active()) {
     zero_pending_ = false;  // this step's zero command is the one
+    last_command_ = {};
     return;
   }
-  // Every command goes through the limiter (a non-finite one becomes zero).
-  const LimitedTwist limited = limitTwist(raw, params_.limits);
-  out.command = limited.twist;
-  out.limited = limited.limited;
-  if (limited.limited) ++limited_steps_;
+  // Every command goes through both limiters (a non-finite one becomes zero); the first step of a plan
+  // (dt = 0) keeps the last command.
+  const LimitedTwist velocity = limitTwist(raw, params_.limits);
+  const LimitedTwist accel = limitAcceleration(velocity.twist, last_command_, dt, params_.accel);
+  out.command = accel.twist;
+  out.limited = velocity.limited || accel.limited;
+  if (out.limited) ++limited_steps_;
+  last_command_ = out.command;
 }
 
 }  // namespace tb3_fsr

@@ -5,7 +5,7 @@
 
 namespace tb3_fsr {
 
-std::string validate(const TrackingParams& p, const VelocityLimits& limits) {
+std::string validate(const TrackingParams& p, const VelocityLimits& limits, const AccelerationLimits& accel) {
   if (!isValid(p.gains)) return "tracking gains k1, k2 and the offset b must be finite and > 0";
   if (!isValid(p.trajectory)) return "trajectory speeds and accelerations must be finite and > 0";
   if (!std::isfinite(p.switch_distance) || p.switch_distance <= 0.0) return "switch_distance must be > 0";
@@ -16,6 +16,11 @@ std::string validate(const TrackingParams& p, const VelocityLimits& limits) {
     return "trajectory max_turn_rate exceeds the robot's max_angular";
   if (limits.half_wheel_separation * p.trajectory.max_turn_rate > limits.max_wheel_rim)
     return "trajectory max_turn_rate exceeds the wheel limit";
+  // On lines v follows B's speed; on arcs omega = speed / b follows the profile in rad/s.
+  if (p.trajectory.max_acceleration > accel.max_linear)
+    return "trajectory max_acceleration exceeds the robot's max_linear_accel";
+  if (p.trajectory.max_turn_acceleration > accel.max_angular)
+    return "trajectory max_turn_acceleration exceeds the robot's max_angular_accel";
   return {};
 }
 
@@ -49,7 +54,15 @@ PathController::RouteStep IoLinearizationController::driveRoute(const Pose2D& po
                    std::to_string(params_.settle_timeout) + " s (error " + std::to_string(step.b_error) + " m)";
     return step;
   }
-  step.command = ioLinearizationLaw(pose, s.position, s.velocity, params_.gains);
+  // The command is held until the next step (about dt later): its feed-forward is the secant of y_d over that
+  // step, which brings B to where the reference will be; y_d_dot at the step's start lags a dt / (2 k) behind an
+  // accelerating reference (0.6 mm at 0.5 m/s^2 and 100 Hz).
+  Point2D feedforward = s.velocity;
+  if (dt > 0.0) {
+    const Point2D next = trajectory_->sample(time_ + dt).position;
+    feedforward = {(next.x - s.position.x) / dt, (next.y - s.position.y) / dt};
+  }
+  step.command = ioLinearizationLaw(pose, s.position, feedforward, params_.gains);
   return step;
 }
 

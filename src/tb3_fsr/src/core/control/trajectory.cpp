@@ -67,7 +67,8 @@ const OutputTrajectory::Piece& OutputTrajectory::pieceAt(double t) const {
 std::size_t OutputTrajectory::targetAt(double t) const { return pieces_.empty() ? 0 : pieceAt(t).target; }
 
 TrajectorySample OutputTrajectory::sampleAt(const Piece& p, double t) const {
-  const double tau = t - p.start_time;
+  // From the end on, the last piece's own end (the sum of the pieces' durations rounds): at rest there.
+  const double tau = t >= duration_ ? p.profile.duration() : t - p.start_time;
   const double s = p.profile.position(tau), ds = p.profile.speed(tau);
   TrajectorySample out;
   if (p.arc) {
