@@ -6,6 +6,11 @@ add_library(tb3_fsr_control
   src/core/control/io_linearization.cpp
   src/core/control/trapezoidal_profile.cpp
   src/core/control/trajectory.cpp
+  src/core/control/clothoid_path.cpp
+  src/core/control/blended_route.cpp
+  src/core/control/speed_profile.cpp
+  src/core/control/continuous_trajectory.cpp
+  src/core/control/polyline_trajectory.cpp
   src/core/control/time_bound.cpp
   src/core/control/progress_monitor.cpp
   src/core/control/path_controller.cpp
@@ -22,7 +27,7 @@ add_dependencies(tb3_fsr_controller_node ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(posture_regulation src/nodes/posture_regulation_node.cpp)
 target_link_libraries(posture_regulation tb3_fsr_controller_node)
 add_executable(io_linearization src/nodes/io_linearization_node.cpp)
-target_link_libraries(io_linearization tb3_fsr_controller_node)
+target_link_libraries(io_linearization tb3_fsr_controller_node tb3_fsr_planning)
 
 # --- Benchmark (run by `./run bench`, never by the tests): the closed loop on routes the seed's planner makes.
 add_executable(bench_controllers src/tools/bench_controllers.cpp)

@@ -4,8 +4,11 @@ add_library(tb3_fsr_tools
   src/core/tools/closed_loop.cpp
   src/core/tools/grid_search.cpp
   src/core/tools/random_obstacle_map.cpp
+  src/core/tools/profile.cpp
 )
-target_link_libraries(tb3_fsr_tools tb3_fsr_control tb3_fsr_planning)
+target_link_libraries(tb3_fsr_tools tb3_fsr_control tb3_fsr_planning ${YAML_CPP_LIBRARIES})
+target_include_directories(tb3_fsr_tools PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_compile_definitions(tb3_fsr_tools PRIVATE TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 install(TARGETS tb3_fsr_tools
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

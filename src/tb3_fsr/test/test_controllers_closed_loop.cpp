@@ -1,6 +1,8 @@
 // Both controllers in closed loop with the unicycle model (exact arcs, 100 Hz, the Burger's acceleration limits
 // on the drive), no ROS: goal within 5 mm and 1 deg where the robot comes to rest, the axle within 0.05 m of
-// the planned route, velocity and acceleration limits at every step, one zero command then silence, NaN
+// the planned route (the tracking controller: within its corner blends' max_deviation), velocity and
+// acceleration limits at every step; the continuous reference without a stop, B within 1 cm, within 1.10 x the
+// lower bound of the time and inside a costmap's free cells; the seed's configuration (profile report); one zero command then silence, NaN
 // inputs, empty and replaced plans, the final-approach timeout, the clock pausing on a stale pose; and the
 // faults of issue 11: no progress, the goal declared while still moving, a new plan while driving.
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/progress_monitor.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/planning/costmap.h"
 
 using namespace tb3_fsr;
 
@@ -31,6 +34,29 @@ std::vector<Pose2D> makePlan(const std::vector<Point2D>& v, double start_yaw, do
   }
   return plan;
 }
+
+// The tracking controller's axle cuts each corner by at most its blends' max_deviation, plus its tracking error.
+const double kTrackingCrossTrack = BlendParams{}.max_deviation + 0.005;
+
+// Stops as metrics.json counts them: >= 0.2 s below 2 cm/s between the first 5 cm/s and the final approach.
+struct StopCounter {
+  bool moving = false;
+  double since = -1.0;
+  int stops = 0;
+  void update(const ClosedLoopStep& s) {
+    const bool tracking = s.output.state == ControllerState::kTracking;
+    const double v = std::abs(s.velocity.v);
+    if (!moving) {
+      moving = tracking && v >= 0.05;
+    } else if (tracking && v < 0.02) {
+      if (since < 0.0) since = s.time;
+    } else if (since >= 0.0) {
+      if (s.time - since >= 0.2 - 1e-9) ++stops;
+      since = -1.0;
+    }
+    if (!tracking) moving = false;
+  }
+};
 
 std::vector<Pose2D> lPath() { return makePlan({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
 std::vector<Pose2D> polyline() {
@@ -106,7 +132,7 @@ TEST(IoLinearizationTracking, TracksAPolyline) {
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
     if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
   });
-  expectGoalReached(r);
+  expectGoalReached(r, kTrackingCrossTrack);
   EXPECT_LE(max_b_error, 0.01);
   EXPECT_LE(r.time, 2.0 * r.lower_bound_time);
 }
@@ -131,7 +157,7 @@ TEST(IoLinearizationTracking, SwitchesToPostureRegulationWithALaggingDrive) {
         state = {state.v + a * (t.v - state.v), state.omega + a * (0.95 * t.omega - state.omega)};
         return state;
       });
-  expectGoalReached(r);
+  expectGoalReached(r, kTrackingCrossTrack);
   EXPECT_EQ(states, (std::vector<ControllerState>{ControllerState::kTracking, ControllerState::kFinalApproach,
                                                    ControllerState::kGoalReached}));
   EXPECT_GT(offset_at_switch, 0.0);
@@ -143,7 +169,7 @@ TEST(IoLinearizationTracking, StartsFromOffsetPosesAndStaysNearThePath) {
   for (int i = 0; i < 8; ++i) {
     const Pose2D start{offset(rng), offset(rng), heading(rng)};
     IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-    expectGoalReached(runClosedLoop(c, polyline(), start, kDt, 120.0));
+    expectGoalReached(runClosedLoop(c, polyline(), start, kDt, 120.0), kTrackingCrossTrack);
   }
 }
 
@@ -393,6 +419,103 @@ TEST(IoLinearizationTracking, IdealLoopTracksWithinHalfAMillimetre) {
   const ClosedLoopResult r = runClosedLoop(c, polyline(), polyline().front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
     if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
   });
-  expectGoalReached(r);
+  expectGoalReached(r, kTrackingCrossTrack);
   EXPECT_LE(max_b_error, 0.0005);
+}
+
+// --- Issue 15: a tracking reference that keeps moving; the seed's configuration.
+
+TEST(ContinuousReference, NoStopWithinTheTimeTargetAndOneCentimetre) {
+  for (const std::vector<Pose2D>& plan : {polyline(), lPath()}) {
+    IoLinearizationController c(PathControllerParams{}, TrackingParams{});
+    StopCounter stops;
+    double max_b_error = 0.0;
+    const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
+      stops.update(s);
+      if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
+    });
+    expectGoalReached(r, kTrackingCrossTrack);
+    EXPECT_EQ(stops.stops, 0);
+    EXPECT_LE(max_b_error, 0.01);
+    EXPECT_LE(r.time, 1.10 * r.lower_bound_time);
+    EXPECT_EQ(r.velocity_sign_changes, 0);
+  }
+}
+
+TEST(ContinuousReference, StaysInTheFreeCellsOfTheCostmap) {
+  // The L path with an obstacle just inside its corner (free from both segments, 0.2 m inflation): with the
+  // costmap's check the blend shrinks and the robot's axle never enters the inflation.
+  OccupancyGrid grid(160, 120, 0.025, {-1.0, -1.0, 0.0}, OccupancyGrid::kFree);
+  grid.at(grid.worldToCell(2.0 - 0.24, 0.24)) = OccupancyGrid::kOccupied;
+  const Costmap costmap(grid, CostmapParams{});
+  const std::vector<Pose2D> plan = lPath();
+  ASSERT_TRUE(costmap.isSegmentFree({0.0, 0.0}, {2.0, 0.0}));
+  ASSERT_TRUE(costmap.isSegmentFree({2.0, 0.0}, {2.0, 1.5}));
+  for (bool checked : {false, true}) {
+    TrackingParams p;
+    p.blend.max_deviation = 0.2;
+    IoLinearizationController c(PathControllerParams{}, p);
+    if (checked) c.setClearanceCheck([&](const Point2D& a, const Point2D& b) { return costmap.isSegmentFree(a, b); });
+    int outside = 0;
+    StopCounter stops;
+    const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
+      if (!costmap.isFree(position(s.pose))) ++outside;
+      stops.update(s);
+    });
+    expectGoalReached(r, 0.2 + 0.005);
+    EXPECT_EQ(stops.stops, 0);
+    if (checked)
+      EXPECT_EQ(outside, 0);
+    else
+      EXPECT_GT(outside, 0);  // the larger blend would have cut into the inflation
+  }
+}
+
+TEST(ReportProfile, PolylineReferenceAndTheSwitchWithinPointTwoMetres) {
+  // The seed's code: b = 0.2 m, gains (2, 1.5), y_d along the vertices at 0.15 m/s, posture regulation with
+  // (0.8, 1.2, 1.5) once the axle is within 0.2 m of the goal.
+  PathControllerParams common;
+  common.final_gains = {0.8, 1.2, 1.5};
+  common.final_approach_timeout = 400.0;
+  TrackingParams p;
+  p.gains = {2.0, 1.5, 0.2};
+  p.reference = ReferenceKind::kPolyline;
+  p.polyline_speed = 0.15;
+  p.switch_radius = 0.2;
+  ASSERT_EQ(validate(p, VelocityLimits{}), "");
+  IoLinearizationController c(common, p);
+  const std::vector<Pose2D> plan = lPath();
+  double at_switch = -1.0, first_b_error = -1.0;
+  ControllerState last = ControllerState::kTracking;
+  const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 400.0, [&](const ClosedLoopStep& s) {
+    if (first_b_error < 0.0 && s.output.stepped) first_b_error = s.output.reference.b_error;
+    if (last == ControllerState::kTracking && s.output.state == ControllerState::kFinalApproach)
+      at_switch = distance(s.pose, plan.back());
+    last = s.output.state;
+  });
+  EXPECT_EQ(r.state, ControllerState::kGoalReached) << r.message;
+  EXPECT_LE(r.final_position_error, 0.005);
+  EXPECT_LE(std::abs(r.final_heading_error), kDeg);
+  EXPECT_NEAR(first_b_error, 0.2, 1e-9);  // y_d starts on the start vertex, B is b ahead of it
+  EXPECT_GT(at_switch, 0.15);
+  EXPECT_LT(at_switch, 0.2);
+}
+
+TEST(ReportProfile, WaypointModeWithoutTheTurnOnTheSpot) {
+  // turn_first false: the law alone from vertex to vertex; with it the robot stands and turns at each vertex.
+  for (bool turn_first : {true, false}) {
+    WaypointParams wp;
+    wp.turn_first = turn_first;
+    WaypointPostureController c(PathControllerParams{}, wp);
+    int spot_turns = 0;
+    const ClosedLoopResult r = runClosedLoop(c, polyline(), polyline().front(), kDt, 200.0, [&](const ClosedLoopStep& s) {
+      if (s.output.state == ControllerState::kTracking && s.output.command.v == 0.0 && s.output.command.omega != 0.0)
+        ++spot_turns;
+    });
+    EXPECT_EQ(r.state, ControllerState::kGoalReached) << r.message;
+    if (turn_first)
+      EXPECT_GT(spot_turns, 50);
+    else
+      EXPECT_EQ(spot_turns, 0);
+  }
 }

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     tb3_fsr::WaypointParams params;
     params.gains = tb3_fsr::loadPostureGains(pnh, "gains", params.gains);
     params.switch_tolerance = pnh.param("switch_tolerance", params.switch_tolerance);
+    params.turn_first = pnh.param("turn_first", params.turn_first);
     const std::string error = tb3_fsr::validate(params);
     if (!error.empty()) throw std::invalid_argument(error);
     tb3_fsr::ControllerNode node(nh, pnh, std::make_unique<tb3_fsr::WaypointPostureController>(common, params));

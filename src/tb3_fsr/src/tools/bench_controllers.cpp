@@ -1,13 +1,18 @@
-// bench_controllers --out DIR [--map M.yaml] [--queries N] [--seed S] [--plans FILE]: both controllers in
-// closed loop with the unicycle model (no ROS) on a fixed set of store-like routes (sparse vertices as the
-// planner publishes them) and on N seeded BiRRT + A* + shortcut routes on the bookstore map (default: the
-// project's maps/bookstore.yaml, else ../shared/maps/bookstore_gmapping.yaml; random start and goal yaws), with
-// the smallest obstacle clearance of the wheel-axle centre along the run. --plans FILE replaces both with the
+// bench_controllers --out DIR [--profile default|report] [--map M.yaml] [--queries N] [--seed S] [--plans FILE]:
+// both controllers of a profile (tools/profile.h: the nodes' YAML) in closed loop with the unicycle model and
+// the robot's acceleration limits (no ROS) on a fixed set of store-like routes (sparse vertices as the planner
+// publishes them) and on N seeded routes of the profile's planner on the bookstore map (default: the
+// project's maps/bookstore.yaml, else ../shared/maps/bookstore_gmapping.yaml; random start and goal yaws). On
+// the planned routes the tracking controller's corner blends are checked against that costmap (as the node
+// checks them against /costmap), and the run reports the smallest obstacle clearance of the wheel-axle centre
+// and how many steps it spent outside the costmap's free cells. --plans FILE replaces both route sets with the
 // JSON lines of the `plan` CLI (start and goal yaw 0). Plus the posture law alone from 96 start poses 0.8 m
-// around a goal. Prints time / lower bound, final errors, cross-track, sign changes of v and
-// the share of limited steps for seed-gain posture regulation, tuned posture regulation and I/O linearization;
-// writes controllers.csv, regulation.csv, one time series per controller and route, and the seed's comparison
-// (path, v and omega of the three variants on one route: scripts/plot_bench_controllers.py) to DIR.
+// around a goal with both profiles' gains. Prints time / lower bound, final errors, cross-track, sign changes
+// of v, stops (>= 0.2 s below 2 cm/s between the first 5 cm/s and the final approach), the largest B error
+// while tracking and the share of limited steps; writes controllers.csv, regulation.csv, one time series per
+// controller and route, and the seed's comparison (path, v and omega of both controllers on one route:
+// scripts/plot_bench_controllers.py) to DIR. Targets (issue 15): iofl <= 1.10 x the lower bound, no stop, B
+// error <= 1 cm, never outside the free cells; both final <= 5 mm and 1 deg within the limits.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +34,7 @@
 #include "tb3_fsr/control/posture_regulation.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/tools/profile.h"
 
 using namespace tb3_fsr;
 
@@ -89,8 +95,9 @@ std::vector<Route> loadPlans(const std::string& file) {
 
 bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
 
-// Seeded queries between free cells at least 2 m apart, planned with the seed's pipeline.
-std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& label, int n, unsigned seed) {
+// Seeded queries between free cells at least 2 m apart, planned with the profile's BiRRT pipeline.
+std::vector<Route> plannedRoutes(const Costmap& costmap, const Profile& profile, const std::string& label, int n,
+                                 unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(costmap.freeMin().x, costmap.freeMax().x),
       uy(costmap.freeMin().y, costmap.freeMax().y), yaw(-M_PI, M_PI);
@@ -107,7 +114,7 @@ std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& labe
     if (distance(start, goal) < 2.0 ||
         costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
       continue;
-    PlannerParams params;
+    PlannerParams params = profile.planner;
     params.debug = false;
     params.birrt.seed = seed + attempt;
     const PlanResult r = BiRRTPlanner(params).plan(costmap, start, goal);
@@ -121,20 +128,48 @@ std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& labe
 
 struct Variant {
   const char* name;
-  bool tracking;
-  PostureGains gains;
-  bool judged;  // held to the targets (the seed gains are reported, slow by design)
+  const char* controller;  // posture | iofl
 };
 
-std::unique_ptr<PathController> makeController(const Variant& v) {
-  PathControllerParams common;
-  common.final_gains = v.gains;
-  common.final_approach_timeout = 600.0;  // the benchmark measures slowness instead of failing on it
-  if (v.tracking) return std::make_unique<IoLinearizationController>(common, TrackingParams{});
-  WaypointParams wp;
-  wp.gains = v.gains;
-  return std::make_unique<WaypointPostureController>(common, wp);
+std::unique_ptr<PathController> makeVariant(const Profile& profile, const Variant& v, const Costmap* costmap) {
+  Profile p = profile;
+  // The benchmark measures slowness instead of failing on it.
+  p.posture_common.final_approach_timeout = p.tracking_common.final_approach_timeout = 600.0;
+  std::unique_ptr<PathController> c = makeController(p, v.controller);
+  if (costmap)
+    static_cast<IoLinearizationController*>(c.get())->setClearanceCheck(
+        [costmap](const Point2D& a, const Point2D& b) { return costmap->isSegmentFree(a, b); });
+  return c;
 }
+
+// Stops (issue 15): intervals of >= 0.2 s with |v| < 2 cm/s, from the first |v| >= 5 cm/s until the final
+// approach (or the end).
+class StopCounter {
+ public:
+  void update(double t, double v, bool final_approach) {
+    if (final_approach) done_ = true;
+    if (done_) return close(t);
+    if (!moving_) {
+      moving_ = std::abs(v) >= 0.05;
+      return;
+    }
+    if (std::abs(v) < 0.02) {
+      if (since_ < 0.0) since_ = t;
+    } else {
+      close(t);
+    }
+  }
+  void close(double t) {
+    if (since_ >= 0.0 && t - since_ >= 0.2 - 1e-9) ++stops_;
+    since_ = -1.0;
+  }
+  int stops() const { return stops_; }
+
+ private:
+  bool moving_ = false, done_ = false;
+  double since_ = -1.0;
+  int stops_ = 0;
+};
 
 double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
@@ -143,7 +178,7 @@ double median(std::vector<double> x) {
 }
 
 // The posture law alone (what the issue measured): start poses 0.8 m from the goal, 12 bearings x 8 headings.
-void regulationSweep(const char* name, const PostureGains& gains, std::FILE* csv) {
+void regulationSweep(const std::string& name, const PostureGains& gains, std::FILE* csv) {
   std::vector<double> t_rho, t_both;
   int unreached = 0;
   for (int i = 0; i < 12; ++i) {
@@ -162,19 +197,25 @@ void regulationSweep(const char* name, const PostureGains& gains, std::FILE* csv
       if (both_time < 0.0) ++unreached;
       t_rho.push_back(rho_time);
       t_both.push_back(both_time);
-      std::fprintf(csv, "%s,%.3f,%.3f,%.2f,%.2f\n", name, bearing, heading, rho_time, both_time);
+      std::fprintf(csv, "%s,%.3f,%.3f,%.2f,%.2f\n", name.c_str(), bearing, heading, rho_time, both_time);
     }
   }
-  std::printf("  %-22s rho<5mm median %6.1f s max %6.1f s | 5mm+1deg median %6.1f s max %6.1f s%s\n", name,
+  std::printf("  %-26s rho<5mm median %6.1f s max %6.1f s | 5mm+1deg median %6.1f s max %6.1f s%s\n", name.c_str(),
               median(t_rho), *std::max_element(t_rho.begin(), t_rho.end()), median(t_both),
               *std::max_element(t_both.begin(), t_both.end()),
               unreached ? (" (" + std::to_string(unreached) + " not within 600 s)").c_str() : "");
 }
 
+std::string gainsLabel(const std::string& profile, const PostureGains& g) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%s (%g, %g, %g)", profile.c_str(), g.k1, g.k2, g.k3);
+  return buffer;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out = ".", plans, map;
+  std::string out = ".", plans, map, profile_name = "default";
   int queries = 6;
   unsigned seed = 1;
   for (int i = 1; i < argc; ++i) {
@@ -185,13 +226,15 @@ int main(int argc, char** argv) {
       plans = argv[++i];
     } else if (std::strcmp(argv[i], "--map") == 0 && value) {
       map = argv[++i];
+    } else if (std::strcmp(argv[i], "--profile") == 0 && value) {
+      profile_name = argv[++i];
     } else if (std::strcmp(argv[i], "--queries") == 0 && value) {
       queries = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--seed") == 0 && value) {
       seed = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
     } else {
-      std::fprintf(stderr, "usage: bench_controllers [--out DIR] [--map M.yaml] [--queries N] [--seed S] "
-                           "[--plans FILE]\n");
+      std::fprintf(stderr, "usage: bench_controllers [--out DIR] [--profile default|report] [--map M.yaml] "
+                           "[--queries N] [--seed S] [--plans FILE]\n");
       return 2;
     }
   }
@@ -205,15 +248,19 @@ int main(int argc, char** argv) {
   }
   std::vector<Route> route_set;
   Costmap costmap;
+  Profile profile, defaults, report;
   try {
+    profile = loadProfile(profile_name);
+    defaults = loadProfile("default");
+    report = loadProfile("report");
     if (!plans.empty()) {
       route_set = loadPlans(plans);
     } else {
       route_set = routes();
       if (!map.empty() && queries > 0) {
-        costmap = Costmap(loadMap(map), CostmapParams{});
+        costmap = Costmap(loadMap(map), profile.costmap);
         const std::string label = map.substr(map.find_last_of('/') + 1, 9);
-        const std::vector<Route> planned = plannedRoutes(costmap, label, queries, seed);
+        const std::vector<Route> planned = plannedRoutes(costmap, profile, label, queries, seed);
         route_set.insert(route_set.end(), planned.begin(), planned.end());
         std::printf("bench_controllers: %zu planned routes on %s (seed %u)\n", planned.size(), map.c_str(), seed);
       } else {
@@ -235,69 +282,89 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(csv,
-               "controller,route,state,time_s,lower_bound_s,ratio,final_position_mm,final_heading_deg,"
-               "max_cross_track_m,v_sign_changes,limited_share,min_clearance_m\n");
+               "profile,controller,route,state,time_s,lower_bound_s,ratio,final_position_mm,final_heading_deg,"
+               "max_cross_track_m,v_sign_changes,stops,max_b_error_m,limited_share,min_clearance_m,"
+               "outside_free_steps\n");
   std::fprintf(reg, "gains,bearing_rad,heading_rad,time_rho_5mm_s,time_5mm_1deg_s\n");
 
-  const Variant variants[] = {{"posture_seed", false, kSeedPostureGains, false},
-                              {"posture_tuned", false, PostureGains{}, true},
-                              {"iofl", true, PostureGains{}, true}};
+  const Variant variants[] = {{"posture", "posture"}, {"iofl", "iofl"}};
   bool targets_met = true;
-  std::printf("bench_controllers: closed loop, unicycle model, exact arcs, %g Hz, Burger limits\n", 1.0 / kDt);
-  std::printf("  %-14s %-15s %-13s %7s %6s %6s %7s %7s %7s %5s %6s %6s\n", "controller", "route", "state", "time",
-              "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "lim%", "clr_m");
+  std::printf("bench_controllers: profile %s, closed loop, unicycle model, exact arcs, %g Hz, Burger velocity and "
+              "acceleration limits\n", profile.name.c_str(), 1.0 / kDt);
+  std::printf("  %-8s %-15s %-13s %7s %6s %6s %7s %7s %7s %4s %5s %7s %6s %6s %5s\n", "ctrl", "route", "state",
+              "time", "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "stops", "b_err_m", "lim%",
+              "clr_m", "out");
   for (const Variant& v : variants) {
     std::vector<double> ratios;
+    const bool tracking = std::strcmp(v.controller, "iofl") == 0;
     for (const Route& r : route_set) {
-      auto controller = makeController(v);
+      auto controller = makeVariant(profile, v, tracking ? r.costmap : nullptr);
       std::ofstream series(out + "/series_" + v.name + "_" + r.name + ".csv");
-      series << "t,x,y,theta,v,omega,x_d,y_d,theta_d,b_x,b_y,b_ref_x,b_ref_y,state\n";
+      series << "t,x,y,theta,v,omega,x_d,y_d,theta_d,b_x,b_y,b_ref_x,b_ref_y,b_error,state\n";
       double clearance = std::nan("");  // m, wheel-axle centre to the nearest obstacle cell (planned routes)
+      int outside = 0;                  // steps with the axle outside the costmap's free cells
+      double max_b_error = 0.0;
+      StopCounter stops;
       const ClosedLoopResult res =
           runClosedLoop(*controller, r.plan, r.plan.front(), kDt, 900.0, [&](const ClosedLoopStep& s) {
             const ControlReference& ref = s.output.reference;
             if (r.costmap) {
-              const double c = r.costmap->clearance(r.costmap->cellOf(position(s.pose)));
-              clearance = std::isnan(clearance) ? c : std::min(clearance, c);
+              const Cell cell = r.costmap->cellOf(position(s.pose));
+              clearance = std::isnan(clearance) ? r.costmap->clearance(cell)
+                                                : std::min(clearance, r.costmap->clearance(cell));
+              if (!r.costmap->isFree(cell)) ++outside;
             }
+            const bool approach = s.output.state != ControllerState::kTracking;
+            if (!approach && s.output.stepped) max_b_error = std::max(max_b_error, ref.b_error);
+            stops.update(s.time, s.velocity.v, approach);
             series << s.time << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ','
                    << s.output.command.v << ',' << s.output.command.omega << ',' << ref.desired.x << ','
                    << ref.desired.y << ',' << ref.desired.theta << ',' << ref.b_point.x << ',' << ref.b_point.y
-                   << ',' << ref.b_reference.x << ',' << ref.b_reference.y << ','
+                   << ',' << ref.b_reference.x << ',' << ref.b_reference.y << ',' << ref.b_error << ','
                    << static_cast<int>(s.output.state) << '\n';
           });
       const double ratio = res.time / res.lower_bound_time;
       const double limited = res.steps ? 100.0 * res.limited_steps / res.steps : 0.0;
       const bool reached = res.state == ControllerState::kGoalReached;
       ratios.push_back(ratio);
-      if (v.judged && (!reached || res.final_position_error > 0.005 || std::abs(res.final_heading_error) > kDeg ||
-          (v.tracking && ratio > 2.0) || !res.limits_held))
+      if (!reached || res.final_position_error > 0.005 || std::abs(res.final_heading_error) > kDeg ||
+          !res.limits_held || !res.accel_held)
         targets_met = false;
-      std::printf("  %-14s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %5d %5.1f%% %6.3f\n", v.name,
-                  r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
+      if (tracking && profile.tracking.reference == ReferenceKind::kContinuous &&
+          (ratio > 1.10 || stops.stops() > 0 || max_b_error > 0.01 || outside > 0))
+        targets_met = false;
+      std::printf("  %-8s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %4d %5d %7.4f %5.1f%% %6.3f %5d\n",
+                  v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
                   res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
-                  res.velocity_sign_changes, limited, clearance);
-      std::fprintf(csv, "%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%.4f,%.4f\n", v.name, r.name.c_str(),
-                   toString(res.state), res.time, res.lower_bound_time, ratio, res.final_position_error * 1000.0,
-                   res.final_heading_error / kDeg, res.max_cross_track, res.velocity_sign_changes, limited / 100.0,
-                   clearance);
+                  res.velocity_sign_changes, stops.stops(), tracking ? max_b_error : std::nan(""), limited,
+                  clearance, outside);
+      std::fprintf(csv, "%s,%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%d,%.5f,%.4f,%.4f,%d\n", profile.name.c_str(),
+                   v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
+                   res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
+                   res.velocity_sign_changes, stops.stops(), tracking ? max_b_error : std::nan(""),
+                   limited / 100.0, clearance, outside);
     }
-    std::printf("  %-14s median time / lower bound %.2f, worst %.2f\n", v.name, median(ratios),
+    std::printf("  %-8s median time / lower bound %.2f, worst %.2f\n", v.name, median(ratios),
                 *std::max_element(ratios.begin(), ratios.end()));
   }
   std::printf("posture law alone, 96 start poses 0.8 m from the goal (12 bearings x 8 headings):\n");
-  regulationSweep("seed (0.2, 1.2, 0.8)", kSeedPostureGains, reg);
-  regulationSweep("tuned (1.0, 3.0, 2.0)", PostureGains{}, reg);
+  regulationSweep(gainsLabel("report", report.waypoint.gains), report.waypoint.gains, reg);
+  regulationSweep(gainsLabel("default", defaults.posture_common.final_gains), defaults.posture_common.final_gains,
+                  reg);
   std::fclose(csv);
   std::fclose(reg);
-  std::printf("targets for posture_tuned and iofl (final <= 5 mm and 1 deg on every route, iofl <= 2x bound, "
-              "limits held): %s\n",
-              targets_met ? "met" : "NOT met");
+  if (profile.tracking.reference == ReferenceKind::kContinuous)
+    std::printf("targets (both: goal reached, final <= 5 mm and 1 deg, velocity and acceleration limits held; iofl: "
+                "<= 1.10 x bound, no stop, B error <= 1 cm, axle in the free cells): %s\n",
+                targets_met ? "met" : "NOT met");
+  else
+    std::printf("targets (goal reached, final <= 5 mm and 1 deg, limits held; profile %s is not held to the "
+                "tracking targets): %s\n", profile.name.c_str(), targets_met ? "met" : "NOT met");
   // The seed's comparison as a figure, for the first route with three or more segments.
   for (const Route& r : route_set) {
     if (r.plan.size() < 4) continue;
     const std::string cmd = "/usr/bin/python3 '" TB3_FSR_SCRIPTS_DIR "/plot_bench_controllers.py' '" + out +
-                            "' '" + r.name + "'";
+                            "' '" + r.name + "' '" + profile.name + "'";
     std::fflush(stdout);
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_controllers: the plot failed\n");
     break;

@@ -1,9 +1,12 @@
 // `drive_plan`: drives planned paths in closed loop with a controller of the core (unicycle model, exact arcs,
-// 100 Hz, no ROS) and prints one JSON object per path: the time to goal compare_connections tabulates.
-//   drive_plan [--controller posture|iofl] < PATHS
+// the robot's acceleration limits, 100 Hz, no ROS) and prints one JSON object per path: the time to goal
+// compare_connections tabulates.
+//   drive_plan [--controller posture|iofl] [--profile default|report] [--map M.yaml] < PATHS
 // Each line of PATHS: "start_x start_y start_yaw goal_yaw x0 y0 x1 y1 ... xn yn", the planner's sparse
 // vertices from the start (x0, y0) to the goal (xn, yn). They become a plan by design.md's /plan convention.
-// Gains and tolerances are the core's defaults, the values config/*.yaml gives the nodes.
+// Gains and tolerances are the profile's (tools/profile.h: the YAML the nodes load). With --map the tracking
+// controller's corner blends are checked against the profile's costmap of that map, as the node checks them
+// against /costmap.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -12,9 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/tools/closed_loop.h"
-#include "tb3_fsr/control/tracking_controller.h"
-#include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/tools/profile.h"
 
 namespace {
 
@@ -24,7 +28,8 @@ constexpr double kDt = 0.01;          // s, the nodes' 100 Hz
 constexpr double kMaxTime = 1200.0;   // s of simulated driving before giving up on a path
 
 [[noreturn]] void usage(const std::string& why) {
-  std::cerr << "drive_plan: " << why << "\nusage: drive_plan [--controller posture|iofl] < PATHS\n";
+  std::cerr << "drive_plan: " << why
+            << "\nusage: drive_plan [--controller posture|iofl] [--profile default|report] [--map M.yaml] < PATHS\n";
   std::exit(1);
 }
 
@@ -40,23 +45,26 @@ std::vector<Pose2D> planFromVertices(const std::vector<double>& xy, double start
   return plan;
 }
 
-std::unique_ptr<tb3_fsr::PathController> makeController(const std::string& name) {
-  const tb3_fsr::PathControllerParams common;
-  if (name == "posture") return std::make_unique<tb3_fsr::WaypointPostureController>(common, tb3_fsr::WaypointParams{});
-  return std::make_unique<tb3_fsr::IoLinearizationController>(common, tb3_fsr::TrackingParams{});
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string controller_name = "posture";
+  std::string controller_name = "posture", profile_name = "default", map_file;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--controller" && i + 1 < argc) controller_name = argv[++i];
+    else if (a == "--profile" && i + 1 < argc) profile_name = argv[++i];
+    else if (a == "--map" && i + 1 < argc) map_file = argv[++i];
     else usage(a == "-h" || a == "--help" ? "closed-loop time to goal of planned paths" : "unknown option " + a);
   }
   if (controller_name != "posture" && controller_name != "iofl") usage("unknown controller " + controller_name);
-
+  tb3_fsr::Profile profile;
+  tb3_fsr::Costmap costmap;
+  try {
+    profile = tb3_fsr::loadProfile(profile_name);
+    if (!map_file.empty()) costmap = tb3_fsr::Costmap(tb3_fsr::loadMap(map_file), profile.costmap);
+  } catch (const std::exception& e) {
+    usage(e.what());
+  }
   std::string line;
   for (int n = 1; std::getline(std::cin, line); ++n) {
     std::istringstream in(line);
@@ -72,7 +80,12 @@ int main(int argc, char** argv) {
     }
     const Pose2D start{v[0], v[1], v[2]};
     const std::vector<Pose2D> plan = planFromVertices({v.begin() + 4, v.end()}, v[2], v[3]);
-    auto controller = makeController(controller_name);
+    auto controller = tb3_fsr::makeController(profile, controller_name);
+    if (controller_name == "iofl" && !costmap.empty())
+      static_cast<tb3_fsr::IoLinearizationController*>(controller.get())
+          ->setClearanceCheck([&costmap](const tb3_fsr::Point2D& a, const tb3_fsr::Point2D& b) {
+            return costmap.isSegmentFree(a, b);
+          });
     const tb3_fsr::ClosedLoopResult r = tb3_fsr::runClosedLoop(*controller, plan, start, kDt, kMaxTime);
     const bool reached = r.state == tb3_fsr::ControllerState::kGoalReached;
     std::printf("{\"reached\": %s, \"state\": \"%s\", \"time\": %.3f, \"lower_bound\": %.3f, "

@@ -4,6 +4,7 @@
 // next vertex (design.md's /plan convention: without the turn the law's curved approach strays tens of
 // centimetres from long segments) and regulates to it, moving on when rho < switch_tolerance. The last vertex
 // is approached the same way; then the final approach regulates the full goal pose (PathController).
+// turn_first false is the seed's code: no turn on the spot, the law alone from one vertex to the next.
 #pragma once
 
 #include <vector>
@@ -15,6 +16,7 @@ namespace tb3_fsr {
 struct WaypointParams {
   PostureGains gains;               // legs between vertices
   double switch_tolerance = 0.02;   // m, rho at which a vertex counts as reached
+  bool turn_first = true;           // turn on the spot towards each vertex before regulating to it
 };
 
 std::string validate(const WaypointParams& params);

@@ -3,23 +3,38 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tb3_fsr/control/continuous_trajectory.h"
+#include "tb3_fsr/control/polyline_trajectory.h"
+
 namespace tb3_fsr {
+
+bool parseReferenceKind(const std::string& name, ReferenceKind& kind) {
+  if (name == "continuous") kind = ReferenceKind::kContinuous;
+  else if (name == "polyline") kind = ReferenceKind::kPolyline;
+  else return false;
+  return true;
+}
+
+const char* toString(ReferenceKind kind) { return kind == ReferenceKind::kPolyline ? "polyline" : "continuous"; }
 
 std::string validate(const TrackingParams& p, const VelocityLimits& limits, const AccelerationLimits& accel) {
   if (!isValid(p.gains)) return "tracking gains k1, k2 and the offset b must be finite and > 0";
   if (!isValid(p.trajectory)) return "trajectory speeds and accelerations must be finite and > 0";
+  if (std::string why = validate(p.blend); !why.empty()) return why;
   if (!std::isfinite(p.switch_distance) || p.switch_distance <= 0.0) return "switch_distance must be > 0";
+  if (!std::isfinite(p.switch_radius) || p.switch_radius < 0.0) return "switch_radius must be >= 0";
   if (!std::isfinite(p.settle_timeout) || p.settle_timeout <= 0.0) return "settle_timeout must be > 0";
-  // B's speed on lines must be drivable, and on arcs omega = speed / b must be within the limits.
-  if (p.trajectory.max_speed > limits.max_linear) return "trajectory max_speed exceeds the robot's max_linear";
-  if (p.trajectory.max_turn_rate > limits.max_angular)
-    return "trajectory max_turn_rate exceeds the robot's max_angular";
-  if (limits.half_wheel_separation * p.trajectory.max_turn_rate > limits.max_wheel_rim)
-    return "trajectory max_turn_rate exceeds the wheel limit";
-  // On lines v follows B's speed; on arcs omega = speed / b follows the profile in rad/s.
-  if (p.trajectory.max_acceleration > accel.max_linear)
-    return "trajectory max_acceleration exceeds the robot's max_linear_accel";
-  if (p.trajectory.max_turn_acceleration > accel.max_angular)
+  if (!std::isfinite(p.polyline_speed) || p.polyline_speed <= 0.0) return "polyline_speed must be > 0";
+  if (p.polyline_speed > limits.max_linear) return "polyline_speed exceeds the robot's max_linear";
+  const TrajectoryLimits& t = p.trajectory;
+  if (t.max_speed > limits.max_linear) return "trajectory max_speed exceeds the robot's max_linear";
+  if (t.max_wheel_rim > limits.max_wheel_rim) return "trajectory max_wheel_rim exceeds the robot's max_wheel_rim";
+  if (t.max_turn_rate > limits.max_angular) return "trajectory max_turn_rate exceeds the robot's max_angular";
+  // Turns on the spot run at max_turn_rate.
+  if (limits.half_wheel_separation * t.max_turn_rate > t.max_wheel_rim)
+    return "trajectory max_turn_rate exceeds its max_wheel_rim on the spot";
+  if (t.max_acceleration > accel.max_linear) return "trajectory max_acceleration exceeds the robot's max_linear_accel";
+  if (t.max_turn_acceleration > accel.max_angular)
     return "trajectory max_turn_acceleration exceeds the robot's max_angular_accel";
   return {};
 }
@@ -29,7 +44,12 @@ IoLinearizationController::IoLinearizationController(const PathControllerParams&
     : PathController("iofl", common), params_(params) {}
 
 void IoLinearizationController::startRoute(const Pose2D& pose, const std::vector<Pose2D>& targets) {
-  trajectory_ = std::make_unique<OutputTrajectory>(pose, targets, params_.gains.b, params_.trajectory);
+  if (params_.reference == ReferenceKind::kPolyline)
+    trajectory_ = std::make_unique<PolylineTrajectory>(pose, targets, params_.polyline_speed);
+  else
+    trajectory_ = std::make_unique<ContinuousTrajectory>(pose, targets, params_.gains.b, params_.trajectory,
+                                                         params().limits.half_wheel_separation, params_.blend,
+                                                         check_);
   time_ = 0.0;
 }
 
@@ -45,7 +65,8 @@ PathController::RouteStep IoLinearizationController::driveRoute(const Pose2D& po
   step.b_reference_velocity = s.velocity;
   step.b_error = distance(b, s.position);
   const double overtime = time_ - trajectory_->duration();
-  if (overtime >= 0.0 && step.b_error < params_.switch_distance) {
+  if ((overtime >= 0.0 && step.b_error < params_.switch_distance) ||
+      (params_.switch_radius > 0.0 && distance(pose, goal()) < params_.switch_radius)) {
     step.done = true;
     return step;
   }

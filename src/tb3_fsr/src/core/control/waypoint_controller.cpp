@@ -29,7 +29,7 @@ void WaypointPostureController::startRoute(const Pose2D& pose, const std::vector
     at = to;
   }
   leg_ = 0;
-  turning_ = true;
+  turning_ = params_.turn_first;
 }
 
 PathController::RouteStep WaypointPostureController::driveRoute(const Pose2D& pose, double) {
@@ -37,7 +37,7 @@ PathController::RouteStep WaypointPostureController::driveRoute(const Pose2D& po
   // Skip the legs already done (a vertex within the switching tolerance).
   while (leg_ < legs_.size() && distance(pose, legs_[leg_]) < params_.switch_tolerance) {
     ++leg_;
-    turning_ = true;
+    turning_ = params_.turn_first;
   }
   if (leg_ == legs_.size()) {
     step.done = true;

@@ -1,0 +1,40 @@
+// A configuration profile (issue 15: `default`, or `report`, the seed's own) for the tools that run without a
+// ROS master: plan, drive_plan, bench_controllers (and compare_connections through them). They read the YAML
+// files the launch files load into the nodes, in the same order, with the same keys:
+//   planner:     config/planner.yaml, then config/profiles/<name>/planner.yaml
+//   controllers: config/burger.yaml (under robot/), config/controller_common.yaml, config/<node>.yaml
+//                (posture_regulation, io_linearization), then config/profiles/<name>/<node>.yaml
+// Profile `default` has no overlay; any other name needs its folder config/profiles/<name>/.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "tb3_fsr/control/tracking_controller.h"
+#include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/planner.h"
+
+namespace tb3_fsr {
+
+struct Profile {
+  std::string name;
+  std::string planner_name = "birrt";
+  PlannerParams planner;
+  CostmapParams costmap;
+  PathControllerParams posture_common;   // what the posture_regulation node runs with
+  WaypointParams waypoint;
+  PathControllerParams tracking_common;  // what the io_linearization node runs with
+  TrackingParams tracking;
+};
+
+// The source tree's config/ folder.
+std::string defaultConfigDir();
+
+// Throws std::runtime_error naming the file or key for a missing profile, an unreadable file or an invalid value.
+Profile loadProfile(const std::string& name, const std::string& config_dir = defaultConfigDir());
+
+// "posture" or "iofl" with the profile's parameters; throws std::invalid_argument for another name.
+std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller);
+
+}  // namespace tb3_fsr

@@ -1,0 +1,194 @@
+#include "tb3_fsr/tools/profile.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+namespace tb3_fsr {
+
+namespace {
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+YAML::Node load(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+// `over` merged into `base`, map by map (what a second rosparam load into the same namespace does).
+void merge(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[key] && base[key].IsMap())
+      merge(base[key], kv.second);
+    else
+      base[key] = kv.second;
+  }
+}
+
+// A node's parameters: the files in order, later ones over earlier ones; `robot_file` goes under robot/.
+class Params {
+ public:
+  Params(const std::string& label, const std::vector<std::string>& files, const std::string& robot_file = {})
+      : label_(label), root_(YAML::NodeType::Map) {
+    if (!robot_file.empty()) {
+      const YAML::Node robot = load(robot_file)["robot"];
+      if (robot) root_["robot"] = robot;
+    }
+    for (const std::string& f : files) merge(root_, load(f));
+  }
+
+  template <typename T>
+  T get(const std::string& key, const T& fallback) const {
+    // const lookups and reset(): operator[] on a non-const node or Node assignment would modify the tree.
+    YAML::Node n;
+    n.reset(root_);
+    std::size_t start = 0;
+    for (std::size_t slash; (slash = key.find('/', start)) != std::string::npos; start = slash + 1) {
+      const YAML::Node& c = n;
+      n.reset(c[key.substr(start, slash - start)]);
+      if (!n || !n.IsMap()) return fallback;
+    }
+    const YAML::Node& c = n;
+    const YAML::Node leaf = c[key.substr(start)];
+    if (!leaf) return fallback;
+    try {
+      return leaf.as<T>();
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(label_ + ": " + key + " has the wrong type");
+    }
+  }
+  double positive(const std::string& key, double fallback) const {
+    const double v = get(key, fallback);
+    if (!std::isfinite(v) || v <= 0.0) throw std::runtime_error(label_ + ": " + key + " must be finite and > 0");
+    return v;
+  }
+  const std::string& label() const { return label_; }
+
+ private:
+  std::string label_;
+  YAML::Node root_;
+};
+
+PostureGains gains(const Params& p, const std::string& ns, const PostureGains& d) {
+  return {p.positive(ns + "/k1", d.k1), p.positive(ns + "/k2", d.k2), p.positive(ns + "/k3", d.k3)};
+}
+
+// As loadPathControllerParams of the controller nodes.
+PathControllerParams common(const Params& p) {
+  PathControllerParams c;
+  c.final_gains = gains(p, "final_gains", c.final_gains);
+  c.goal.position = p.positive("goal_tolerance/position", c.goal.position);
+  c.goal.heading = p.positive("goal_tolerance/heading_deg", c.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
+  c.turn_gain = p.positive("turn_gain", c.turn_gain);
+  c.turn_tolerance = p.positive("turn_tolerance_deg", c.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
+  c.final_approach_timeout = p.positive("final_approach_timeout", c.final_approach_timeout);
+  c.max_time_gap = p.positive("max_time_gap", c.max_time_gap);
+  c.limits.max_linear = p.positive("robot/max_linear", c.limits.max_linear);
+  c.limits.max_angular = p.positive("robot/max_angular", c.limits.max_angular);
+  c.limits.max_wheel_rim = p.positive("robot/max_wheel_rim", c.limits.max_wheel_rim);
+  c.limits.half_wheel_separation = p.positive("robot/wheel_separation", 2.0 * c.limits.half_wheel_separation) / 2.0;
+  c.accel.max_linear = p.positive("robot/max_linear_accel", c.accel.max_linear);
+  c.accel.max_angular = p.positive("robot/max_angular_accel", c.accel.max_angular);
+  if (const std::string why = validate(c); !why.empty()) throw std::runtime_error(p.label() + ": " + why);
+  return c;
+}
+
+// As the io_linearization node.
+TrackingParams tracking(const Params& p, const PathControllerParams& c) {
+  TrackingParams t;
+  t.gains.k1 = p.get("gains/k1", t.gains.k1);
+  t.gains.k2 = p.get("gains/k2", t.gains.k2);
+  t.gains.b = p.get("gains/b", t.gains.b);
+  const std::string reference = p.get<std::string>("reference", toString(t.reference));
+  if (!parseReferenceKind(reference, t.reference))
+    throw std::runtime_error(p.label() + ": reference must be continuous or polyline (got '" + reference + "')");
+  t.polyline_speed = p.get("polyline_speed", t.polyline_speed);
+  TrajectoryLimits& l = t.trajectory;
+  l.max_speed = p.get("trajectory/max_speed", l.max_speed);
+  l.max_wheel_rim = p.get("trajectory/max_wheel_rim", l.max_wheel_rim);
+  l.max_acceleration = p.get("trajectory/max_acceleration", l.max_acceleration);
+  l.max_turn_rate = p.get("trajectory/max_turn_rate", l.max_turn_rate);
+  l.max_turn_acceleration = p.get("trajectory/max_turn_acceleration", l.max_turn_acceleration);
+  BlendParams& b = t.blend;
+  b.max_deviation = p.get("blend/max_deviation", b.max_deviation);
+  b.min_blend = p.get("blend/min_blend", b.min_blend);
+  b.max_turn = p.get("blend/max_turn_deg", b.max_turn * 180.0 / M_PI) * M_PI / 180.0;
+  b.check_spacing = p.get("blend/check_spacing", b.check_spacing);
+  b.shrink = p.get("blend/shrink", b.shrink);
+  t.switch_distance = p.get("switch_distance", t.switch_distance);
+  t.switch_radius = p.get("switch_radius", t.switch_radius);
+  t.settle_timeout = p.get("settle_timeout", t.settle_timeout);
+  if (const std::string why = validate(t, c.limits, c.accel); !why.empty())
+    throw std::runtime_error(p.label() + ": " + why);
+  return t;
+}
+
+}  // namespace
+
+std::string defaultConfigDir() { return TB3_FSR_CONFIG_DIR; }
+
+Profile loadProfile(const std::string& name, const std::string& dir) {
+  const std::string overlay = dir + "/profiles/" + name;
+  if (name != "default" && !exists(overlay + "/planner.yaml"))
+    throw std::runtime_error("no profile '" + name + "' (" + overlay + "/planner.yaml does not exist)");
+  auto files = [&](const std::string& base, const std::vector<std::string>& own) {
+    std::vector<std::string> out;
+    for (const std::string& f : own) out.push_back(dir + "/" + f);
+    if (name != "default" && exists(overlay + "/" + base)) out.push_back(overlay + "/" + base);
+    return out;
+  };
+  Profile prof;
+  prof.name = name;
+
+  const Params planner("planner (" + name + ")", files("planner.yaml", {"planner.yaml"}));
+  prof.planner_name = planner.get<std::string>("planner", prof.planner_name);
+  PlannerParams& pp = prof.planner;
+  pp.time_budget = planner.get("time_budget", pp.time_budget);
+  pp.shortcut = planner.get("shortcut", pp.shortcut);
+  pp.shortcut_spacing = planner.get("shortcut_spacing", pp.shortcut_spacing);
+  pp.roadmap_link_radius = planner.get("roadmap_link_radius", pp.roadmap_link_radius);
+  pp.anytime_budget = planner.get("anytime_budget", pp.anytime_budget);
+  pp.ompl_range = planner.get("ompl_range", pp.ompl_range);
+  pp.birrt.tree_size = planner.get("tree_size", pp.birrt.tree_size);
+  pp.birrt.step = planner.get("step", pp.birrt.step);
+  pp.birrt.max_connect_edge = planner.get("max_connect_edge", pp.birrt.max_connect_edge);
+  pp.birrt.connections = planner.get("connections", pp.birrt.connections);
+  pp.birrt.seed = planner.get<uint64_t>("seed", pp.birrt.seed);
+  if (const std::string why = invalidParams(pp); !why.empty()) throw std::runtime_error(planner.label() + ": " + why);
+  CostmapParams& cp = prof.costmap;
+  cp.inflation_radius = planner.get("inflation_radius", cp.inflation_radius);
+  cp.footprint_radius = planner.get("footprint_radius", cp.footprint_radius);
+  cp.allow_unknown = planner.get("allow_unknown", cp.allow_unknown);
+
+  const std::string burger = dir + "/burger.yaml";
+  const Params posture("posture_regulation (" + name + ")",
+                       files("posture_regulation.yaml", {"controller_common.yaml", "posture_regulation.yaml"}),
+                       burger);
+  prof.posture_common = common(posture);
+  prof.waypoint.gains = gains(posture, "gains", prof.waypoint.gains);
+  prof.waypoint.switch_tolerance = posture.get("switch_tolerance", prof.waypoint.switch_tolerance);
+  prof.waypoint.turn_first = posture.get("turn_first", prof.waypoint.turn_first);
+  if (const std::string why = validate(prof.waypoint); !why.empty())
+    throw std::runtime_error(posture.label() + ": " + why);
+
+  const Params iofl("io_linearization (" + name + ")",
+                    files("io_linearization.yaml", {"controller_common.yaml", "io_linearization.yaml"}), burger);
+  prof.tracking_common = common(iofl);
+  prof.tracking = tracking(iofl, prof.tracking_common);
+  return prof;
+}
+
+std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller) {
+  if (controller == "posture")
+    return std::make_unique<WaypointPostureController>(profile.posture_common, profile.waypoint);
+  if (controller == "iofl") return std::make_unique<IoLinearizationController>(profile.tracking_common, profile.tracking);
+  throw std::invalid_argument("unknown controller '" + controller + "' (posture | iofl)");
+}
+
+}  // namespace tb3_fsr
