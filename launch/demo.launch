@@ -1,8 +1,13 @@
 <launch>
   <!-- The mission, headless by default: simulator on the bookstore world, map server with the bookstore map,
        planner, one controller, the goal sent once the planner has the map, and a bag of the run.
-       roslaunch launch/demo.launch controller:=iofl rviz:=true goal_x:=... -->
+       roslaunch launch/demo.launch controller:=iofl rviz:=true goal_x:=...
+       profile:=report runs the seed's configuration (config/profiles/report) on the seed's mission, from
+       (-6, 6, 0) to (0, 0, 0); on the seed's gmapping map with
+         world:=$PWD/../shared/maps/bookstore_gmapping.yaml map_file:=$PWD/../shared/maps/bookstore_gmapping.yaml -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
+  <arg name="profile" default="default" doc="default | report (the seed's planner and controllers)"/>
+  <arg name="controller_node" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
   <arg name="rviz" default="false"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/navigation.rviz"/>
   <arg name="bag" default="$(dirname)/../results/demo/mission.bag" doc="absolute path of the recorded bag"/>
@@ -10,13 +15,15 @@
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="rate" default="10.0"
        doc="real-time factor: simulated seconds per wall second (0: lockstep with the controller, as fast as the CPU allows)"/>
-  <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one. -->
-  <arg name="start_x" default="-6.5"/>
-  <arg name="start_y" default="6.3"/>
+  <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one; the seed's mission in
+       profile report. -->
+  <arg name="report" value="$(eval profile == 'report')"/>
+  <arg name="start_x" default="$(eval -6.0 if report else -6.5)"/>
+  <arg name="start_y" default="$(eval 6.0 if report else 6.3)"/>
   <arg name="start_yaw" default="0.0"/>
-  <arg name="goal_x" default="6.3"/>
-  <arg name="goal_y" default="-6.3"/>
-  <arg name="goal_yaw" default="1.5708"/>
+  <arg name="goal_x" default="$(eval 0.0 if report else 6.3)"/>
+  <arg name="goal_y" default="$(eval 0.0 if report else -6.3)"/>
+  <arg name="goal_yaw" default="$(eval 0.0 if report else 1.5708)"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
@@ -32,7 +39,8 @@
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="localizer" value="false"/>
-    <arg name="profile" value="sim"/>
+    <arg name="profile" value="$(arg profile)"/>
+    <arg name="tolerance" value="sim"/>
   </include>
 
   <include file="$(find tb3_sim2d)/launch/sim2d.launch">
@@ -41,8 +49,7 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="lockstep_nodes"
-         value="$(eval ['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]])"/>
+    <arg name="lockstep_nodes" value="$(eval ['/' + controller_node])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -55,9 +62,21 @@
     <param if="$(arg record)" name="recorder" value="/recorder"/>
   </node>
 
+  <!-- What ran, in the bag (latched /run_info): the profile, the mission and every planner and controller
+       parameter in effect; analyze_bag copies it into metrics.json. -->
+  <node if="$(arg record)" pkg="tb3_fsr" type="run_info" name="run_info">
+    <param name="profile" value="$(arg profile)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="map_file" value="$(arg map_file)"/>
+    <rosparam param="start" subst_value="true">[$(arg start_x), $(arg start_y), $(arg start_yaw)]</rosparam>
+    <rosparam param="goal" subst_value="true">[$(arg goal_x), $(arg goal_y), $(arg goal_yaw)]</rosparam>
+    <rosparam param="nodes" subst_value="true">[/planner, /$(arg controller_node)]</rosparam>
+  </node>
+
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
-              /planner/markers /planner/status /controller/reference /controller/status /collision"/>
+              /planner/markers /planner/status /controller/reference /controller/status /collision /run_info"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

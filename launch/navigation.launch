@@ -7,7 +7,8 @@
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
-  <arg name="profile" default="real_robot" doc="controller tolerances: real_robot | sim"/>
+  <arg name="profile" default="default" doc="default | report (the seed's configuration, config/profiles/report)"/>
+  <arg name="tolerance" default="real_robot" doc="controller goal tolerances: real_robot | sim"/>
   <arg name="localizer" default="true" doc="publish map->odom from /initialpose (false when a simulator does)"/>
   <arg name="initial_x" default="0.0" doc="map->odom before the first /initialpose"/>
   <arg name="initial_y" default="0.0"/>
@@ -18,6 +19,7 @@
   <node pkg="tb3_fsr" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
 
   <include file="$(find tb3_fsr)/launch/planner.launch">
+    <arg name="profile" value="$(arg profile)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
@@ -25,6 +27,7 @@
   <include file="$(find tb3_fsr)/launch/controller.launch">
     <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="tolerance" value="$(arg tolerance)"/>
     <arg name="output" value="log"/>
   </include>
 

@@ -7,6 +7,7 @@ catkin_install_python(PROGRAMS
   scripts/map_odom_publisher
   scripts/mission_markers
   scripts/mission_runner
+  scripts/run_info
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Closed-loop time to goal of planned paths (compare_connections), on the controllers' core.

@@ -21,7 +21,7 @@ target_link_libraries(tb3_fsr_ompl tb3_fsr_planning ${OMPL_LIBRARIES})
 
 add_executable(tb3_fsr_plan src/tools/plan.cpp)
 set_target_properties(tb3_fsr_plan PROPERTIES OUTPUT_NAME plan)
-target_link_libraries(tb3_fsr_plan tb3_fsr_ompl tb3_fsr_common)
+target_link_libraries(tb3_fsr_plan tb3_fsr_ompl tb3_fsr_tools)
 
 # --- Benchmark (run by `./run bench`, never by the tests); tb3_fsr_tools: the reference planner, random maps.
 add_executable(bench_planner src/tools/bench_planner.cpp)

@@ -12,3 +12,8 @@ target_compile_definitions(tb3_fsr_tools PRIVATE TB3_FSR_CONFIG_DIR="${CMAKE_CUR
 install(TARGETS tb3_fsr_tools
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_tools test/test_profile.cpp)
+  target_link_libraries(test_tools tb3_fsr_tools GTest::gtest_main)
+endif()

@@ -1,9 +1,12 @@
 <launch>
   <!-- One controller node: controller:=posture_regulation or io_linearization. It listens on /plan, reads tf
        map -> base_footprint and /odom, drives /cmd_vel, publishes /controller/reference and /controller/status.
-       profile:=real_robot loads the real robot's tolerances. -->
+       Parameters in load order: burger.yaml, controller_common.yaml, the controller's own file, the profile's
+       overlay (profile:=report: config/profiles/report/, the seed's configuration; default: none), and the
+       real robot's tolerances (tolerance:=real_robot). -->
   <arg name="controller" default="io_linearization"/>
-  <arg name="profile" default="sim"/>
+  <arg name="profile" default="default" doc="default | report"/>
+  <arg name="tolerance" default="sim" doc="sim | real_robot"/>
   <arg name="output" default="screen"/>
   <arg name="required" default="false"/>
 
@@ -12,7 +15,9 @@
     <rosparam command="load" file="$(find tb3_fsr)/config/burger.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/controller_common.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/$(arg controller).yaml"/>
-    <rosparam if="$(eval profile == 'real_robot')" command="load"
+    <rosparam if="$(eval profile != 'default')" command="load"
+              file="$(find tb3_fsr)/config/profiles/$(arg profile)/$(arg controller).yaml"/>
+    <rosparam if="$(eval tolerance == 'real_robot')" command="load"
               file="$(find tb3_fsr)/config/controller_real_robot.yaml"/>
   </node>
 </launch>

@@ -442,6 +442,14 @@ TEST(ContinuousReference, NoStopWithinTheTimeTargetAndOneCentimetre) {
   }
 }
 
+TEST(ContinuousReference, ADeadEndIsNotAStall) {
+  // A tree's dead end (unshortcut BiRRT): out 3 m, a cusp, and back 3 m just beside the way out. The progress
+  // test follows the robot along the route; snapped to the way out the length left would grow for 14 s.
+  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {3.0, 0.0}, {0.0, 0.15}}, 0.0, M_PI);
+  IoLinearizationController c(PathControllerParams{}, TrackingParams{});
+  expectGoalReached(runClosedLoop(c, plan, plan.front(), kDt, 120.0), kTrackingCrossTrack);
+}
+
 TEST(ContinuousReference, StaysInTheFreeCellsOfTheCostmap) {
   // The L path with an obstacle just inside its corner (free from both segments, 0.2 m inflation): with the
   // costmap's check the blend shrinks and the robot's axle never enters the inflation.

@@ -49,3 +49,24 @@ TEST(Path, TargetsRouteAndDistance) {
   EXPECT_NEAR(remainingLength({1.0, 2.0}, route), 0.0, 1e-12);   // past the end
   EXPECT_EQ(remainingLength({5.0, 5.0}, {{0.0, 0.0}}), 0.0);
 }
+
+TEST(PlanConventions, RemainingLengthFollowsARouteThatDoublesBack) {
+  // Out to (2, 0) and back just above: on the way back the nearest point of the whole route is on the way out.
+  const std::vector<Point2D> route{{0.0, 0.0}, {2.0, 0.0}, {0.0, 0.1}};
+  const double back = std::hypot(2.0, 0.1);
+  EXPECT_NEAR(remainingLength({1.0, 0.02}, route), 1.0 + back, 1e-9);  // snapped to the way out
+  std::size_t segment = 0;
+  double last = 1e9;
+  for (double x = 0.0; x <= 2.0 + 1e-9; x += 0.05) {  // out, on the leg
+    const double left = remainingLength({x, 0.0}, route, segment);
+    EXPECT_LT(left, last) << x;
+    last = left;
+  }
+  for (double x = 2.0; x >= -1e-9; x -= 0.05) {  // back, a fifth of the way towards the way out
+    const double left = remainingLength({x, 0.8 * 0.05 * (2.0 - x)}, route, segment);
+    EXPECT_LE(left, last + 1e-9) << x;
+    last = left;
+  }
+  EXPECT_EQ(segment, 1u);
+  EXPECT_LT(last, 0.02);
+}

@@ -7,12 +7,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import rosbag
+import yaml
 
 from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
-            "/planner/status", "/controller/reference", "/controller/status", "/collision")
+            "/planner/status", "/controller/reference", "/controller/status", "/collision", "/run_info")
 
 
 def _stamp(msg, t):
@@ -42,6 +43,7 @@ class BagRecord:
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
     ground_truth_twist: np.ndarray = None  # rows (t, v, omega): the velocity the simulated robot had
     collision: np.ndarray = None      # rows (t, 0|1)
+    run_info: dict = None             # the last /run_info (profile, mission, parameters), None without one
     start_time: float = None
     end_time: float = None
 
@@ -86,6 +88,9 @@ def read_bag(path):
                 rec.controller_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/reference":
                 rec.reference.append((_stamp(msg, t), msg))
+            elif topic == "/run_info":
+                info = yaml.safe_load(msg.data)
+                rec.run_info = info if isinstance(info, dict) else None
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
     rec.ground_truth_twist = np.array([(t, m.twist.twist.linear.x, m.twist.twist.angular.z) for t, m in gt],

@@ -1,22 +1,29 @@
-"""Statistics, table and figure of the single- versus multiple-connection comparison (compare_connections)."""
+"""Statistics, tables and figure of the connection study (compare_connections): the BiRRT with K connections
+and a roadmap link radius R, over many seeds, against the seed's single connection on its bare roadmap."""
 from dataclasses import dataclass, field
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
-from tb3_fsr.map_file import load_map  # noqa: E402
-from tb3_fsr.run_plots import draw_map, known_extent  # noqa: E402
+from tb3_fsr import plot_style
+from tb3_fsr.map_file import load_map
+from tb3_fsr.plot_style import plt
+from tb3_fsr.run_plots import draw_map, known_extent
+
+CONTROLLERS = ("posture", "iofl")
 
 
 @dataclass
 class ConnectionSet:
     connections: int
+    link_radius: float
     seeds: list
     results: list          # plan CLI JSON objects, one per seed
     ok: list               # [(seed, result)] that planned
-    drives: list = field(default_factory=list)  # drive_plan JSON objects, one per ok result
+    drives: dict = field(default_factory=dict)  # controller -> drive_plan JSON objects, one per ok result
+
+    @property
+    def label(self):
+        return "K=%d, R=%g m" % (self.connections, self.link_radius)
 
     def lengths(self):
         return np.array([r["length"] for _, r in self.ok], dtype=float)
@@ -24,104 +31,130 @@ class ConnectionSet:
     def planning_ms(self):
         return np.array([r["time_ms"] for _, r in self.ok], dtype=float)
 
-    def times(self):
+    def times(self, controller):
         """Time to goal of every path the controller drove to the goal."""
-        return np.array([d["time"] for d in self.drives if d.get("reached")], dtype=float)
+        return np.array([d["time"] for d in self.drives.get(controller, []) if d.get("reached")], dtype=float)
 
-    def reached(self):
-        return sum(1 for d in self.drives if d.get("reached"))
+    def reached(self, controller):
+        return sum(1 for d in self.drives.get(controller, []) if d.get("reached"))
 
     def as_dict(self):
-        return {"connections": self.connections, "seeds": self.seeds, "plans": self.results,
-                "drives": self.drives}
+        return {"connections": self.connections, "link_radius": self.link_radius, "seeds": self.seeds,
+                "plans": self.results, "drives": self.drives}
 
 
-def _stats(values):
+def stats(values):
     if not len(values):
         return None
     return {"mean": float(np.mean(values)), "std": float(np.std(values)), "median": float(np.median(values)),
             "min": float(np.min(values)), "max": float(np.max(values))}
 
 
-ROWS = (("path length [m]", "lengths", "%.2f"), ("time to goal [s]", "times", "%.1f"),
-        ("planning time [ms]", "planning_ms", "%.1f"))
+def _cell(values, fmt):
+    st = stats(values)
+    return "-" if st is None else ("%s +/- %s (%s .. %s)" % tuple(fmt % st[k] for k in ("mean", "std", "min", "max")))
+
+
+def paired(reference, other):
+    """Per seed (same seed: same trees up to the first connection): (shorter, equal, longer, mean saving m)."""
+    a = {seed: r for seed, r in reference.ok}
+    b = {seed: r for seed, r in other.ok}
+    common = [s for s in reference.seeds if s in a and s in b]
+    saved = np.array([a[s]["length"] - b[s]["length"] for s in common], dtype=float)
+    if not len(saved):
+        return None
+    return (int(np.sum(saved > 1e-6)), int(np.sum(np.abs(saved) <= 1e-6)), int(np.sum(saved < -1e-6)),
+            float(np.mean(saved)))
+
+
+HEAD = ["setting", "planned", "path length [m]", "planning time [ms]", "time to goal, posture [s]",
+        "time to goal, iofl [s]", "vs K=1, R=0: shorter / equal / longer, mean saving"]
 
 
 def _rows(sets):
     rows = []
-    for label, getter, fmt in ROWS:
-        for s in sets:
-            st = _stats(getattr(s, getter)())
-            cells = [fmt % st[k] for k in ("mean", "std", "median", "min", "max")] if st else ["-"] * 5
-            rows.append([label, str(s.connections)] + cells)
+    for s in sets:
+        p = paired(sets[0], s) if s is not sets[0] else None
+        rows.append([s.label, "%d/%d" % (len(s.ok), len(s.seeds)), _cell(s.lengths(), "%.2f"),
+                     _cell(s.planning_ms(), "%.2f")]
+                    + ["%s, %d reached" % (_cell(s.times(c), "%.1f"), s.reached(c)) for c in CONTROLLERS]
+                    + ["-" if p is None else "%d / %d / %d, %.2f m" % p])
     return rows
-
-
-HEAD = ["quantity", "connections", "mean", "std", "median", "min", "max"]
-
-
-def paired(sets):
-    """Per seed (same seed, same trees up to the first connection): how the K-connection path compares."""
-    single, multi = sets[0], sets[-1]
-    a = {seed: r for seed, r in single.ok}
-    b = {seed: r for seed, r in multi.ok}
-    common = [s for s in single.seeds if s in a and s in b]
-    saved = np.array([a[s]["length"] - b[s]["length"] for s in common], dtype=float)
-    if not len(saved):
-        return "no seed planned with both settings"
-    return ("paired by seed: %d connections shorter in %d of %d seeds, equal in %d; saving %.2f m on average, "
-            "%.2f m at most" % (multi.connections, int(np.sum(saved > 1e-6)), len(common),
-                                int(np.sum(np.abs(saved) <= 1e-6)), float(np.mean(saved)), float(np.max(saved))))
 
 
 def table_text(sets):
     rows = [HEAD] + _rows(sets)
     w = [max(len(r[c]) for r in rows) for c in range(len(HEAD))]
-    lines = ["  ".join(c.rjust(wi) for c, wi in zip(r, w)) for r in rows]
+    lines = ["  ".join(c.ljust(wi) for c, wi in zip(r, w)) for r in rows]
     lines.insert(1, "  ".join("-" * wi for wi in w))
-    counts = ", ".join("%d connection(s): %d/%d planned, %d/%d driven to the goal" % (
-        s.connections, len(s.ok), len(s.seeds), s.reached(), len(s.ok)) for s in sets)
-    return "\n".join(lines + [counts, paired(sets)])
+    return "\n".join(lines)
 
 
 def table_markdown(sets, args):
-    lines = ["Query (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f), seeds %d..%d, %s controller, shortcutting %s."
-             % (tuple(args.start) + tuple(args.goal) + (sets[0].seeds[0], sets[0].seeds[-1], args.controller,
-                                                         "on" if args.shortcut else "off (as in the seed)")),
-             "", "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
+    """The whole study as markdown: what was run (command, query, parameters), the table, the figure."""
+    radii = sorted({s.link_radius for s in sets})
+    lines = [
+        "# Single versus multiple connection, with and without roadmap links",
+        "",
+        "Generated by `%s` (do not edit by hand; rerun it)." % " ".join(["compare_connections"] + args.argv),
+        "",
+        "What was run, exactly:",
+        "",
+        "- query (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f) on `%s`, seeds %d..%d (%d per setting);"
+        % (tuple(args.start) + tuple(args.goal) + (args.map_label, sets[0].seeds[0], sets[0].seeds[-1],
+                                                   len(sets[0].seeds))),
+        "- planner: the `plan` CLI with profile `%s` (BiRRT, trees of %s nodes, %s m edges, A*), shortcutting %s;"
+        % (args.profile, args.planner.get("tree_size"), args.planner.get("step"),
+           "on" if args.shortcut else "off (as in the seed)"),
+        "- every K in %s with every roadmap link radius R in %s m: K is the number of connections of the trees"
+        " before the search (1: the seed's single connection); R = 0 is the seed's roadmap (the two trees and"
+        " their connection edges only), R > 0 also joins any two tree nodes closer than R (checked by A* when"
+        " it uses them), so that A* can leave a branch, and can join the trees even without a connection;"
+        % (sorted({s.connections for s in sets}), radii),
+        "- time to goal: each planned path driven in closed loop by `drive_plan` (the controller core, unicycle"
+        " model, Burger velocity and acceleration limits, 100 Hz) with profile `%s`'s posture regulation and"
+        " I/O linearization, from the start pose to the goal pose within 5 mm and 1 deg;" % args.profile,
+        "- values are mean +/- std (min .. max) over the seeds that planned; the last column compares each"
+        " setting with K=1, R=0 seed by seed (the same seed grows the same trees up to the first connection).",
+        "",
+        "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
     lines += ["| " + " | ".join(r) + " |" for r in _rows(sets)]
-    lines += [""] + ["%d connection(s): %d/%d seeds planned, %d driven to the goal." % (
-        s.connections, len(s.ok), len(s.seeds), s.reached()) for s in sets] + [paired(sets) + "."]
-    return "\n".join(lines) + "\n"
+    lines += ["", "![paths of every setting](connections.png)", ""]
+    return "\n".join(lines)
 
 
 def plot_comparison(map_yaml, sets, args, path):
+    plot_style.style()
     grid = load_map(map_yaml)  # the core's loader, through dump_map
     cells, origin = grid.cells.astype(np.int16), grid.origin[:2]
     x0, x1, y0, y1 = known_extent(cells, grid.resolution, origin)
-    fig, axes = plt.subplots(1, len(sets), figsize=(6.5 * len(sets), 6.8))
-    colors = ("tab:red", "tab:blue")
-    for ax, s, color in zip(axes, sets, colors):
+    ks = sorted({s.connections for s in sets})
+    radii = sorted({s.link_radius for s in sets})
+    fig, axes = plt.subplots(len(radii), len(ks), figsize=(4.2 * len(ks), 4.4 * len(radii)), squeeze=False)
+    for s in sets:
+        ax = axes[radii.index(s.link_radius)][ks.index(s.connections)]
         draw_map(ax, cells, grid.resolution, origin)
         for _, r in s.ok:
             p = np.array(r["path"], dtype=float)
-            ax.plot(p[:, 0], p[:, 1], color=color, alpha=0.35, linewidth=1.1)
-        ax.plot(*args.start[:2], "o", color="tab:green", markersize=8, label="start")
-        ax.plot(*args.goal[:2], "*", color="gold", markeredgecolor="k", markersize=13, label="goal")
-        L, T = _stats(s.lengths()), _stats(s.times())
-        title = "%d connection%s: %d paths" % (s.connections, "" if s.connections == 1 else "s", len(s.ok))
+            ax.plot(p[:, 0], p[:, 1], color=plot_style.DESIRED, alpha=0.3, linewidth=1.0)
+        ax.plot(*args.start[:2], "o", color="tab:green", markersize=7, label="start")
+        ax.plot(*args.goal[:2], "*", color="gold", markeredgecolor="k", markersize=12, label="goal")
+        L, T = stats(s.lengths()), stats(s.times("iofl"))
+        title = "%s: %d/%d paths" % (s.label, len(s.ok), len(s.seeds))
         if L:
             title += "\nlength %.2f +/- %.2f m" % (L["mean"], L["std"])
         if T:
-            title += ", time to goal %.1f +/- %.1f s" % (T["mean"], T["std"])
-        ax.set_title(title, fontsize=10)
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
+            title += ", iofl %.1f +/- %.1f s" % (T["mean"], T["std"])
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("x [m] (map)")
+        ax.set_ylabel("y [m] (map)")
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal")
-        ax.legend(loc="lower left", fontsize=8)
-    fig.suptitle("BiRRT + A*: single versus multiple connection (%d seeds)" % len(sets[0].seeds))
+        ax.grid(False)
+    plot_style.legend_above(axes[0][0])
+    fig.suptitle("BiRRT + A*: K connections, roadmap link radius R (%d seeds, profile %s)"
+                 % (len(sets[0].seeds), args.profile))
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path)
     plt.close(fig)

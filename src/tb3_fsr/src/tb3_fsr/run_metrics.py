@@ -11,7 +11,14 @@ from tb3_fsr.planar import normalize_angle
 
 GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4
+FINAL_APPROACH = 2
 IDLE = 0
+TRACKING_CONTROLLER = "iofl"
+# A stop (issue 15): at least STOP_TIME s with the true |v| below STOP_SPEED, counted from the first
+# |v| >= MOVING_SPEED until the final approach.
+STOP_SPEED = 0.02      # m/s
+STOP_TIME = 0.2        # s
+MOVING_SPEED = 0.05    # m/s
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
 
 
@@ -50,6 +57,9 @@ class Run:
             self.arrival = rec.start_time
         self.reached_at = next((t for t, s in self.status if s.state == GOAL_REACHED), None)
         self.failed = next((s for t, s in self.status if s.state == FAILED), None)
+        # When tracking ended: the final approach began, or the plan ended without one.
+        self.tracking_end = next((t for t, s in self.status if s.state in (FINAL_APPROACH, GOAL_REACHED, FAILED)),
+                                 None)
 
     def controller(self):
         for _, s in reversed(self.status or self.rec.controller_status):
@@ -86,11 +96,49 @@ def max_rates(rows):
     return float(rates[:, 0].max()), float(rates[:, 1].max())
 
 
+def count_stops(twist, start, end):
+    """Stops in rows (t, v, omega) from start to end (None: the last sample): intervals of >= STOP_TIME s with
+    |v| < STOP_SPEED after the first |v| >= MOVING_SPEED; one still open at the end counts when it has lasted
+    that long by then (a robot standing still before its final approach). None without samples."""
+    rows = twist[(twist[:, 0] >= start) & ((twist[:, 0] <= end) if end is not None else True)]
+    if not len(rows):
+        return None
+    moving = np.nonzero(np.abs(rows[:, 1]) >= MOVING_SPEED)[0]
+    if not len(moving):
+        return 0
+    stops, since = 0, None
+    for t, v in rows[moving[0]:, :2]:
+        if abs(v) < STOP_SPEED:
+            since = t if since is None else since
+        else:
+            if since is not None and t - since >= STOP_TIME - 1e-9:
+                stops += 1
+            since = None
+    last = rows[-1, 0] if end is None else end
+    if since is not None and last - since >= STOP_TIME - 1e-9:
+        stops += 1
+    return stops
+
+
+def max_b_error(run):
+    """Largest |y - y_d| of the tracking controller while it tracked (None for the posture controller)."""
+    if run.controller() != TRACKING_CONTROLLER:
+        return None
+    end = run.tracking_end if run.tracking_end is not None else float("inf")
+    errors = [r.b_error for t, r in run.rec.reference if run.arrival - 1e-9 <= t < end]
+    return float(max(errors)) if errors else None
+
+
 def compute_metrics(rec, burger, wall_time_s=None):
     """Flat dict of the run's metrics (see module docstring)."""
     run = Run(rec)
     status = run.planner_status()
     m = {"bag": rec.path, "controller": run.controller()}
+    # What ran (/run_info): the profile, the mission and the planner's and controller's parameters.
+    info = rec.run_info or {}
+    m["profile"] = info.get("profile")
+    m["mission"] = {k: info.get(k) for k in ("start", "goal", "world", "map_file")} if info else None
+    m["parameters"] = info.get("parameters")
     m["goal_reached"] = run.reached_at is not None
     m["failure"] = run.failed.message if run.failed is not None else None
     m["planner"] = status.planner if status is not None else None
@@ -103,6 +151,10 @@ def compute_metrics(rec, burger, wall_time_s=None):
     m["time_to_goal_s"] = run.reached_at - run.arrival if run.reached_at is not None else None
     bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
     m["lower_bound_time_s"] = float(bounds[0]) if bounds else None
+    # The plan's length at the top speed, and the time to goal against it (issue 15's target: <= 1.10).
+    m["length_time_s"] = m["path_length_m"] / burger.max_linear if m["path_length_m"] else None
+    m["time_over_length_time"] = (m["time_to_goal_s"] / m["length_time_s"]
+                                  if m["time_to_goal_s"] is not None and m["length_time_s"] else None)
 
     gt = rec.ground_truth
     if run.plan is not None and len(gt):
@@ -133,6 +185,11 @@ def compute_metrics(rec, burger, wall_time_s=None):
                    dtype=float).reshape(-1, 3)
     m["max_linear_accel_cmd"], m["max_angular_accel_cmd"] = max_rates(cmd)
 
+    # Stops of the robot (truth) while it tracked, and the tracking controller's largest B error.
+    m["stops"] = (count_stops(rec.ground_truth_twist, run.arrival, run.tracking_end)
+                  if len(rec.ground_truth_twist) and run.plan is not None else None)
+    m["max_b_error_m"] = max_b_error(run)
+
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
     m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
@@ -141,9 +198,11 @@ def compute_metrics(rec, burger, wall_time_s=None):
 
 
 # Columns of the summary table: (field, heading, format).
-SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
+SUMMARY = (("profile", "profile", "%s"), ("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
            ("path_length_m", "path m", "%.2f"), ("planning_time_ms", "plan ms", "%.1f"),
            ("time_to_goal_s", "time s", "%.1f"), ("lower_bound_time_s", "bound s", "%.1f"),
+           ("time_over_length_time", "t/(L/vmax)", "%.3f"), ("stops", "stops", "%d"),
+           ("max_b_error_m", "B err mm", None),
            ("final_position_error_m", "err mm", None), ("final_heading_error_rad", "err deg", None),
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
            ("max_wheel_speed", "wheel max", "%.4f"), ("max_linear_accel", "acc max", "%.2f"),
@@ -155,7 +214,7 @@ def _cell(m, key, fmt):
     value = m.get(key)
     if value is None:
         return "-"
-    if key == "final_position_error_m":
+    if key in ("final_position_error_m", "max_b_error_m"):
         return "%.2f" % (1000.0 * value)
     if key == "final_heading_error_rad":
         return "%.3f" % math.degrees(value)

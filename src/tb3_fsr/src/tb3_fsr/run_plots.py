@@ -1,22 +1,28 @@
-"""The seed's chapter-4 figures for one run, and the top view of the mission (matplotlib, Agg).
+"""The seed's chapter-4 figures for one run, and the top view of the mission (plot_style: one style).
 
-fig_x / fig_y: x and x_d, y and y_d against time (seed figs. 4.1/4.2, 4.5/4.6; for the tracking controller
-also point B and its reference y_d(t)); fig_error: Cartesian error (4.3), plus the B-point error (4.7) for
-the tracking controller; fig_velocity: v and omega with the limits drawn (4.4/4.8); top_view: map, costmap,
-both trees, planned path and driven trajectory."""
+fig_x / fig_y: x and x_d, y and y_d against time, with the error x - x_d in a panel below (seed figs. 4.1/4.2
+for posture regulation, 4.5/4.6 for the tracking controller, which also draws point B's y1 and its reference
+y1,d); fig_error: the Cartesian error |p - p_d| to the node driven to (4.3), or for the tracking controller the
+seed's fig. 4.7: |p - y_d| in red (the offset b, removed by the final posture regulation) and |y - y_d| in blue,
+on a linear and a logarithmic scale; fig_velocity: v, omega and the wheel rim speed with their limits (4.4/4.8);
+top_view: map, costmap, both trees, planned path and driven trajectory. A dotted line marks the switch to the
+final approach."""
 import os
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.collections import LineCollection  # noqa: E402
+import numpy as np
+from matplotlib.collections import LineCollection
 
-from tb3_fsr.orientation import yaw_of  # noqa: E402
-from tb3_fsr.run_metrics import Run  # noqa: E402
+from tb3_fsr import plot_style
+from tb3_fsr.orientation import yaw_of
+from tb3_fsr.plot_style import plt
+from tb3_fsr.run_metrics import Run
 
 FIGURES = ("fig_x", "fig_y", "fig_error", "fig_velocity", "top_view")
 TRACKING = "iofl"
+# The seed's figure numbers: (posture regulation, I/O linearization).
+SEED_FIGURE = {"fig_x": ("4.1", "4.5"), "fig_y": ("4.2", "4.6"), "fig_error": ("4.3", "4.7"),
+               "fig_velocity": ("4.4", "4.8")}
+TIME_LABEL = "time since the plan arrived [s]"
 
 
 def _reference_arrays(run):
@@ -26,65 +32,102 @@ def _reference_arrays(run):
     return np.array(rows, dtype=float).reshape(-1, 11)
 
 
-def _title(run, what):
-    return "%s (%s)" % (what, run.controller() or "unknown controller")
+def _profile(run):
+    return (run.rec.run_info or {}).get("profile") or "unknown profile"
 
 
-def _save(fig, out_dir, name, formats):
-    paths = []
-    for ext in formats:
-        p = os.path.join(out_dir, "%s.%s" % (name, ext))
-        fig.savefig(p, dpi=110, bbox_inches="tight")
-        paths.append(p)
-    plt.close(fig)
-    return paths
+def _title(run, name, what):
+    controller = run.controller() or "unknown controller"
+    number = SEED_FIGURE.get(name, ("", ""))[1 if controller == TRACKING else 0]
+    prefix = "Fig. %s: " % number if number else ""
+    return "%s%s (%s, profile %s)" % (prefix, what, controller, _profile(run))
 
 
-def _coordinate_figure(run, ref, axis, symbol):
-    fig, ax = plt.subplots(figsize=(7, 3.6))
+def _mark_switch(run, axes):
+    """A dotted vertical line where tracking ended (the final approach began)."""
+    if run.tracking_end is None:
+        return
+    for ax in axes:
+        ax.axvline(run.tracking_end - run.arrival, color=plot_style.LIMIT, linestyle=":", linewidth=1.0,
+                   label="final approach" if ax is axes[0] else None)
+
+
+def _coordinate_figure(run, ref, axis):
+    plot_style.style()
+    fig, (ax, err) = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     i = 1 if axis == "x" else 2
-    ax.plot(ref[:, 0], ref[:, i], label=symbol, color="tab:blue")
-    ax.step(ref[:, 0], ref[:, i + 2], where="post", label=symbol + "_d", color="tab:red", linestyle="--")
-    if run.controller() == TRACKING:
-        ax.plot(ref[:, 0], ref[:, i + 4], label="y%d (point B)" % i, color="tab:green", linewidth=0.9)
-        ax.plot(ref[:, 0], ref[:, i + 6], label="y%d,d (reference)" % i, color="tab:orange",
-                linewidth=0.9, linestyle=":")
-    ax.set_xlabel("time since the plan arrived [s]")
-    ax.set_ylabel("%s [m]" % symbol)
-    ax.set_title(_title(run, "Evolution of %s and %s_d" % (symbol, symbol)))
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    k = i
+    tracking = run.controller() == TRACKING
+    ax.plot(ref[:, 0], ref[:, i], color=plot_style.ACTUAL, label="%s (axle)" % axis)
+    ax.step(ref[:, 0], ref[:, i + 2], where="post", color=plot_style.DESIRED, linestyle="--",
+            label="%s_d" % axis)
+    err.plot(ref[:, 0], 1000.0 * (ref[:, i] - ref[:, i + 2]), color=plot_style.ACTUAL,
+             label="%s - %s_d" % (axis, axis))
+    if tracking:
+        ax.plot(ref[:, 0], ref[:, i + 4], color=plot_style.B_POINT, linewidth=0.9, label="y%d (point B)" % k)
+        ax.plot(ref[:, 0], ref[:, i + 6], color=plot_style.B_REFERENCE, linewidth=0.9, linestyle=":",
+                label="y%d,d (reference)" % k)
+        err.plot(ref[:, 0], 1000.0 * (ref[:, i + 4] - ref[:, i + 6]), color=plot_style.B_POINT,
+                 label="y%d - y%d,d" % (k, k))
+    _mark_switch(run, (ax, err))
+    ax.set_ylabel("%s [m] (map)" % axis)
+    err.set_ylabel("error [mm]")
+    err.set_xlabel(TIME_LABEL)
+    ax.set_title(_title(run, "fig_" + axis, "evolution of %s and %s_d" % (axis, axis)), pad=22)
+    plot_style.legend_above(ax)
+    plot_style.legend_above(err)
+    fig.tight_layout()
     return fig
 
 
 def _error_figure(run, ref):
-    fig, ax = plt.subplots(figsize=(7, 3.6))
-    if run.controller() == TRACKING:
-        ax.plot(ref[:, 0], ref[:, 10], color="tab:blue", linewidth=0.8, label="B-point error |y - y_d|")
-    ax.plot(ref[:, 0], ref[:, 9], color="tab:red", linewidth=1.0, label="Cartesian error |p - p_d|")
-    ax.set_xlabel("time since the plan arrived [s]")
-    ax.set_ylabel("error [m]")
-    ax.set_title(_title(run, "Cartesian error"))
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    plot_style.style()
+    fig, (lin, log) = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+    tracking = run.controller() == TRACKING
+    if tracking:
+        # The seed's definition: the axle against y_d (the offset b while tracking), and B against y_d.
+        p_yd = np.hypot(ref[:, 1] - ref[:, 7], ref[:, 2] - ref[:, 8])
+        curves = ((p_yd, plot_style.DESIRED, "|p - y_d| (axle to B's reference)"),
+                  (ref[:, 10], plot_style.ACTUAL, "|y - y_d| (point B to its reference)"))
+    else:
+        curves = ((ref[:, 9], plot_style.DESIRED, "|p - p_d| (axle to the node driven to)"),)
+    for values, color, label in curves:
+        lin.plot(ref[:, 0], values, color=color, label=label)
+        log.semilogy(ref[:, 0], np.maximum(values, 1e-6), color=color, label=label)
+    _mark_switch(run, (lin, log))
+    lin.set_ylabel("error [m]")
+    log.set_ylabel("error [m], log scale")
+    log.set_ylim(bottom=1e-5)
+    log.set_xlabel(TIME_LABEL)
+    lin.set_title(_title(run, "fig_error", "Cartesian error"), pad=22)
+    plot_style.legend_above(lin)
+    fig.tight_layout()
     return fig
 
 
 def _velocity_figure(run, burger):
+    plot_style.style()
     cmd = run.rec.cmd_vel
     t = cmd[:, 0] - run.arrival
-    fig, (av, aw) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
-    for ax, col, limit, label, unit in ((av, 1, burger.max_linear, "v", "m/s"),
-                                        (aw, 2, burger.max_angular, "omega", "rad/s")):
-        ax.plot(t, cmd[:, col], color="tab:blue", linewidth=0.9, label=label)
-        for sign in (1, -1):
-            ax.axhline(sign * limit, color="tab:red", linestyle="--", linewidth=0.8,
-                       label="limit +/-%.2f %s" % (limit, unit) if sign > 0 else None)
-        ax.set_ylabel("%s [%s]" % (label, unit))
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    av.set_title(_title(run, "Physical inputs (/cmd_vel)"))
-    aw.set_xlabel("time since the plan arrived [s]")
+    fig, axes = plt.subplots(3, 1, figsize=(7.5, 6.0), sharex=True)
+    rim = burger.wheel_rim_speed(cmd[:, 1], cmd[:, 2])
+    panels = ((cmd[:, 1], burger.max_linear, "v", "m/s", True),
+              (cmd[:, 2], burger.max_angular, "omega", "rad/s", True),
+              (rim, burger.max_wheel_rim, "|v| + (d/2)|omega|", "m/s", False))
+    for ax, (values, limit, label, unit, signed) in zip(axes, panels):
+        ax.plot(t, values, color=plot_style.ACTUAL, linewidth=0.9, label=label + " (/cmd_vel)")
+        for sign in ((1, -1) if signed else (1,)):
+            ax.axhline(sign * limit, color=plot_style.LIMIT, linestyle="--", linewidth=0.8,
+                       label="limit %s%.4g %s" % ("+/-" if signed else "", limit, unit) if sign > 0 else None)
+        margin = 0.12 * limit
+        ax.set_ylim(-limit - margin if signed else 0.0, limit + margin)
+        ax.set_ylabel("%s [%s]" % ("wheel rim" if not signed else label, unit))
+    _mark_switch(run, axes)
+    for ax in axes:
+        plot_style.legend_above(ax)
+    axes[0].set_title(_title(run, "fig_velocity", "physical inputs v and omega"), pad=22)
+    axes[-1].set_xlabel(TIME_LABEL)
+    fig.tight_layout()
     return fig
 
 
@@ -162,7 +205,8 @@ def _driven(run):
 
 
 def _top_view(run, burger):
-    fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    plot_style.style()
+    fig, ax = plt.subplots(figsize=(9.0, 7.0))
     rec = run.rec
     _draw_grids(ax, rec)
     _draw_markers(ax, rec.markers)
@@ -184,12 +228,13 @@ def _top_view(run, burger):
     else:
         ax.autoscale()
     ax.set_aspect("equal")
+    ax.grid(False)  # the map has its own cells
     ax.set_xlabel("x [m] (map)")
     ax.set_ylabel("y [m] (map)")
-    ax.set_title(_title(run, "Top view: map, costmap, trees, plan and trajectory"))
+    ax.set_title(_title(run, "top_view", "top view: map, costmap, trees, plan and trajectory"))
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), loc="upper right", fontsize=7, framealpha=0.85)
+    plot_style.legend_right(ax, list(unique.values()), list(unique.keys()))
     return fig
 
 
@@ -199,12 +244,13 @@ def write_figures(rec, burger, out_dir, formats=("png",)):
     run = Run(rec)
     ref = _reference_arrays(run)
     written = {}
+    save = plot_style.save
     if len(ref):
-        written["fig_x"] = _save(_coordinate_figure(run, ref, "x", "x"), out_dir, "fig_x", formats)
-        written["fig_y"] = _save(_coordinate_figure(run, ref, "y", "y"), out_dir, "fig_y", formats)
-        written["fig_error"] = _save(_error_figure(run, ref), out_dir, "fig_error", formats)
+        written["fig_x"] = save(_coordinate_figure(run, ref, "x"), out_dir, "fig_x", formats)
+        written["fig_y"] = save(_coordinate_figure(run, ref, "y"), out_dir, "fig_y", formats)
+        written["fig_error"] = save(_error_figure(run, ref), out_dir, "fig_error", formats)
     if len(rec.cmd_vel):
-        written["fig_velocity"] = _save(_velocity_figure(run, burger), out_dir, "fig_velocity", formats)
+        written["fig_velocity"] = save(_velocity_figure(run, burger), out_dir, "fig_velocity", formats)
     if rec.grid is not None or run.plan is not None:
-        written["top_view"] = _save(_top_view(run, burger), out_dir, "top_view", formats)
+        written["top_view"] = save(_top_view(run, burger), out_dir, "top_view", formats)
     return written

@@ -89,9 +89,11 @@ int main(int argc, char** argv) {
     const tb3_fsr::ClosedLoopResult r = tb3_fsr::runClosedLoop(*controller, plan, start, kDt, kMaxTime);
     const bool reached = r.state == tb3_fsr::ControllerState::kGoalReached;
     std::printf("{\"reached\": %s, \"state\": \"%s\", \"time\": %.3f, \"lower_bound\": %.3f, "
-                "\"final_position_error\": %.6f, \"final_heading_error\": %.6f, \"limits_held\": %s}\n",
+                "\"final_position_error\": %.6f, \"final_heading_error\": %.6f, \"limits_held\": %s, "
+                "\"message\": \"%s\"}\n",
                 reached ? "true" : "false", tb3_fsr::toString(r.state), r.time, r.lower_bound_time,
-                r.final_position_error, std::abs(r.final_heading_error), r.limits_held ? "true" : "false");
+                r.final_position_error, std::abs(r.final_heading_error), r.limits_held ? "true" : "false",
+                r.message.c_str());
     std::fflush(stdout);
   }
   return 0;

@@ -1,7 +1,8 @@
 // `plan`: plans on a map_server map without a ROS master and prints one JSON object per query.
-//   plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]
-//        [--inflation-radius R] [--connections K] [--no-shortcut] [--time-budget T]
-//        (--start X Y --goal X Y | --queries FILE)
+//   plan --map M.yaml [--profile default|report] [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar]
+//        [--seed S] [--inflation-radius R] [--connections K] [--link-radius R] [--no-shortcut]
+//        [--time-budget T] (--start X Y --goal X Y | --queries FILE)
+// The parameters are the profile's (config/planner.yaml and its overlay: tools/profile.h); the options override.
 // FILE holds one "sx sy gx gy" per line ('#' comments and blank lines skipped). Map loading and inflation
 // are timed once on stderr; a map that cannot be loaded prints {"status": "bad_map", ...} and exits 2.
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/profile.h"
 
 namespace {
 
@@ -60,9 +62,10 @@ void printResult(const tb3_fsr::PlanResult& r) {
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "plan: " << why << "\n"
-            << "usage: plan --map M.yaml [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]\n"
-            << "            [--inflation-radius R] [--connections K] [--no-shortcut] [--time-budget T]\n"
-            << "            (--start X Y --goal X Y | --queries FILE)\n";
+            << "usage: plan --map M.yaml [--profile default|report]\n"
+            << "            [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]\n"
+            << "            [--inflation-radius R] [--connections K] [--link-radius R] [--no-shortcut]\n"
+            << "            [--time-budget T] (--start X Y --goal X Y | --queries FILE)\n";
   std::exit(1);
 }
 
@@ -105,9 +108,19 @@ std::vector<Query> readQueries(const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_file, planner_name = "birrt", queries_file;
-  tb3_fsr::PlannerParams params;
-  tb3_fsr::CostmapParams costmap_params;
+  // The profile first: the other options override its values wherever they stand.
+  std::string profile_name = "default";
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--profile") profile_name = argv[i + 1];
+  tb3_fsr::Profile profile;
+  try {
+    profile = tb3_fsr::loadProfile(profile_name);
+  } catch (const std::exception& e) {
+    usage(e.what());
+  }
+  std::string map_file, planner_name = profile.planner_name, queries_file;
+  tb3_fsr::PlannerParams params = profile.planner;
+  tb3_fsr::CostmapParams costmap_params = profile.costmap;
   bool have_start = false, have_goal = false;
   Point2D start, goal;
   auto need = [&](int i, int count, const std::string& option) {
@@ -116,10 +129,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--map") need(i, 1, a), map_file = argv[++i];
+    else if (a == "--profile") need(i, 1, a), ++i;
     else if (a == "--planner") need(i, 1, a), planner_name = argv[++i];
     else if (a == "--seed") need(i, 1, a), params.birrt.seed = static_cast<uint64_t>(number(argv[++i], a));
     else if (a == "--inflation-radius") need(i, 1, a), costmap_params.inflation_radius = number(argv[++i], a);
     else if (a == "--connections") need(i, 1, a), params.birrt.connections = static_cast<int>(number(argv[++i], a));
+    else if (a == "--link-radius") need(i, 1, a), params.roadmap_link_radius = number(argv[++i], a);
     else if (a == "--time-budget") need(i, 1, a), params.time_budget = number(argv[++i], a);
     else if (a == "--no-shortcut") params.shortcut = false;
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];

@@ -1,6 +1,7 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
-three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
-/collision (a real robot's bag), a tracking-controller run, and unreadable input."""
+three-pose plan at 100 Hz with every mission topic (simulated run, with /run_info), the same without ground
+truth, /collision and /run_info (a real robot's bag), a tracking-controller run, and unreadable input; each
+writes metrics.json, the figures and index.html."""
 import json
 import math
 import os
@@ -15,7 +16,7 @@ rospy = pytest.importorskip("rospy")
 from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
-from std_msgs.msg import Bool  # noqa: E402
+from std_msgs.msg import Bool, String  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
@@ -85,11 +86,19 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
-def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
+RUN_INFO = {"profile": "report", "controller": "posture", "world": "w.yaml", "map_file": "m.yaml",
+            "start": [0.5, 0.5, 0.0], "goal": [1.5, 1.5, 1.5708],
+            "parameters": {"planner": {"connections": 1, "shortcut": False}, "posture_regulation": {"turn_first": False}}}
+
+
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None, run_info=True):
     """Records one synthetic run; returns the facts the analysis must recover."""
-    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0)}
+    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0), "max_b_error": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
+        if run_info:
+            import yaml
+            bag.write("/run_info", String(data=yaml.safe_dump(RUN_INFO)), stamp(0.1))
         bag.write("/map", grid_msg(0.0), stamp(0.0))
         bag.write("/costmap", grid_msg(0.5, costmap=True), stamp(0.5))
         trees = MarkerArray()
@@ -146,6 +155,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
             ref.command.linear.x, ref.command.angular.z = v, w
             bag.write("/controller/reference", ref, stamp(t))
             if not final:
+                facts["max_b_error"] = max(facts["max_b_error"], ref.b_error)
                 bag.write("/cmd_vel", ref.command, stamp(t))
                 facts["max_v"] = max(facts["max_v"], abs(v))
                 facts["max_w"] = max(facts["max_w"], abs(w))
@@ -223,18 +233,39 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
+    # What ran, from /run_info.
+    assert m["profile"] == "report"
+    assert m["parameters"] == RUN_INFO["parameters"]
+    assert m["mission"]["goal"] == RUN_INFO["goal"] and m["mission"]["world"] == "w.yaml"
+    # Stops of the truth: standing at the first vertex (the slow end of its approach and the turn) and the
+    # slow approach to the goal, still under 2 cm/s when the goal is reached.
+    assert m["stops"] == 2
+    assert m["max_b_error_m"] is None  # posture regulation has no point B
+    assert m["length_time_s"] == pytest.approx(2.0 / BURGER.max_linear)
+    assert m["time_over_length_time"] == pytest.approx(m["time_to_goal_s"] / m["length_time_s"])
+    assert_index(out, m)
+
+
+def assert_index(out, m):
+    """index.html: the metrics table and every PNG figure, by relative paths (opens with no server)."""
+    with open(os.path.join(out, "index.html")) as f:
+        html = f.read()
+    assert html.startswith("<!DOCTYPE html>")
+    for name in FIGS:
+        assert '<img src="%s.png"' % name in html, name
+    assert "time_to_goal_s" in html and "http" not in html.split("<body>", 1)[1]
 
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
     bag = str(tmp_path / "robot.bag")
-    write_bag(bag, ground_truth=False)
+    write_bag(bag, ground_truth=False, run_info=False)
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
     for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s",
-                "max_linear_accel", "max_angular_accel"):
+                "max_linear_accel", "max_angular_accel", "profile", "parameters", "mission", "stops"):
         assert m[key] is None, key
     assert m["max_linear_accel_cmd"] > 0.0
     assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
@@ -243,13 +274,15 @@ def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
 
 def test_tracking_controller_run(tmp_path):
     bag = str(tmp_path / "iofl.bag")
-    write_bag(bag, controller="iofl")
+    facts = write_bag(bag, controller="iofl")
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
     assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
+    assert m["max_b_error_m"] == pytest.approx(facts["max_b_error"], abs=1e-12)
+    assert_index(out, m)
 
 
 def test_bad_input_is_a_clear_error(tmp_path):

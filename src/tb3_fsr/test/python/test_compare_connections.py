@@ -1,5 +1,6 @@
-"""compare_connections on the bookstore map with a few seeds: both path sets planned and driven to the goal,
-the figure and both tables written, and the paired comparison consistent with the per-seed plans."""
+"""compare_connections on the bookstore map with a few seeds: every K with every link radius planned and driven
+to the goal by both controllers, the figure, the study (connections.md: what was run and the table) and the
+JSON written; the seed's setting (K=1, R=0) first; bad arguments refused."""
 import json
 import os
 import subprocess
@@ -36,30 +37,46 @@ def run(*args):
     return subprocess.run([sys.executable, SCRIPT] + list(args), capture_output=True, text=True, timeout=300)
 
 
-def test_few_seeds_both_settings(tmp_path, tools):
+def planner_link_radius():
+    import yaml
+    with open(os.path.join(WS, "src", "tb3_fsr", "config", "planner.yaml")) as f:
+        return float(yaml.safe_load(f)["roadmap_link_radius"])
+
+
+def test_few_seeds_every_setting(tmp_path, tools):
     out, docs = tmp_path / "out", tmp_path / "docs"
     k = planner_connections()
-    r = run("--map", MAP, "--seeds", "3", "--out", str(out), "--docs", str(docs))
+    r = run("--map", MAP, "--seeds", "2", "--connections", "1", str(k), "--out", str(out), "--docs", str(docs))
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "path length [m]" in r.stdout and "time to goal [s]" in r.stdout and "paired by seed" in r.stdout
+    assert "path length [m]" in r.stdout and "time to goal, iofl [s]" in r.stdout
+    radius = planner_link_radius()
     for folder in (out, docs):
         assert (folder / "connections.png").stat().st_size > 20000
-        assert "| time to goal [s] | %d |" % k in (folder / "connections.md").read_text()
-    sets = json.loads((out / "connections.json").read_text())
-    assert [s["connections"] for s in sets] == [1, k]
+        study = (folder / "connections.md").read_text()
+        assert study.startswith("# Single versus multiple connection")
+        assert "--connections 1 %d" % k in study  # the exact command
+        assert "| K=1, R=0 m | 2/2 |" in study and "| K=%d, R=%g m | 2/2 |" % (k, radius) in study
+    sets = json.loads((out / "connections.json").read_text())["sets"]
+    assert [(s["connections"], s["link_radius"]) for s in sets] == [(1, 0.0), (1, radius), (k, 0.0), (k, radius)]
     for s in sets:
-        assert s["seeds"] == [1, 2, 3]
+        assert s["seeds"] == [1, 2]
         assert all(p["status"] == "ok" and p["length"] > 15.0 for p in s["plans"])
-        assert len(s["drives"]) == 3
-        for p, d in zip(s["plans"], s["drives"]):
-            assert d["reached"] and d["limits_held"]
-            assert d["final_position_error"] <= 0.005
-            # The drive takes at least the bound, which needs at least length / top speed.
-            assert d["time"] >= d["lower_bound"] >= p["length"] / 0.22 - 1e-6
+        for controller in ("posture", "iofl"):
+            assert len(s["drives"][controller]) == 2
+            for p, d in zip(s["plans"], s["drives"][controller]):
+                assert d["reached"] and d["limits_held"], (controller, d)
+                assert d["final_position_error"] <= 0.005
+                # The drive takes at least the length at the top speed.
+                assert d["time"] >= p["length"] / 0.22 - 1e-6
+    # K=1 on the seed's roadmap is the seed's planner: the same seed with more connections is never longer.
+    for a, b in zip(sets[0]["plans"], sets[2]["plans"]):
+        assert b["length"] <= a["length"] + 1e-9
 
 
 def test_bad_arguments(tmp_path):
     r = run("--map", str(tmp_path / "absent.yaml"), "--out", str(tmp_path))
     assert r.returncode == 2 and "no such map" in r.stderr
-    r = run("--map", MAP, "--connections", "1", "--out", str(tmp_path))
+    r = run("--map", MAP, "--connections", "0", "--out", str(tmp_path))
     assert r.returncode == 2 and "--connections" in r.stderr
+    r = run("--map", MAP, "--link-radius", "-1", "--out", str(tmp_path))
+    assert r.returncode == 2 and "--link-radius" in r.stderr

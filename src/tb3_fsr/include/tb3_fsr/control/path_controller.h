@@ -170,6 +170,7 @@ class PathController {
   std::size_t waypoint_index_ = 0;
   std::size_t plan_offset_ = 0;
   std::vector<Point2D> route_;  // start and targets: the distance left for the progress test
+  std::size_t progress_segment_ = 0;  // the segment of route_ the robot was last projected on
   ProgressMonitor progress_;
   Twist2D last_command_;        // the acceleration limiter's reference (zero after every stop)
   double lower_bound_time_ = 0.0;

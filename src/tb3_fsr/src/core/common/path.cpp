@@ -31,11 +31,14 @@ struct Projection {
   double along = 0.0;       // m from vertex `segment`
 };
 
-Projection nearestPoint(const Point2D& p, const std::vector<Point2D>& polyline) {
+// Over the segments first .. last (clamped to the polyline).
+Projection nearestPoint(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t first = 0,
+                        std::size_t last = std::numeric_limits<std::size_t>::max()) {
   Projection best;
   if (polyline.empty()) return best;
-  best.distance = distance(p, polyline.front());
-  for (std::size_t i = 1; i < polyline.size(); ++i) {
+  first = std::min(first, polyline.size() - 1);
+  best = {distance(p, polyline[first]), first, 0.0};
+  for (std::size_t i = first + 1; i < polyline.size() && i - 1 <= last; ++i) {
     const Point2D& a = polyline[i - 1];
     const Point2D& b = polyline[i];
     const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
@@ -52,12 +55,24 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
   return nearestPoint(p, polyline).distance;
 }
 
-double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline) {
-  if (polyline.size() < 2) return 0.0;
-  const Projection n = nearestPoint(p, polyline);
+namespace {
+double lengthFrom(const Projection& n, const std::vector<Point2D>& polyline) {
   double left = -n.along;
   for (std::size_t i = n.segment + 1; i < polyline.size(); ++i) left += distance(polyline[i - 1], polyline[i]);
   return left;
+}
+}  // namespace
+
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline) {
+  if (polyline.size() < 2) return 0.0;
+  return lengthFrom(nearestPoint(p, polyline), polyline);
+}
+
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t& segment) {
+  if (polyline.size() < 2) return 0.0;
+  const Projection n = nearestPoint(p, polyline, segment, segment + 2);
+  segment = n.segment;
+  return lengthFrom(n, polyline);
 }
 
 }  // namespace tb3_fsr

@@ -96,6 +96,7 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   goal_ = targets.back();
   lower_bound_time_ = tb3_fsr::lowerBoundTime(pose, targets, params_.limits);
   route_ = routeFrom(pose, targets);
+  progress_segment_ = 0;
   progress_.start();
   goal_position_error_ = distance(pose, goal_);
   goal_heading_error_ = angleDiff(pose.theta, goal_.theta);
@@ -166,7 +167,8 @@ Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& r
     fail(r.failure);
     return {};
   }
-  if (progress_.update(remainingLength(position(pose), route_), angleDiff(pose.theta, r.desired.theta), dt)) {
+  if (progress_.update(remainingLength(position(pose), route_, progress_segment_),
+                       angleDiff(pose.theta, r.desired.theta), dt)) {
     char msg[120];
     std::snprintf(msg, sizeof msg, "no progress for %.1f s at (%.3f, %.3f)", progress_.stalled(), pose.x, pose.y);
     fail(msg);

@@ -37,10 +37,14 @@ class Params {
   Params(const std::string& label, const std::vector<std::string>& files, const std::string& robot_file = {})
       : label_(label), root_(YAML::NodeType::Map) {
     if (!robot_file.empty()) {
-      const YAML::Node robot = load(robot_file)["robot"];
-      if (robot) root_["robot"] = robot;
+      const YAML::Node file = load(robot_file);  // const: a missing key must not create it
+      if (file.IsMap() && file["robot"]) root_["robot"] = file["robot"];
     }
-    for (const std::string& f : files) merge(root_, load(f));
+    for (const std::string& f : files) {
+      const YAML::Node over = load(f);
+      if (!over.IsNull() && !over.IsMap()) throw std::runtime_error(f + ": not a map of parameters");
+      merge(root_, over);
+    }
   }
 
   template <typename T>
@@ -51,8 +55,9 @@ class Params {
     std::size_t start = 0;
     for (std::size_t slash; (slash = key.find('/', start)) != std::string::npos; start = slash + 1) {
       const YAML::Node& c = n;
-      n.reset(c[key.substr(start, slash - start)]);
-      if (!n || !n.IsMap()) return fallback;
+      const YAML::Node next = c[key.substr(start, slash - start)];
+      if (!next || !next.IsMap()) return fallback;
+      n.reset(next);
     }
     const YAML::Node& c = n;
     const YAML::Node leaf = c[key.substr(start)];
