@@ -9,7 +9,10 @@
   <arg name="world" default="$(find tb3_sim2d)/worlds/bookstore.yaml"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="rate" default="10.0"
-       doc="real-time factor: simulated seconds per wall second (0: lockstep with the controller, as fast as the CPU allows)"/>
+       doc="real-time factor: simulated seconds per wall second (0: as fast as the CPU allows)"/>
+  <arg name="lockstep" default="true"
+       doc="every simulation step waits for the controller's answer: runs repeat exactly at any rate (false: the
+            controller runs free, with the machine's latency; rate 0 needs lockstep)"/>
   <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one. -->
   <arg name="start_x" default="-6.5"/>
   <arg name="start_y" default="6.3"/>
@@ -42,7 +45,7 @@
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="lockstep_nodes"
-         value="$(eval ['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]])"/>
+         value="$(eval ['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]] if lockstep else [])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -55,7 +58,9 @@
     <param if="$(arg record)" name="recorder" value="/recorder"/>
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+  <!-- tb3_fsr's recorder takes rosbag record's options and drops nothing (rosbag record's queues of 100 lose
+       hundreds of steps while it stalls under a simulator in lockstep). -->
+  <node if="$(arg record)" pkg="tb3_fsr" type="bag_recorder" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
               /planner/markers /planner/status /controller/reference /controller/status /collision"/>
 

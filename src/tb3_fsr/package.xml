@@ -33,6 +33,8 @@
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <depend>rosbag_storage</depend>
+  <depend>topic_tools</depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

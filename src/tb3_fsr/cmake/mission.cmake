@@ -9,6 +9,14 @@ catkin_install_python(PROGRAMS
   scripts/mission_runner
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# The missions' recorder: rosbag record's options, without its fixed 100-message queues.
+find_package(rosbag_storage REQUIRED)
+find_package(topic_tools REQUIRED)
+add_executable(bag_recorder src/nodes/bag_recorder.cpp)
+target_include_directories(bag_recorder SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS} ${topic_tools_INCLUDE_DIRS})
+target_link_libraries(bag_recorder ${catkin_LIBRARIES} ${rosbag_storage_LIBRARIES} ${topic_tools_LIBRARIES})
+install(TARGETS bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # Closed-loop time to goal of planned paths (compare_connections), on the controllers' core.
 add_executable(drive_plan src/tools/drive_plan.cpp)
 target_link_libraries(drive_plan tb3_fsr_tools)

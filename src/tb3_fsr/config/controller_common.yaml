@@ -1,9 +1,10 @@
-# Parameters both controller nodes read (private namespace); the robot's limits come from burger.yaml,
-# loaded under ~robot/ by launch/controller.launch. Every command goes through the core's limiter.
-rate: 100.0              # Hz, control loop on ROS time (follows /clock with use_sim_time)
+# Parameters both controller nodes read (private namespace); the robot's velocity and acceleration limits come
+# from burger.yaml, loaded under ~robot/ by launch/controller.launch. Every command goes through the core's
+# velocity and acceleration limiters. One control step per /odom message (100 Hz in the simulator), with the
+# pose of tf global_frame -> odom composed with that message's pose, at its stamp.
 global_frame: map
 base_frame: base_footprint
-pose_timeout: 0.5        # s without a pose update (tf map -> base_footprint) -> zero command and a warning
+odom_timeout: 0.5        # wall s without /odom (at least 5 odometry periods) while driving -> zero, FAILED
 status_rate: 2.0         # Hz, /controller/status besides every state change
 max_time_gap: 0.1        # s; a longer gap between control steps stops the controller's clocks
 
@@ -11,6 +12,13 @@ goal_tolerance:          # GOAL_REACHED: one zero command, then silence until th
   position: 0.005        # m
   heading_deg: 1.0
 final_approach_timeout: 60.0  # s of final approach before FAILED with the errors in the message
+rest:                    # GOAL_REACHED once the errors are within tolerance and /odom's twist within these
+  linear: 0.002          # m/s
+  angular: 0.01          # rad/s
+progress:                # TRACKING: no progress for timeout -> zero command, FAILED "no progress for N s at (x, y)"
+  timeout: 10.0          # s (simulated); progress = the distance left along the plan down by `distance`
+  distance: 0.01         # m              or the heading error down by `heading_deg`
+  heading_deg: 1.0
 
 # Final approach: the book's posture law (Siciliano et al. 11.6.2, WITH k1 in the omega law, which the
 # seed's text drops; see include/tb3_fsr/control/posture_regulation.h) on the full goal pose. Measured with
@@ -22,3 +30,5 @@ final_gains: {k1: 1.0, k2: 3.0, k3: 2.0}
 # Turns on the spot (waypoint mode, at every vertex): omega = -turn_gain * heading error until below this.
 turn_gain: 4.0           # 1/s
 turn_tolerance_deg: 0.6
+turn_acceleration: 3.0   # rad/s^2: farther out turns brake along omega^2 = 2 a |e| - (a / k)^2, within the
+                         # robot's max_angular_accel 3.2, so the acceleration limiter never cuts a braking turn short

@@ -5,4 +5,4 @@ goal_tolerance:
   position: 0.03         # m
   heading_deg: 3.0
 final_approach_timeout: 20.0
-pose_timeout: 0.5        # s; the Burger's bringup publishes odom -> base_footprint at about 30 Hz
+odom_timeout: 0.5        # wall s; the Burger's bringup publishes /odom at about 30 Hz

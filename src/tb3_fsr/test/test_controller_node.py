@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Plumbing of a controller node without the simulator: this test is the robot. It integrates /cmd_vel
-(exact arcs) and publishes tf map -> base_footprint and /odom, then checks the node's contract: a plan runs
-once per stamp, GOAL_REACHED ends with one zero command and silence, a non-finite or wrongly framed plan
-fails with a reason, a stale pose gives zero commands, an empty plan stops, /cmd_vel is always finite and
-within the Burger's limits."""
+"""Plumbing of a controller node without the simulator: this test is the robot, on simulated time. A wall-clock
+thread steps a unicycle every 10 ms like the simulator (exact arcs): /clock, then /odom with the step's pose
+and twist (tf map -> odom is the identity). Checks the node's contract: a plan runs once per stamp,
+GOAL_REACHED ends with one zero command and silence, a non-finite or wrongly framed plan fails with a reason,
+losing the robot (no /clock, no /odom) gives one zero command and FAILED on the wall clock, an empty plan
+stops, every /odom is answered on /sim/lockstep_ack, /cmd_vel is always finite and within the Burger's
+limits."""
 import math
 import threading
+import time
 import unittest
 
 import rospy
@@ -13,11 +16,14 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from nav_msgs.msg import Odometry, Path
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Header
 
 from tb3_fsr.msg import ControllerStatus
 
 PKG = "tb3_fsr"
 MAX_V, MAX_W, MAX_RIM, HALF_TRACK = 0.22, 2.84, 0.2272, 0.08
+STEP = 0.01
 
 
 def yaw_quaternion(msg_q, yaw):
@@ -34,48 +40,52 @@ def arc(x, y, th, v, w, dt):
 
 
 class FakeBase:
-    """A unicycle that executes /cmd_vel and reports its pose on tf and /odom at 100 Hz."""
+    """A unicycle that executes /cmd_vel and publishes /clock and /odom every 10 ms of wall time."""
 
     def __init__(self):
         self.lock = threading.Lock()
         self.x = self.y = self.th = 0.0
+        self.t = 1.0
         self.cmd = (0.0, 0.0)
         self.publishing = True
-        self.commands = []  # (wall time, v, omega)
-        self.tf = tf2_ros.TransformBroadcaster()
+        self.commands = []  # (simulated time, wall time, v, omega)
+        self.odom_stamps = []
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        identity = TransformStamped()
+        identity.header.frame_id, identity.child_frame_id = "map", "odom"
+        identity.transform.rotation.w = 1.0
+        self.static_tf.sendTransform(identity)
+        self.clock = rospy.Publisher("/clock", Clock, queue_size=10)
         self.odom = rospy.Publisher("odom", Odometry, queue_size=10)
         rospy.Subscriber("cmd_vel", Twist, self.on_cmd)
-        self.last = rospy.Time.now()
-        self.timer = rospy.Timer(rospy.Duration(0.01), self.tick)
+        threading.Thread(target=self.run, daemon=True).start()
 
     def on_cmd(self, msg):
         with self.lock:
             self.cmd = (msg.linear.x, msg.angular.z)
-            self.commands.append((rospy.get_time(), msg.linear.x, msg.angular.z))
+            self.commands.append((self.t, time.monotonic(), msg.linear.x, msg.angular.z))
 
-    def tick(self, _):
-        now = rospy.Time.now()
-        with self.lock:
-            dt = (now - self.last).to_sec()
-            self.last = now
-            v, w = self.cmd
-            if all(math.isfinite(c) for c in self.cmd):
-                self.x, self.y, self.th = arc(self.x, self.y, self.th, v, w, dt)
-            if not self.publishing:
-                return
-            t = TransformStamped()
-            t.header.stamp = now
-            t.header.frame_id = "map"
-            t.child_frame_id = "base_footprint"
-            t.transform.translation.x, t.transform.translation.y = self.x, self.y
-            yaw_quaternion(t.transform.rotation, self.th)
-            o = Odometry()
-            o.header.stamp = now
-            o.header.frame_id = "odom"
-            o.child_frame_id = "base_footprint"
-            o.twist.twist.linear.x, o.twist.twist.angular.z = v, w
-        self.tf.sendTransform(t)
-        self.odom.publish(o)
+    def run(self):
+        while not rospy.is_shutdown():
+            time.sleep(STEP)
+            with self.lock:
+                if not self.publishing:  # the simulator is gone: no clock, no odometry
+                    continue
+                v, w = self.cmd
+                if all(math.isfinite(c) for c in self.cmd):
+                    self.x, self.y, self.th = arc(self.x, self.y, self.th, v, w, STEP)
+                self.t += STEP
+                stamp = rospy.Time.from_sec(round(self.t, 6))
+                o = Odometry()
+                o.header.stamp = stamp
+                o.header.frame_id = "odom"
+                o.child_frame_id = "base_footprint"
+                o.pose.pose.position.x, o.pose.pose.position.y = self.x, self.y
+                yaw_quaternion(o.pose.pose.orientation, self.th)
+                o.twist.twist.linear.x, o.twist.twist.angular.z = v, w
+                self.odom_stamps.append(stamp)
+            self.clock.publish(Clock(clock=stamp))
+            self.odom.publish(o)
 
     def pose(self):
         with self.lock:
@@ -83,7 +93,11 @@ class FakeBase:
 
     def commands_since(self, t0):
         with self.lock:
-            return [c for c in self.commands if c[0] >= t0]
+            return [(c[0], c[2], c[3]) for c in self.commands if c[0] >= t0]
+
+    def commands_since_wall(self, t0):
+        with self.lock:
+            return [(c[1], c[2], c[3]) for c in self.commands if c[1] >= t0]
 
 
 class ControllerNodeTest(unittest.TestCase):
@@ -175,30 +189,49 @@ class ControllerNodeTest(unittest.TestCase):
         st = self.wait_state([ControllerStatus.FAILED], 5.0)
         self.assertIn("not finite", st.message)
         self.assertEqual(st.plan_stamp, msg.header.stamp)
+        rospy.sleep(0.1)  # a new stamp: a plan with the same stamp is the same plan
         self.plan([(0.5, 0.0)], 0.0, frame="odom")
         rospy.sleep(0.5)
         st = self.wait_state([ControllerStatus.FAILED], 5.0)
         self.assertIn("frame", st.message)
 
-    def test_3_stale_pose_gives_zero_commands_and_empty_plan_stops(self):
+    def test_3_lost_robot_gives_one_zero_command_and_fails_on_the_wall_clock(self):
+        # Issue 11 item 9: the simulator dies while the robot drives; /clock stops with it, so only a wall-clock
+        # watchdog can notice. Today the last non-zero command stays on the wire.
+        x, y, _ = self.base.pose()
+        msg = self.plan([(x + 1.0, y)], 0.0)
+        self.wait_state([ControllerStatus.TRACKING], 5.0)
+        time.sleep(1.0)
+        self.assertTrue(any(abs(c[1]) > 0.05 or abs(c[2]) > 0.05
+                            for c in self.base.commands_since(msg.header.stamp.to_sec())), "driving")
+        with self.base.lock:
+            self.base.publishing = False
+        lost = time.monotonic()
+        deadline = lost + 3.0
+        while time.monotonic() < deadline and self.status.state != ControllerStatus.FAILED:
+            time.sleep(0.02)
+        self.assertEqual(self.status.state, ControllerStatus.FAILED, self.status.message)
+        self.assertIn("no odometry for", self.status.message)
+        self.assertEqual(self.status.plan_stamp, msg.header.stamp)
+        time.sleep(0.5)
+        after = self.base.commands_since_wall(lost)
+        self.assertEqual([c[1:] for c in after], [(0.0, 0.0)], "exactly one zero command")
+        self.assertLess(after[0][0] - lost, 1.0, "within max(0.5 s, 5 steps) of wall time, give or take load")
+        self.assertGreaterEqual(after[0][0] - lost, 0.5)
+        # The robot is back: the plan stays FAILED and the controller silent.
+        with self.base.lock:
+            self.base.publishing = True
+        time.sleep(0.5)
+        self.assertEqual(self.base.commands_since_wall(lost + 0.6), [])
+        self.assertEqual(self.status.state, ControllerStatus.FAILED)
+
+    def test_4_empty_plan_stops(self):
         x, y, _ = self.base.pose()
         self.plan([(x + 1.0, y)], 0.0)
         self.wait_state([ControllerStatus.TRACKING], 5.0)
-        rospy.sleep(1.5)
-        with self.base.lock:
-            self.base.publishing = False
-        rospy.sleep(0.7)  # past the 0.5 s pose timeout
-        t_stale = rospy.get_time()
-        rospy.sleep(0.5)
-        stale = self.base.commands_since(t_stale)
-        self.assertGreater(len(stale), 10, "zero commands keep the robot stopped while the pose is stale")
-        self.assertTrue(all(c[1:] == (0.0, 0.0) for c in stale))
-        self.assertEqual(self.status.state, ControllerStatus.TRACKING)
-        with self.base.lock:
-            self.base.publishing = True
-        rospy.sleep(0.5)
+        rospy.sleep(1.0)
         moving = self.base.commands_since(rospy.get_time() - 0.3)
-        self.assertTrue(any(abs(c[1]) > 0.01 or abs(c[2]) > 0.01 for c in moving), "drives again")
+        self.assertTrue(any(abs(c[1]) > 0.01 or abs(c[2]) > 0.01 for c in moving), "drives")
         # An empty plan stops: IDLE, one zero command, then silence.
         t_stop = rospy.get_time()
         empty = Path()
@@ -209,10 +242,37 @@ class ControllerNodeTest(unittest.TestCase):
         rospy.sleep(0.5)
         after = self.base.commands_since(t_stop)
         self.check_commands(after)
-        self.assertEqual(after[-1][1:], (0.0, 0.0))
+        self.assertEqual(after[-1][1:], (0.0, 0.0), after[-5:])
         self.assertLess(after[-1][0] - t_stop, 0.2, "the zero command comes at once")
         self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "then silence")
         self.check_commands(self.base.commands_since(0.0))
+
+    def test_5_every_odometry_message_is_answered_for_lockstep(self):
+        # Issue 11 item 8, the controller's half: the answer carries the step's stamp and the number of /cmd_vel
+        # messages sent before it, so a simulator in lockstep can wait for both.
+        answers = []
+        sub = rospy.Subscriber("sim/lockstep_ack", Header, answers.append, queue_size=1000)
+        rospy.sleep(0.5)
+        x, y, _ = self.base.pose()
+        self.plan([(x + 0.5, y)], 0.0)
+        self.wait_state([ControllerStatus.TRACKING], 5.0)
+        rospy.sleep(1.0)
+        with self.base.lock:
+            self.base.publishing = False
+        time.sleep(0.3)  # delivery; the odometry watchdog fires only after 0.5 s
+        sub.unregister()
+        with self.base.lock:
+            stamps = set(self.base.odom_stamps)
+            received = len(self.base.commands)
+            self.base.publishing = True
+        self.assertGreater(len(answers), 100)
+        for m in answers:
+            self.assertIn(m.stamp, stamps)
+            self.assertEqual(m.frame_id, "cmd_vel")
+        seqs = [m.seq for m in answers]
+        self.assertEqual(seqs, sorted(seqs))
+        self.assertGreater(seqs[-1], seqs[0] + 50, "one command per step while driving")
+        self.assertEqual(seqs[-1], received)
 
 
 if __name__ == "__main__":

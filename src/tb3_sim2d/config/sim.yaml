@@ -2,9 +2,9 @@
 # come from tb3_fsr/config/burger.yaml (loaded by launch/sim2d.launch under robot/); the world and start pose
 # are launch arguments.
 step: 0.01               # s, integration step: /odom, tf and /clock at 100 Hz
-real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time); 0: as fast as possible,
-                         # in lockstep with lockstep_nodes when that list is not empty
-lockstep_nodes: []       # nodes that answer every step on /sim/lockstep_ack (launch files set it at rate 0)
+real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time); 0: as fast as possible
+lockstep_nodes: []       # nodes every step waits for (their /sim/lockstep_ack), at any real_time_factor: the
+                         # controller then computes each command from the step before, however loaded the CPU
 lockstep_timeout: 0.1    # wall s a step waits for their answers, then a warning and the next step
 cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
 contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle

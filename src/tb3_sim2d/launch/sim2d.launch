@@ -7,7 +7,8 @@
   <arg name="y" default=""/>
   <arg name="yaw" default=""/>
   <arg name="rate" default="1.0"/>             <!-- real-time factor (simulated time only); 0: as fast as possible -->
-  <!-- At rate 0: the nodes every step waits for (/sim/lockstep_ack), a YAML list, e.g. [/io_linearization]. -->
+  <!-- The nodes every step waits for (/sim/lockstep_ack), a YAML list, e.g. [/io_linearization]; with rate 0
+       the simulation runs as fast as they answer. -->
   <arg name="lockstep_nodes" default="[]"/>
   <arg name="noise" default="false"/>          <!-- laser and odometry noise from config/noise.yaml -->
   <arg name="seed" default="1"/>

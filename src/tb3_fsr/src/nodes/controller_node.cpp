@@ -1,6 +1,8 @@
 #include "controller_node.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <geometry_msgs/Twist.h>
@@ -34,14 +36,22 @@ PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
   p.goal.heading = positiveParam(pnh, "goal_tolerance/heading_deg", p.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
   p.turn_gain = positiveParam(pnh, "turn_gain", p.turn_gain);
   p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
+  p.turn_acceleration = positiveParam(pnh, "turn_acceleration", p.turn_acceleration);
   p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
   p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
+  p.progress.timeout = positiveParam(pnh, "progress/timeout", p.progress.timeout);
+  p.progress.distance = positiveParam(pnh, "progress/distance", p.progress.distance);
+  p.progress.heading = positiveParam(pnh, "progress/heading_deg", p.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
+  p.rest.linear = positiveParam(pnh, "rest/linear", p.rest.linear);
+  p.rest.angular = positiveParam(pnh, "rest/angular", p.rest.angular);
   // The robot's limits: config/burger.yaml loaded under ~robot/ (defaults: the Burger constants).
   p.limits.max_linear = positiveParam(pnh, "robot/max_linear", p.limits.max_linear);
   p.limits.max_angular = positiveParam(pnh, "robot/max_angular", p.limits.max_angular);
   p.limits.max_wheel_rim = positiveParam(pnh, "robot/max_wheel_rim", p.limits.max_wheel_rim);
   p.limits.half_wheel_separation =
       positiveParam(pnh, "robot/wheel_separation", 2.0 * p.limits.half_wheel_separation) / 2.0;
+  p.accel.max_linear = positiveParam(pnh, "robot/max_linear_accel", p.accel.max_linear);
+  p.accel.max_angular = positiveParam(pnh, "robot/max_angular_accel", p.accel.max_angular);
   const std::string error = validate(p);
   if (!error.empty()) throw std::invalid_argument(error);
   return p;
@@ -52,32 +62,99 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
     : controller_(std::move(controller)), tf_listener_(tf_buffer_) {
   global_frame_ = pnh.param<std::string>("global_frame", "map");
   base_frame_ = pnh.param<std::string>("base_frame", "base_footprint");
-  pose_timeout_ = positiveParam(pnh, "pose_timeout", 0.5);
+  odom_timeout_ = positiveParam(pnh, "odom_timeout", odom_timeout_);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
-  const double rate = positiveParam(pnh, "rate", 100.0);
 
-  cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-  reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 100);
-  status_pub_ = nh.advertise<ControllerStatus>("controller/status", 10, true);
+  // One message per /odom: queues that hold the seconds a recorder stalls while a simulator runs in lockstep.
+  cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10000);
+  reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 10000);
+  status_pub_ = nh.advertise<ControllerStatus>("controller/status", 100, true);
+  ack_pub_ = nh.advertise<std_msgs::Header>("sim/lockstep_ack", 100);
   plan_sub_ = nh.subscribe("plan", 1, &ControllerNode::onPlan, this);
-  odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::onOdom, this);
-  // A ROS-time timer: with use_sim_time it follows /clock, however fast the simulator runs.
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ControllerNode::onTimer, this);
+  odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::onOdom, this, ros::TransportHints().tcpNoDelay());
+  // Status on ROS time; the odometry watchdog on the wall clock, which runs on when /clock stops.
+  status_timer_ = nh.createTimer(status_period_, &ControllerNode::onStatusTimer, this);
+  watchdog_ = nh.createWallTimer(ros::WallDuration(0.05), &ControllerNode::onWatchdog, this);
   last_status_ = ros::Time::now();
   publishStatus(last_status_);
-  ROS_INFO("%s: %s controller at %.0f Hz, pose from tf %s -> %s, goal tolerance %.4f m / %.2f deg",
-           ros::this_node::getName().c_str(), controller_->name().c_str(), rate, global_frame_.c_str(),
-           base_frame_.c_str(), controller_->params().goal.position,
-           controller_->params().goal.heading * 180.0 / M_PI);
+  ROS_INFO("%s: %s controller, one step per /odom, pose from tf %s -> odom and /odom, goal tolerance %.4f m / %.2f deg",
+           ros::this_node::getName().c_str(), controller_->name().c_str(), global_frame_.c_str(),
+           controller_->params().goal.position, controller_->params().goal.heading * 180.0 / M_PI);
 }
 
 void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  const ros::WallTime wall = ros::WallTime::now();
+  if (have_odom_) {
+    // Smoothed wall period of /odom: the watchdog allows 5 of them (slow simulations), at least odom_timeout.
+    const double period = (wall - last_odom_wall_).toSec();
+    odom_wall_period_ = odom_wall_period_ > 0.0 ? 0.9 * odom_wall_period_ + 0.1 * period : period;
+  }
+  last_odom_wall_ = wall;
   const Twist2D twist{msg->twist.twist.linear.x, msg->twist.twist.angular.z};
+  Pose2D pose;
+  std::string reason;
   if (!isFinite(twist)) {
     ROS_ERROR_THROTTLE(1.0, "%s: /odom twist is not finite: ignored", ros::this_node::getName().c_str());
-    return;
+  } else if (!controlPose(*msg, pose, reason)) {
+    if (controller_->active()) {
+      // Hold the robot; the controller's clocks stop (max_time_gap) until the transform is back.
+      if (!stale_) ROS_WARN("%s: no pose (%s): zero command", ros::this_node::getName().c_str(), reason.c_str());
+      stale_ = true;
+      publishCommand({});
+      controller_->hold();
+    } else if (pending_plan_) {
+      ROS_WARN_THROTTLE(5.0, "%s: plan waits for a pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
+    }
+  } else {
+    if (stale_) ROS_INFO("%s: pose is back", ros::this_node::getName().c_str());
+    stale_ = false;
+    have_odom_ = true;
+    last_pose_ = pose;
+    last_stamp_ = msg->header.stamp;
+    control(pose, twist, msg->header.stamp);
   }
-  odom_ = msg;
+  // The answer for a simulator in lockstep: this step is done, after commands_sent_ commands.
+  std_msgs::Header ack;
+  ack.seq = commands_sent_;
+  ack.stamp = msg->header.stamp;
+  ack.frame_id = "cmd_vel";
+  ack_pub_.publish(ack);
+}
+
+bool ControllerNode::controlPose(const nav_msgs::Odometry& odom, Pose2D& pose, std::string& reason) {
+  const std::string odom_frame = odom.header.frame_id.empty() ? global_frame_ : odom.header.frame_id;
+  geometry_msgs::TransformStamped tf;
+  try {
+    tf = tf_buffer_.lookupTransform(global_frame_, odom_frame, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    reason = e.what();
+    return false;
+  }
+  pose = compose(toPose2D(tf.transform), toPose2D(odom.pose.pose));
+  return true;
+}
+
+void ControllerNode::control(const Pose2D& pose, const Twist2D& velocity, const ros::Time& stamp) {
+  if (pending_plan_) startPlan(pose, stamp);
+  const ControlOutput out = controller_->step(pose, velocity, controllerTime(stamp));
+  if (out.pose_invalid)
+    ROS_ERROR_THROTTLE(1.0, "%s: pose is not finite: zero command", ros::this_node::getName().c_str());
+  publishOutput(out, stamp);
+}
+
+double ControllerNode::controllerTime(const ros::Time& stamp) const {
+  // Exact integer nanoseconds since the plan started, then seconds: the same step of a plan gets the same
+  // time whenever the plan started (absolute stamps in seconds round differently), so runs repeat exactly.
+  return (stamp - time_origin_).toSec();
+}
+
+void ControllerNode::publishOutput(const ControlOutput& out, const ros::Time& stamp) {
+  if (out.publish) publishCommand(out.command);
+  if (out.stepped) publishReference(out, stamp);
+  if (out.state_changed) {
+    ROS_INFO("%s: %s: %s", ros::this_node::getName().c_str(), toString(out.state), controller_->message().c_str());
+    publishStatus(stamp);
+  }
 }
 
 void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
@@ -89,37 +166,30 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   }
   have_plan_ = true;
   plan_stamp_ = msg->header.stamp;
-  pending_plan_ = msg;
+  pending_plan_.reset();
   const ros::Time now = ros::Time::now();
   if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
-    pending_plan_.reset();
     controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
     ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
     publishStatus(now);
     return;
   }
   if (msg->poses.empty()) {
-    pending_plan_.reset();
-    controller_->setPlan({}, {}, now.toSec());
+    controller_->setPlan({}, {}, controllerTime(now));
     ROS_INFO("%s: empty plan: stopping", ros::this_node::getName().c_str());
     publishStatus(now);
     return;
   }
-  Pose2D pose;
-  std::string reason;
-  if (currentPose(now, pose, reason)) {
-    startPlan(pose, now);
-  } else {
-    ROS_WARN("%s: plan of %zu poses waits for a pose (%s)", ros::this_node::getName().c_str(), msg->poses.size(),
-             reason.c_str());
-  }
+  // It starts with the next /odom, from that message's pose and stamp.
+  pending_plan_ = msg;
 }
 
 void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
   std::vector<Pose2D> plan;
   for (const auto& p : pending_plan_->poses) plan.push_back(toPose2D(p.pose));
   pending_plan_.reset();
-  controller_->setPlan(plan, pose, now.toSec());
+  time_origin_ = now;
+  controller_->setPlan(plan, pose, 0.0);
   if (controller_->state() == ControllerState::kFailed) {
     ROS_ERROR("%s: plan rejected: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
   } else {
@@ -130,59 +200,25 @@ void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
   publishStatus(now);
 }
 
-bool ControllerNode::currentPose(const ros::Time& now, Pose2D& pose, std::string& reason) {
-  geometry_msgs::TransformStamped tf;
-  try {
-    tf = tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0));
-  } catch (const tf2::TransformException& e) {
-    reason = e.what();
-    return false;
-  }
-  const double age = (now - tf.header.stamp).toSec();
-  if (age > pose_timeout_) {
-    reason = "no pose update for " + std::to_string(age) + " s";
-    return false;
-  }
-  pose = toPose2D(tf.transform);
-  // Compensate the age of the pose with the measured twist (exact arc), when the odometry is fresh too.
-  if (odom_ && age > 0.0 && (now - odom_->header.stamp).toSec() <= pose_timeout_)
-    pose = integrateArc(pose, {odom_->twist.twist.linear.x, odom_->twist.twist.angular.z}, age);
-  return true;
-}
-
-void ControllerNode::onTimer(const ros::TimerEvent&) {
+void ControllerNode::onStatusTimer(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
-  Pose2D pose;
-  std::string reason;
-  const bool have_pose = currentPose(now, pose, reason);
-  if (pending_plan_ && have_pose) startPlan(pose, now);
-
-  if (controller_->active() && !have_pose) {
-    // Hold the robot; the controller's clocks stop (max_time_gap) until the pose is back.
-    if (!stale_)
-      ROS_WARN("%s: %s: zero command", ros::this_node::getName().c_str(), reason.c_str());
-    else
-      ROS_WARN_THROTTLE(5.0, "%s: still no pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
-    stale_ = true;
-    publishCommand({});
-  } else {
-    if (stale_ && have_pose) ROS_INFO("%s: pose is back", ros::this_node::getName().c_str());
-    stale_ = false;
-    const ControlOutput out = controller_->step(pose, odom_ ? Twist2D{odom_->twist.twist.linear.x, odom_->twist.twist.angular.z} : Twist2D{}, now.toSec());
-    if (out.pose_invalid)
-      ROS_ERROR_THROTTLE(1.0, "%s: pose is not finite: zero command", ros::this_node::getName().c_str());
-    if (out.publish) publishCommand(out.command);
-    if (out.stepped) publishReference(out, now);
-    if (out.state_changed) {
-      ROS_INFO("%s: %s: %s", ros::this_node::getName().c_str(), toString(out.state), controller_->message().c_str());
-      publishStatus(now);
-      return;
-    }
-  }
   if (now - last_status_ >= status_period_) publishStatus(now);
 }
 
+void ControllerNode::onWatchdog(const ros::WallTimerEvent&) {
+  if (!controller_->active() || !have_odom_) return;
+  const double silence = (ros::WallTime::now() - last_odom_wall_).toSec();
+  if (silence <= std::max(odom_timeout_, 5.0 * odom_wall_period_)) return;
+  char reason[80];
+  std::snprintf(reason, sizeof reason, "no odometry for %.2f s", silence);
+  ROS_ERROR("%s: %s: zero command", ros::this_node::getName().c_str(), reason);
+  controller_->fail(reason);
+  // The step that sends the one zero command (nothing advances: the controller has ended).
+  publishOutput(controller_->step(last_pose_, {}, controllerTime(last_stamp_)), ros::Time::now());
+}
+
 void ControllerNode::publishCommand(const Twist2D& command) {
+  ++commands_sent_;
   geometry_msgs::Twist msg;
   if (isFinite(command)) {
     msg.linear.x = command.v;

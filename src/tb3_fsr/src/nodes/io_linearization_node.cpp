@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
         pnh.param("trajectory/max_turn_acceleration", params.trajectory.max_turn_acceleration);
     params.switch_distance = pnh.param("switch_distance", params.switch_distance);
     params.settle_timeout = pnh.param("settle_timeout", params.settle_timeout);
-    const std::string error = tb3_fsr::validate(params, common.limits);
+    const std::string error = tb3_fsr::validate(params, common.limits, common.accel);
     if (!error.empty()) throw std::invalid_argument(error);
     tb3_fsr::ControllerNode node(nh, pnh, std::make_unique<tb3_fsr::IoLinearizationController>(common, params));
     ros::spin();

@@ -78,7 +78,8 @@ def max_rates(rows):
     increasing t, or (None, None) without two such samples."""
     if len(rows) < 2:
         return None, None
-    dt = np.diff(rows[:, 0])
+    # Stamps are integer nanoseconds: differences rounded to them do not depend on the absolute time.
+    dt = np.round(np.diff(rows[:, 0]), 9)
     keep = dt > 0.0
     if not np.any(keep):
         return None, None
@@ -100,7 +101,7 @@ def compute_metrics(rec, burger, wall_time_s=None):
     m["path_vertices"] = len(run.plan.poses) if run.plan is not None else 0
     m["planning_time_ms"] = float(status.planning_time_ms) if status is not None else None
     m["node_count"] = int(status.node_count) if status is not None else None
-    m["time_to_goal_s"] = run.reached_at - run.arrival if run.reached_at is not None else None
+    m["time_to_goal_s"] = round(run.reached_at - run.arrival, 9) if run.reached_at is not None else None
     bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
     m["lower_bound_time_s"] = float(bounds[0]) if bounds else None
 

@@ -130,7 +130,9 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   real_time_factor_ = factor;
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
   std::vector<std::string> lockstep_nodes = param(pnh, "lockstep_nodes", std::vector<std::string>{});
-  if (factor == 0.0 && publish_clock_ && !lockstep_nodes.empty()) {
+  if (!lockstep_nodes.empty() && !publish_clock_) {
+    ROS_WARN("sim2d: ~lockstep_nodes needs use_sim_time: running without lockstep");
+  } else if (!lockstep_nodes.empty()) {
     for (std::string& n : lockstep_nodes) n = ros::names::resolve(n);
     lockstep_ = std::make_unique<LockstepBarrier>(lockstep_nodes);
     lockstep_timeout_ = positive(pnh, "lockstep_timeout", lockstep_timeout_);
@@ -138,11 +140,13 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                                  ros::TransportHints().tcpNoDelay());
   }
 
-  // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 100);
-  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
-  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 100);
+  // Queues hold a burst of catch-up steps (see StepPacer), and the seconds a recorder stalls in lockstep (tens
+  // of steps per wall millisecond), without dropping messages.
+  constexpr uint32_t kQueue = 10000;
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", kQueue);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", kQueue);
+  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 100);
+  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", kQueue);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("sim/footprint", 2);
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());

@@ -1,7 +1,8 @@
 // The sim2d node: parameters and topics around tb3_sim2d::Simulator (see ../shared/design.md for the
 // topics and frames). It owns the step loop: one step, then everything of that step is published with the
-// step's stamp, and /clock advances by exactly one step. At real_time_factor 0 with ~lockstep_nodes it runs
-// in lockstep (tb3_sim2d/lockstep.h): each step waits for those nodes' answers, at most lockstep_timeout.
+// step's stamp, and /clock advances by exactly one step. With ~lockstep_nodes (simulated time) it runs in
+// lockstep (tb3_sim2d/lockstep.h): each step waits for those nodes' answers, at most lockstep_timeout; at
+// real_time_factor 0 that is as fast as they answer, at a factor > 0 the pacing applies as well.
 #pragma once
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>

@@ -1,6 +1,6 @@
-"""demo.launch's recording rule (issue 11 item 12), read with roslaunch's own loader (nothing is started):
+"""demo.launch read with roslaunch's own loader (nothing is started). The recording rule (issue 11 item 12):
 a sent mission records by default, unbounded since it ends; without one nothing is recorded unless asked, and
-then in at most four 1 GB splits (goals from RViz have no end)."""
+then in at most four 1 GB splits (goals from RViz have no end). The simulator's lockstep node (item 8)."""
 import os
 
 import pytest
@@ -37,3 +37,12 @@ def test_no_mission_with_record_is_split_and_capped():
     assert n["recorder"].args.startswith(LIMITS + " -O ")
     # An explicit record:=false with a mission still wins.
     assert "recorder" not in nodes("record:=false")
+
+
+def test_simulator_waits_for_the_controller_unless_told_not_to():
+    # Issue 11 item 8: the controller is the simulator's lockstep node, at any rate (rate 0: as fast as it answers).
+    for args, expected in (((), ["/posture_regulation"]), (("controller:=iofl", "rate:=0"), ["/io_linearization"]),
+                           (("lockstep:=false",), [])):
+        config = ROSLaunchConfig()
+        XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
+        assert config.params["/sim2d/lockstep_nodes"].value == expected, args
