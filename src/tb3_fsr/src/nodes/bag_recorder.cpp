@@ -20,6 +20,8 @@
 
 namespace {
 
+constexpr char kLog[] = "bag_recorder";
+
 struct Options {
   std::string name;                 // NAME.bag
   bool split = false;
@@ -87,7 +89,7 @@ class Recorder {
       ops.transport_hints = ros::TransportHints().tcpNoDelay();
       subscribers_.push_back(nh.subscribe(ops));
     }
-    ROS_INFO("bag_recorder: %zu topics to %s%s", options_.topics.size(), path().c_str(),
+    ROS_INFO_NAMED(kLog, "%zu topics to %s%s", options_.topics.size(), path().c_str(),
              options_.split ? " (split)" : "");
   }
 
@@ -109,7 +111,7 @@ class Recorder {
     bag_->close();
     bag_.reset();
     if (std::rename((path() + ".active").c_str(), path().c_str()) != 0)
-      ROS_ERROR("bag_recorder: cannot rename %s.active", path().c_str());
+      ROS_ERROR_NAMED(kLog, "cannot rename %s.active", path().c_str());
     kept_.push_back(path());
   }
 
@@ -146,7 +148,7 @@ int main(int argc, char** argv) {
     Recorder recorder(options);
     ros::spin();
   } catch (const std::exception& e) {
-    ROS_FATAL("bag_recorder: %s", e.what());
+    ROS_FATAL_NAMED(kLog, "%s", e.what());
     return 1;
   }
   return 0;

@@ -10,58 +10,19 @@
 #include "tb3_fsr/ControllerReference.h"
 #include "tb3_fsr/ControllerStatus.h"
 #include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
 
 namespace tb3_fsr {
 
 namespace {
-
-double positiveParam(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double value = nh.param(name, fallback);
-  if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(nh.resolveName(name) + " must be finite and > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
-
+constexpr char kLog[] = "controller";  // the logger of both controller nodes (ROS_*_NAMED)
 }  // namespace
-
-PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& d) {
-  return {positiveParam(pnh, ns + "/k1", d.k1), positiveParam(pnh, ns + "/k2", d.k2),
-          positiveParam(pnh, ns + "/k3", d.k3)};
-}
-
-PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
-  PathControllerParams p;
-  p.final_gains = loadPostureGains(pnh, "final_gains", p.final_gains);
-  p.goal.position = positiveParam(pnh, "goal_tolerance/position", p.goal.position);
-  p.goal.heading = positiveParam(pnh, "goal_tolerance/heading_deg", p.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
-  p.turn_gain = positiveParam(pnh, "turn_gain", p.turn_gain);
-  p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
-  p.turn_acceleration = positiveParam(pnh, "turn_acceleration", p.turn_acceleration);
-  p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
-  p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
-  p.progress.timeout = positiveParam(pnh, "progress/timeout", p.progress.timeout);
-  p.progress.distance = positiveParam(pnh, "progress/distance", p.progress.distance);
-  p.progress.heading = positiveParam(pnh, "progress/heading_deg", p.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
-  p.rest.linear = positiveParam(pnh, "rest/linear", p.rest.linear);
-  p.rest.angular = positiveParam(pnh, "rest/angular", p.rest.angular);
-  // The robot's limits: config/burger.yaml loaded under ~robot/ (defaults: the Burger constants).
-  p.limits.max_linear = positiveParam(pnh, "robot/max_linear", p.limits.max_linear);
-  p.limits.max_angular = positiveParam(pnh, "robot/max_angular", p.limits.max_angular);
-  p.limits.max_wheel_rim = positiveParam(pnh, "robot/max_wheel_rim", p.limits.max_wheel_rim);
-  p.limits.half_wheel_separation =
-      positiveParam(pnh, "robot/wheel_separation", 2.0 * p.limits.half_wheel_separation) / 2.0;
-  p.accel.max_linear = positiveParam(pnh, "robot/max_linear_accel", p.accel.max_linear);
-  p.accel.max_angular = positiveParam(pnh, "robot/max_angular_accel", p.accel.max_angular);
-  const std::string error = validate(p);
-  if (!error.empty()) throw std::invalid_argument(error);
-  return p;
-}
 
 ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
                                std::unique_ptr<PathController> controller)
     : controller_(std::move(controller)), tf_listener_(tf_buffer_) {
-  global_frame_ = pnh.param<std::string>("global_frame", "map");
-  base_frame_ = pnh.param<std::string>("base_frame", "base_footprint");
+  global_frame_ = stringParam(pnh, "global_frame", "map");
+  base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
   odom_timeout_ = positiveParam(pnh, "odom_timeout", odom_timeout_);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
 
@@ -77,9 +38,9 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   watchdog_ = nh.createWallTimer(ros::WallDuration(0.05), &ControllerNode::onWatchdog, this);
   last_status_ = ros::Time::now();
   publishStatus(last_status_);
-  ROS_INFO("%s: %s controller, one step per /odom, pose from tf %s -> odom and /odom, goal tolerance %.4f m / %.2f deg",
-           ros::this_node::getName().c_str(), controller_->name().c_str(), global_frame_.c_str(),
-           controller_->params().goal.position, controller_->params().goal.heading * 180.0 / M_PI);
+  ROS_INFO_NAMED(kLog, "%s controller, one step per /odom, pose from tf %s -> odom and /odom, goal tolerance "
+                 "%.4f m / %.2f deg", controller_->name().c_str(), global_frame_.c_str(),
+                 controller_->params().goal.position, controller_->params().goal.heading * 180.0 / M_PI);
 }
 
 void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -94,19 +55,19 @@ void ControllerNode::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   Pose2D pose;
   std::string reason;
   if (!isFinite(twist)) {
-    ROS_ERROR_THROTTLE(1.0, "%s: /odom twist is not finite: ignored", ros::this_node::getName().c_str());
+    ROS_ERROR_THROTTLE_NAMED(1.0, kLog, "/odom twist is not finite: ignored");
   } else if (!controlPose(*msg, pose, reason)) {
     if (controller_->active()) {
       // Hold the robot; the controller's clocks stop (max_time_gap) until the transform is back.
-      if (!stale_) ROS_WARN("%s: no pose (%s): zero command", ros::this_node::getName().c_str(), reason.c_str());
+      if (!stale_) ROS_WARN_NAMED(kLog, "no pose (%s): zero command", reason.c_str());
       stale_ = true;
       publishCommand({});
       controller_->hold();
     } else if (pending_plan_) {
-      ROS_WARN_THROTTLE(5.0, "%s: plan waits for a pose (%s)", ros::this_node::getName().c_str(), reason.c_str());
+      ROS_WARN_THROTTLE_NAMED(5.0, kLog, "plan waits for a pose (%s)", reason.c_str());
     }
   } else {
-    if (stale_) ROS_INFO("%s: pose is back", ros::this_node::getName().c_str());
+    if (stale_) ROS_INFO_NAMED(kLog, "pose is back");
     stale_ = false;
     have_odom_ = true;
     last_pose_ = pose;
@@ -138,7 +99,7 @@ void ControllerNode::control(const Pose2D& pose, const Twist2D& velocity, const 
   if (pending_plan_) startPlan(pose, stamp);
   const ControlOutput out = controller_->step(pose, velocity, controllerTime(stamp));
   if (out.pose_invalid)
-    ROS_ERROR_THROTTLE(1.0, "%s: pose is not finite: zero command", ros::this_node::getName().c_str());
+    ROS_ERROR_THROTTLE_NAMED(1.0, kLog, "pose is not finite: zero command");
   publishOutput(out, stamp);
 }
 
@@ -152,7 +113,7 @@ void ControllerNode::publishOutput(const ControlOutput& out, const ros::Time& st
   if (out.publish) publishCommand(out.command);
   if (out.stepped) publishReference(out, stamp);
   if (out.state_changed) {
-    ROS_INFO("%s: %s: %s", ros::this_node::getName().c_str(), toString(out.state), controller_->message().c_str());
+    ROS_INFO_NAMED(kLog, "%s: %s", toString(out.state), controller_->message().c_str());
     publishStatus(stamp);
   }
 }
@@ -160,8 +121,7 @@ void ControllerNode::publishOutput(const ControlOutput& out, const ros::Time& st
 void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   // Each plan runs once: a latched plan seen again (same stamp) is not restarted. Unstamped plans always run.
   if (have_plan_ && !msg->header.stamp.isZero() && msg->header.stamp == plan_stamp_) {
-    ROS_DEBUG("%s: plan stamped %.3f already executed", ros::this_node::getName().c_str(),
-              msg->header.stamp.toSec());
+    ROS_DEBUG_NAMED(kLog, "plan stamped %.3f already executed", msg->header.stamp.toSec());
     return;
   }
   have_plan_ = true;
@@ -170,13 +130,13 @@ void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
   const ros::Time now = ros::Time::now();
   if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
     controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
-    ROS_ERROR("%s: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
+    ROS_ERROR_NAMED(kLog, "%s", controller_->message().c_str());
     publishStatus(now);
     return;
   }
   if (msg->poses.empty()) {
     controller_->setPlan({}, {}, controllerTime(now));
-    ROS_INFO("%s: empty plan: stopping", ros::this_node::getName().c_str());
+    ROS_INFO_NAMED(kLog, "empty plan: stopping");
     publishStatus(now);
     return;
   }
@@ -191,10 +151,10 @@ void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
   time_origin_ = now;
   controller_->setPlan(plan, pose, 0.0);
   if (controller_->state() == ControllerState::kFailed) {
-    ROS_ERROR("%s: plan rejected: %s", ros::this_node::getName().c_str(), controller_->message().c_str());
+    ROS_ERROR_NAMED(kLog, "plan rejected: %s", controller_->message().c_str());
   } else {
-    ROS_INFO("%s: plan of %zu poses to (%.3f, %.3f, %.1f deg); lower bound of the time to goal %.1f s",
-             ros::this_node::getName().c_str(), plan.size(), controller_->goal().x, controller_->goal().y,
+    ROS_INFO_NAMED(kLog, "plan of %zu poses to (%.3f, %.3f, %.1f deg); lower bound of the time to goal %.1f s",
+             plan.size(), controller_->goal().x, controller_->goal().y,
              controller_->goal().theta * 180.0 / M_PI, controller_->lowerBoundTime());
   }
   publishStatus(now);
@@ -211,7 +171,7 @@ void ControllerNode::onWatchdog(const ros::WallTimerEvent&) {
   if (silence <= std::max(odom_timeout_, 5.0 * odom_wall_period_)) return;
   char reason[80];
   std::snprintf(reason, sizeof reason, "no odometry for %.2f s", silence);
-  ROS_ERROR("%s: %s: zero command", ros::this_node::getName().c_str(), reason);
+  ROS_ERROR_NAMED(kLog, "%s: zero command", reason);
   controller_->fail(reason);
   // The step that sends the one zero command (nothing advances: the controller has ended).
   publishOutput(controller_->step(last_pose_, {}, controllerTime(last_stamp_)), ros::Time::now());
@@ -224,7 +184,7 @@ void ControllerNode::publishCommand(const Twist2D& command) {
     msg.linear.x = command.v;
     msg.angular.z = command.omega;
   } else {
-    ROS_ERROR("%s: non-finite command replaced by zero", ros::this_node::getName().c_str());
+    ROS_ERROR_NAMED(kLog, "non-finite command replaced by zero");
   }
   cmd_pub_.publish(msg);
 }

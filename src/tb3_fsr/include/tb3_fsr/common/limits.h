@@ -3,6 +3,8 @@
 // |v| + (d/2)|omega| <= max_wheel_rim; per step of dt, |dv| <= max_linear_accel dt, |domega| <= max_angular_accel dt.
 #pragma once
 
+#include <string>
+
 #include "tb3_fsr/common/burger.h"
 #include "tb3_fsr/common/kinematics.h"
 
@@ -15,6 +17,9 @@ struct VelocityLimits {
   double half_wheel_separation = burger::kWheelSeparation / 2.0;
 };
 
+// Empty when every limit is finite and > 0, else what is wrong.
+std::string validate(const VelocityLimits& limits);
+
 // Largest rim speed of the two wheels for a command: |v| + (d/2)|omega|.
 double wheelRimSpeed(const Twist2D& twist, const VelocityLimits& limits = {});
 
@@ -24,6 +29,9 @@ struct AccelerationLimits {
   double max_linear = burger::kMaxLinearAccel;    // m/s^2
   double max_angular = burger::kMaxAngularAccel;  // rad/s^2
 };
+
+// Empty when both limits are finite and > 0, else what is wrong.
+std::string validate(const AccelerationLimits& limits);
 
 // The change from `from` to `to` in dt > 0 within the acceleration limits.
 bool withinAcceleration(const Twist2D& from, const Twist2D& to, double dt, const AccelerationLimits& limits = {},

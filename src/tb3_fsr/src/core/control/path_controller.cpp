@@ -25,7 +25,7 @@ bool positiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
 }  // namespace
 
 std::string validate(const PathControllerParams& p) {
-  if (!isValid(p.final_gains)) return "final posture gains k1, k2, k3 must be finite and > 0";
+  if (std::string why = validate(p.final_gains); !why.empty()) return "final " + why;
   if (!positiveFinite(p.goal.position) || !positiveFinite(p.goal.heading))
     return "goal tolerances must be finite and > 0";
   if (!positiveFinite(p.turn_gain)) return "turn_gain must be finite and > 0";
@@ -38,12 +38,8 @@ std::string validate(const PathControllerParams& p) {
     return "progress timeout, distance and heading must be finite and > 0";
   if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular))
     return "rest tolerances must be finite and > 0";
-  const VelocityLimits& l = p.limits;
-  if (!positiveFinite(l.max_linear) || !positiveFinite(l.max_angular) || !positiveFinite(l.max_wheel_rim) ||
-      !positiveFinite(l.half_wheel_separation))
-    return "velocity limits must be finite and > 0";
-  if (!positiveFinite(p.accel.max_linear) || !positiveFinite(p.accel.max_angular))
-    return "acceleration limits must be finite and > 0";
+  if (std::string why = validate(p.limits); !why.empty()) return why;
+  if (std::string why = validate(p.accel); !why.empty()) return why;
   if (p.turn_acceleration > p.accel.max_angular) return "turn_acceleration exceeds the robot's max_angular_accel";
   return {};
 }
