@@ -14,7 +14,10 @@
   <arg name="world" default="$(find tb3_sim2d)/worlds/bookstore.yaml"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="rate" default="10.0"
-       doc="real-time factor: simulated seconds per wall second (0: lockstep with the controller, as fast as the CPU allows)"/>
+       doc="real-time factor: simulated seconds per wall second (0: as fast as the CPU allows)"/>
+  <arg name="lockstep" default="true"
+       doc="every simulation step waits for the controller's answer: runs repeat exactly at any rate (false: the
+            controller runs free, with the machine's latency; rate 0 needs lockstep)"/>
   <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one; the seed's mission in
        profile report. -->
   <arg name="report" value="$(eval profile == 'report')"/>
@@ -49,7 +52,7 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="lockstep_nodes" value="$(eval ['/' + controller_node])"/>
+    <arg name="lockstep_nodes" value="$(eval ['/' + controller_node] if lockstep else [])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -74,7 +77,9 @@
     <rosparam param="nodes" subst_value="true">[/planner, /$(arg controller_node)]</rosparam>
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
+  <!-- tb3_fsr's recorder takes rosbag record's options and drops nothing (rosbag record's queues of 100 lose
+       hundreds of steps while it stalls under a simulator in lockstep). -->
+  <node if="$(arg record)" pkg="tb3_fsr" type="bag_recorder" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
               /planner/markers /planner/status /controller/reference /controller/status /collision /run_info"/>
 

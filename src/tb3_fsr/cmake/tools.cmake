@@ -6,7 +6,7 @@ add_library(tb3_fsr_tools
   src/core/tools/random_obstacle_map.cpp
   src/core/tools/profile.cpp
 )
-target_link_libraries(tb3_fsr_tools tb3_fsr_control tb3_fsr_planning ${YAML_CPP_LIBRARIES})
+target_link_libraries(tb3_fsr_tools tb3_fsr_control tb3_fsr_planning tb3_fsr_ompl ${YAML_CPP_LIBRARIES})
 target_include_directories(tb3_fsr_tools PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_compile_definitions(tb3_fsr_tools PRIVATE TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 install(TARGETS tb3_fsr_tools

@@ -27,6 +27,12 @@ void expectSame(const PathControllerParams& a, const PathControllerParams& b) {
   EXPECT_NEAR(a.turn_tolerance, b.turn_tolerance, 1e-15);
   EXPECT_EQ(a.final_approach_timeout, b.final_approach_timeout);
   EXPECT_EQ(a.max_time_gap, b.max_time_gap);
+  EXPECT_EQ(a.turn_acceleration, b.turn_acceleration);
+  EXPECT_EQ(a.progress.timeout, b.progress.timeout);
+  EXPECT_EQ(a.progress.distance, b.progress.distance);
+  EXPECT_NEAR(a.progress.heading, b.progress.heading, 1e-15);
+  EXPECT_EQ(a.rest.linear, b.rest.linear);
+  EXPECT_EQ(a.rest.angular, b.rest.angular);
   EXPECT_EQ(a.limits.max_linear, b.limits.max_linear);
   EXPECT_EQ(a.limits.max_angular, b.limits.max_angular);
   EXPECT_NEAR(a.limits.max_wheel_rim, b.limits.max_wheel_rim, 1e-12);
@@ -49,17 +55,19 @@ std::filesystem::path scratchConfig(const std::string& profile_file, const std::
 
 TEST(Profile, DefaultIsTheCoresDefaults) {
   const Profile p = loadProfile("default");
-  const PlannerParams planner;
+  const PlannerConfig planner;
   EXPECT_EQ(p.planner_name, "birrt");
-  EXPECT_EQ(p.planner.time_budget, planner.time_budget);
-  EXPECT_EQ(p.planner.shortcut, planner.shortcut);
-  EXPECT_EQ(p.planner.shortcut_spacing, planner.shortcut_spacing);
-  EXPECT_EQ(p.planner.roadmap_link_radius, planner.roadmap_link_radius);
-  EXPECT_EQ(p.planner.birrt.tree_size, planner.birrt.tree_size);
-  EXPECT_EQ(p.planner.birrt.step, planner.birrt.step);
-  EXPECT_EQ(p.planner.birrt.max_connect_edge, planner.birrt.max_connect_edge);
-  EXPECT_EQ(p.planner.birrt.connections, planner.birrt.connections);
-  EXPECT_EQ(p.planner.birrt.seed, planner.birrt.seed);
+  EXPECT_EQ(p.planner.common.time_budget, planner.common.time_budget);
+  EXPECT_EQ(p.planner.common.seed, planner.common.seed);
+  EXPECT_EQ(p.planner.birrt.shortcut, planner.birrt.shortcut);
+  EXPECT_EQ(p.planner.birrt.shortcut_spacing, planner.birrt.shortcut_spacing);
+  EXPECT_EQ(p.planner.birrt.roadmap_link_radius, planner.birrt.roadmap_link_radius);
+  EXPECT_EQ(p.planner.birrt.trees.tree_size, planner.birrt.trees.tree_size);
+  EXPECT_EQ(p.planner.birrt.trees.step, planner.birrt.trees.step);
+  EXPECT_EQ(p.planner.birrt.trees.max_connect_edge, planner.birrt.trees.max_connect_edge);
+  EXPECT_EQ(p.planner.birrt.trees.connections, planner.birrt.trees.connections);
+  EXPECT_EQ(p.planner.ompl.range, planner.ompl.range);
+  EXPECT_EQ(p.planner.ompl.anytime_budget, planner.ompl.anytime_budget);
   EXPECT_EQ(p.costmap.inflation_radius, CostmapParams{}.inflation_radius);
   expectSame(p.posture_common, PathControllerParams{});
   expectSame(p.tracking_common, PathControllerParams{});
@@ -89,12 +97,12 @@ TEST(Profile, DefaultIsTheCoresDefaults) {
 
 TEST(Profile, ReportIsTheSeedsCode) {
   const Profile p = loadProfile("report");
-  EXPECT_EQ(p.planner.birrt.connections, 1);
-  EXPECT_EQ(p.planner.roadmap_link_radius, 0.0);
-  EXPECT_FALSE(p.planner.shortcut);
-  EXPECT_EQ(p.planner.birrt.tree_size, 50);
-  EXPECT_EQ(p.planner.birrt.step, 0.8);
-  EXPECT_EQ(p.planner.birrt.max_connect_edge, 0.8);
+  EXPECT_EQ(p.planner.birrt.trees.connections, 1);
+  EXPECT_EQ(p.planner.birrt.roadmap_link_radius, 0.0);
+  EXPECT_FALSE(p.planner.birrt.shortcut);
+  EXPECT_EQ(p.planner.birrt.trees.tree_size, 50);
+  EXPECT_EQ(p.planner.birrt.trees.step, 0.8);
+  EXPECT_EQ(p.planner.birrt.trees.max_connect_edge, 0.8);
   expectSame(p.waypoint.gains, {0.2, 1.2, 0.8});
   expectSame(p.posture_common.final_gains, {0.2, 1.2, 0.8});
   EXPECT_FALSE(p.waypoint.turn_first);

@@ -272,8 +272,8 @@ TEST(ContinuousTrajectory, DegenerateRoutes) {
                                  BlendParams{});
   EXPECT_NEAR(hop.sample(hop.duration()).axle.x, 0.01, 1e-12);
   EXPECT_EQ(hop.sample(hop.duration()).velocity.x, 0.0);
-  EXPECT_FALSE(isValid(TrajectoryLimits{0.2, 0.22, 0.0, 2.5, 3.0}));
-  EXPECT_TRUE(isValid(TrajectoryLimits{}));
+  EXPECT_FALSE(validate(TrajectoryLimits{0.2, 0.22, 0.0, 2.5, 3.0}).empty());
+  EXPECT_TRUE(validate(TrajectoryLimits{}).empty());
 }
 
 TEST(PolylineTrajectory, TheSeedsConstantSpeedAlongTheVertices) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "tb3_fsr/common/pose.h"
 
@@ -23,7 +24,8 @@ struct TrajectoryLimits {
   double max_turn_acceleration = 3.0;   // rad/s^2, |domega/dt| = |a kappa + v^2 dkappa/ds|
 };
 
-bool isValid(const TrajectoryLimits& limits);
+// Empty when valid, else what is wrong.
+std::string validate(const TrajectoryLimits& limits);
 
 struct TrajectorySample {
   Point2D position;   // y_d

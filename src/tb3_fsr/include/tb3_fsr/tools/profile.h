@@ -13,14 +13,14 @@
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
 #include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/planning/planner.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace tb3_fsr {
 
 struct Profile {
   std::string name;
   std::string planner_name = "birrt";
-  PlannerParams planner;
+  PlannerConfig planner;
   CostmapParams costmap;
   PathControllerParams posture_common;   // what the posture_regulation node runs with
   WaypointParams waypoint;

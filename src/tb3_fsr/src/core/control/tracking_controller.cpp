@@ -18,8 +18,8 @@ bool parseReferenceKind(const std::string& name, ReferenceKind& kind) {
 const char* toString(ReferenceKind kind) { return kind == ReferenceKind::kPolyline ? "polyline" : "continuous"; }
 
 std::string validate(const TrackingParams& p, const VelocityLimits& limits, const AccelerationLimits& accel) {
-  if (!isValid(p.gains)) return "tracking gains k1, k2 and the offset b must be finite and > 0";
-  if (!isValid(p.trajectory)) return "trajectory speeds and accelerations must be finite and > 0";
+  if (std::string why = validate(p.gains); !why.empty()) return why;
+  if (std::string why = validate(p.trajectory); !why.empty()) return why;
   if (std::string why = validate(p.blend); !why.empty()) return why;
   if (!std::isfinite(p.switch_distance) || p.switch_distance <= 0.0) return "switch_distance must be > 0";
   if (!std::isfinite(p.switch_radius) || p.switch_radius < 0.0) return "switch_radius must be >= 0";

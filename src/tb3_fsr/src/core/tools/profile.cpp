@@ -84,7 +84,7 @@ PostureGains gains(const Params& p, const std::string& ns, const PostureGains& d
   return {p.positive(ns + "/k1", d.k1), p.positive(ns + "/k2", d.k2), p.positive(ns + "/k3", d.k3)};
 }
 
-// As loadPathControllerParams of the controller nodes.
+// As loadPathControllerParams of the controller nodes (src/nodes/controller_params.cpp), key for key.
 PathControllerParams common(const Params& p) {
   PathControllerParams c;
   c.final_gains = gains(p, "final_gains", c.final_gains);
@@ -92,8 +92,14 @@ PathControllerParams common(const Params& p) {
   c.goal.heading = p.positive("goal_tolerance/heading_deg", c.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
   c.turn_gain = p.positive("turn_gain", c.turn_gain);
   c.turn_tolerance = p.positive("turn_tolerance_deg", c.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
+  c.turn_acceleration = p.positive("turn_acceleration", c.turn_acceleration);
   c.final_approach_timeout = p.positive("final_approach_timeout", c.final_approach_timeout);
   c.max_time_gap = p.positive("max_time_gap", c.max_time_gap);
+  c.progress.timeout = p.positive("progress/timeout", c.progress.timeout);
+  c.progress.distance = p.positive("progress/distance", c.progress.distance);
+  c.progress.heading = p.positive("progress/heading_deg", c.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
+  c.rest.linear = p.positive("rest/linear", c.rest.linear);
+  c.rest.angular = p.positive("rest/angular", c.rest.angular);
   c.limits.max_linear = p.positive("robot/max_linear", c.limits.max_linear);
   c.limits.max_angular = p.positive("robot/max_angular", c.limits.max_angular);
   c.limits.max_wheel_rim = p.positive("robot/max_wheel_rim", c.limits.max_wheel_rim);
@@ -104,7 +110,7 @@ PathControllerParams common(const Params& p) {
   return c;
 }
 
-// As the io_linearization node.
+// As loadTrackingParams of the io_linearization node.
 TrackingParams tracking(const Params& p, const PathControllerParams& c) {
   TrackingParams t;
   t.gains.k1 = p.get("gains/k1", t.gains.k1);
@@ -151,21 +157,22 @@ Profile loadProfile(const std::string& name, const std::string& dir) {
   Profile prof;
   prof.name = name;
 
+  // As loadPlannerConfig and loadCostmapParams of the planner node (src/nodes/planner_params.cpp).
   const Params planner("planner (" + name + ")", files("planner.yaml", {"planner.yaml"}));
   prof.planner_name = planner.get<std::string>("planner", prof.planner_name);
-  PlannerParams& pp = prof.planner;
-  pp.time_budget = planner.get("time_budget", pp.time_budget);
-  pp.shortcut = planner.get("shortcut", pp.shortcut);
-  pp.shortcut_spacing = planner.get("shortcut_spacing", pp.shortcut_spacing);
-  pp.roadmap_link_radius = planner.get("roadmap_link_radius", pp.roadmap_link_radius);
-  pp.anytime_budget = planner.get("anytime_budget", pp.anytime_budget);
-  pp.ompl_range = planner.get("ompl_range", pp.ompl_range);
-  pp.birrt.tree_size = planner.get("tree_size", pp.birrt.tree_size);
-  pp.birrt.step = planner.get("step", pp.birrt.step);
-  pp.birrt.max_connect_edge = planner.get("max_connect_edge", pp.birrt.max_connect_edge);
-  pp.birrt.connections = planner.get("connections", pp.birrt.connections);
-  pp.birrt.seed = planner.get<uint64_t>("seed", pp.birrt.seed);
-  if (const std::string why = invalidParams(pp); !why.empty()) throw std::runtime_error(planner.label() + ": " + why);
+  PlannerConfig& pc = prof.planner;
+  pc.common.time_budget = planner.get("time_budget", pc.common.time_budget);
+  pc.common.seed = planner.get<uint64_t>("seed", pc.common.seed);
+  pc.birrt.trees.tree_size = planner.get("tree_size", pc.birrt.trees.tree_size);
+  pc.birrt.trees.step = planner.get("step", pc.birrt.trees.step);
+  pc.birrt.trees.max_connect_edge = planner.get("max_connect_edge", pc.birrt.trees.max_connect_edge);
+  pc.birrt.trees.connections = planner.get("connections", pc.birrt.trees.connections);
+  pc.birrt.roadmap_link_radius = planner.get("roadmap_link_radius", pc.birrt.roadmap_link_radius);
+  pc.birrt.shortcut = planner.get("shortcut", pc.birrt.shortcut);
+  pc.birrt.shortcut_spacing = planner.get("shortcut_spacing", pc.birrt.shortcut_spacing);
+  pc.ompl.anytime_budget = planner.get("anytime_budget", pc.ompl.anytime_budget);
+  pc.ompl.range = planner.get("ompl_range", pc.ompl.range);
+  if (const std::string why = validate(pc); !why.empty()) throw std::runtime_error(planner.label() + ": " + why);
   CostmapParams& cp = prof.costmap;
   cp.inflation_radius = planner.get("inflation_radius", cp.inflation_radius);
   cp.footprint_radius = planner.get("footprint_radius", cp.footprint_radius);
