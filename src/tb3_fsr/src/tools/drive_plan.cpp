@@ -3,7 +3,8 @@
 // compare_connections tabulates.
 //   drive_plan [--controller posture|iofl] [--profile default|report] [--map M.yaml] < PATHS
 // Each line of PATHS: "start_x start_y start_yaw goal_yaw x0 y0 x1 y1 ... xn yn", the planner's sparse
-// vertices from the start (x0, y0) to the goal (xn, yn). They become a plan by design.md's /plan convention.
+// vertices from the start (x0, y0) to the goal (xn, yn). They become a plan by the /plan rule (planPoses,
+// docs/architecture.md).
 // Gains and tolerances are the profile's (tools/profile.h: the YAML the nodes load). With --map the tracking
 // controller's corner blends are checked against the profile's costmap of that map, as the node checks them
 // against /costmap.
