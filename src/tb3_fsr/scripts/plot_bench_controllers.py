@@ -1,18 +1,16 @@
 #!/usr/bin/env python3
-"""plot_bench_controllers.py DIR ROUTE: the seed's comparison from bench_controllers' time series
-(DIR/series_<controller>_<ROUTE>.csv): the path driven against the planned route, and v(t), omega(t) for
-seed-gain posture regulation, tuned posture regulation and I/O linearization. Writes DIR/controllers_<ROUTE>.png."""
+"""plot_bench_controllers.py DIR ROUTE [PROFILE]: the seed's comparison from bench_controllers' time series
+(DIR/series_<controller>_<ROUTE>.csv): the path driven against the desired poses, and v(t) and omega(t) of
+posture regulation and I/O linearization (the profile's gains). Writes DIR/controllers_<ROUTE>.png in the
+project's figure style (tb3_fsr.plot_style)."""
 import csv
 import os
 import sys
 
-import matplotlib
+from tb3_fsr import plot_style
+from tb3_fsr.plot_style import plt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-CONTROLLERS = [("posture_seed", "posture regulation, seed gains"),
-               ("posture_tuned", "posture regulation, tuned gains"),
+CONTROLLERS = [("posture", "posture regulation (waypoint mode)"),
                ("iofl", "I/O linearization + posture regulation")]
 
 
@@ -23,34 +21,37 @@ def load(path):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: plot_bench_controllers.py DIR ROUTE")
+    if len(sys.argv) not in (3, 4):
+        sys.exit("usage: plot_bench_controllers.py DIR ROUTE [PROFILE]")
     out, route = sys.argv[1], sys.argv[2]
-    fig, axes = plt.subplots(len(CONTROLLERS), 2, figsize=(13, 3.6 * len(CONTROLLERS)),
-                             gridspec_kw={"width_ratios": [1, 2]})
+    profile = sys.argv[3] if len(sys.argv) == 4 else "default"
+    plot_style.style()
+    fig, axes = plt.subplots(len(CONTROLLERS), 3, figsize=(14, 3.8 * len(CONTROLLERS)),
+                             gridspec_kw={"width_ratios": [1.2, 1, 1]})
     for row, (name, title) in zip(axes, CONTROLLERS):
         path = os.path.join(out, "series_%s_%s.csv" % (name, route))
         if not os.path.exists(path):
             sys.exit("plot_bench_controllers.py: missing %s" % path)
         s = load(path)
         ax = row[0]
-        ax.plot(s["x_d"], s["y_d"], ".", color="0.7", markersize=2, label="desired pose")
-        ax.plot(s["x"], s["y"], "b-", linewidth=1.2, label="wheel-axle centre")
-        ax.set_aspect("equal")
-        ax.set_title(title, fontsize=10)
-        ax.legend(fontsize=7, loc="best")
-        ax = row[1]
-        ax.plot(s["t"], s["v"], "b-", linewidth=1, label="v (m/s)")
-        ax.plot(s["t"], [w / 10.0 for w in s["omega"]], "r-", linewidth=1, label="omega / 10 (rad/s)")
-        ax.axhline(0.0, color="0.5", linewidth=0.5)
-        ax.set_xlabel("t (s)")
-        ax.legend(fontsize=7, loc="upper right")
-        if name == "posture_seed":
-            ax.set_xlim(0, min(s["t"][-1], 200.0))
-    fig.suptitle("bench_controllers, route %s (unicycle model, Burger limits)" % route)
+        ax.plot(s["x_d"], s["y_d"], ".", color=plot_style.DESIRED, markersize=1.5, label="desired pose")
+        ax.plot(s["x"], s["y"], color=plot_style.ACTUAL, label="wheel-axle centre")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title(title, loc="left", pad=20)
+        plot_style.legend_above(ax)
+        for ax, key, unit in ((row[1], "v", "m/s"), (row[2], "omega", "rad/s")):
+            ax.plot(s["t"], s[key], color=plot_style.ACTUAL, linewidth=0.9, label="%s command" % key)
+            ax.axhline(0.0, color=plot_style.LIMIT, linewidth=0.5)
+            ax.set_xlabel("time [s]")
+            ax.set_ylabel("%s [%s]" % (key, unit))
+            plot_style.legend_above(ax)
+    fig.suptitle("bench_controllers, route %s, profile %s (unicycle model, Burger velocity and acceleration limits)"
+                 % (route, profile))
     fig.tight_layout()
     png = os.path.join(out, "controllers_%s.png" % route)
-    fig.savefig(png, dpi=90)
+    fig.savefig(png)
     print("plot_bench_controllers.py: wrote %s" % png)
 
 
