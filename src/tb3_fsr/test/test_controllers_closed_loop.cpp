@@ -368,6 +368,12 @@ TEST(NoProgress, MonitorCountsDistanceAndHeading) {
   for (int i = 0; i < 500; ++i) EXPECT_FALSE(m.update(2.0, 0.48, 0.01));
   EXPECT_FALSE(m.update(1.989, 0.48, 0.01));  // a centimetre along the route too
   EXPECT_NEAR(m.stalled(), 0.0, 1e-12);
+  // A new target: the heading error jumps up (not progress), and turning it down by a degree is.
+  for (int i = 0; i < 500; ++i) EXPECT_FALSE(m.update(1.989, 0.01, 0.01));
+  EXPECT_FALSE(m.update(1.989, 2.0, 0.01));
+  EXPECT_GT(m.stalled(), 4.9);
+  EXPECT_FALSE(m.update(1.989, 2.0 - 0.018, 0.01));
+  EXPECT_NEAR(m.stalled(), 0.0, 1e-12);
 }
 
 // --- Issue 11 item 7: the goal is reached at rest.
@@ -438,6 +444,19 @@ TEST(ContinuousReference, ADeadEndIsNotAStall) {
   const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {3.0, 0.0}, {0.0, 0.15}}, 0.0, M_PI);
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
   expectGoalReached(runClosedLoop(c, plan, plan.front(), kDt, 120.0), kTrackingCrossTrack);
+}
+
+TEST(NoProgress, ARouteThatPassesCloseToItselfIsNotAStall) {
+  // An unshortcut tree route (compare_connections, seed 4, K = 1, R = 0): a dead end whose way back passes 0.1 m
+  // from the way out, then a turn of 117 degrees towards the next vertex. Both controllers reach the goal.
+  const std::vector<Pose2D> plan = planPoses({{-1.93, -2.04}, {-2.26, -2.68}, {-2.53, -3.43}, {-2.81, -3.05},
+                                              {-2.04, -2.84}, {-1.92, -2.66}, {-2.08, -2.06}}, -2.37, 0.0);
+  WaypointPostureController posture(PathControllerParams{}, WaypointParams{});
+  IoLinearizationController iofl(PathControllerParams{}, TrackingParams{});
+  for (PathController* c : {static_cast<PathController*>(&posture), static_cast<PathController*>(&iofl)}) {
+    const ClosedLoopResult r = runClosedLoop(*c, plan, plan.front(), kDt, 200.0);
+    EXPECT_EQ(r.state, ControllerState::kGoalReached) << c->name() << ": " << r.message;
+  }
 }
 
 TEST(ContinuousReference, StaysInTheFreeCellsOfTheCostmap) {

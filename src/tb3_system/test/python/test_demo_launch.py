@@ -46,3 +46,28 @@ def test_simulator_waits_for_the_controller_unless_told_not_to():
         config = ROSLaunchConfig()
         XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
         assert config.params["/sim2d/lockstep_nodes"].value == expected, args
+
+
+def params(*args):
+    config = ROSLaunchConfig()
+    XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
+    return {k: p.value for k, p in config.params.items()}
+
+
+def test_report_profile_is_one_switch_away():
+    """profile:=report loads the seed's configuration over the defaults and makes its mission the default."""
+    d, r = params("controller:=iofl"), params("controller:=iofl", "profile:=report")
+    assert d["/planner/connections"] == 8 and d["/planner/shortcut"] is True
+    assert r["/planner/connections"] == 1 and r["/planner/shortcut"] is False
+    assert r["/planner/roadmap_link_radius"] == 0.0 and r["/planner/tree_size"] == 50
+    assert d["/io_linearization/reference"] == "continuous" and d["/io_linearization/gains/b"] == 0.08
+    assert r["/io_linearization/reference"] == "polyline" and r["/io_linearization/gains/b"] == 0.2
+    assert r["/io_linearization/switch_radius"] == 0.2 and r["/io_linearization/final_gains/k1"] == 0.8
+    assert r["/run_info/profile"] == "report" and r["/run_info/start"] == [-6.0, 6.0, 0.0]
+    assert r["/run_info/goal"] == [0.0, 0.0, 0.0] and d["/run_info/goal"] == [6.3, -6.3, 1.5708]
+    p = params("controller:=posture", "profile:=report")
+    assert p["/posture_regulation/turn_first"] is False and p["/posture_regulation/gains/k1"] == 0.2
+    assert p["/posture_regulation/final_approach_timeout"] == 400.0
+    # The demo runs the simulator's tolerances; the mission still comes from the arguments.
+    assert p["/posture_regulation/goal_tolerance/position"] == 0.005
+    assert params("profile:=report", "goal_x:=1.5")["/run_info/goal"][0] == 1.5

@@ -27,10 +27,10 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
 
 // Length along the polyline from its point nearest to p to its end: what is left to drive.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
-// The same, following a robot along the route: the nearest point among segment `segment` (index of its first
-// vertex) and the next two only, and `segment` moves on to where that point lies. A route that doubles back on
-// itself (a tree's dead end, unshortcut) would otherwise snap to its other leg, whose length left grows as the
-// robot drives on.
+// The same, following a robot along the route: the nearest point of segment `segment` (index of its first
+// vertex) or the next one only, and `segment` moves on to where that point lies. A route that doubles back on
+// itself or passes close to itself later (a tree's dead end, unshortcut) would otherwise snap to that other
+// leg, whose length left does not fall as the robot drives on.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t& segment);
 
 // Segments shorter than this have no direction: no turn is made or counted for them.

@@ -1,7 +1,8 @@
 // No progress along a route (issue 11 item 6): a robot pushing against an obstacle, or a drive that does not
 // answer, keeps a controller TRACKING for ever. Progress is the distance left along the plan falling by
-// `distance` or the heading error falling by `heading` (a turn on the spot); without either for `timeout`
-// seconds of controller time the route has failed.
+// `distance` or the heading error falling by `heading` (a turn on the spot; from its largest value since the
+// last progress, so that the turn towards a new target counts); without either for `timeout` seconds of
+// controller time the route has failed.
 #pragma once
 
 #include <cmath>

@@ -85,7 +85,7 @@ double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline) {
 
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t& segment) {
   if (polyline.size() < 2) return 0.0;
-  const Projection n = nearestPoint(p, polyline, segment, segment + 2);
+  const Projection n = nearestPoint(p, polyline, segment, segment + 1);
   segment = n.segment;
   return lengthFrom(n, polyline);
 }

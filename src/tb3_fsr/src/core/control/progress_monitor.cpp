@@ -11,6 +11,9 @@ bool ProgressMonitor::update(double distance_left, double heading_error, double 
     stalled_ = 0.0;
     return false;
   }
+  // A larger heading error (a new target to turn towards) is where the next turn starts: turning it down by
+  // `heading` is progress, though the error was smaller at the last progress.
+  heading_error_ = std::max(heading_error_, std::abs(heading_error));
   stalled_ += dt;
   return stalled_ >= params_.timeout - 1e-9;  // the sum of the steps rounds
 }
