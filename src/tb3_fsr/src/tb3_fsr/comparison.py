@@ -52,7 +52,8 @@ def stats(values):
 
 def _cell(values, fmt):
     st = stats(values)
-    return "-" if st is None else ("%s +/- %s (%s .. %s)" % tuple(fmt % st[k] for k in ("mean", "std", "min", "max")))
+    return "-" if st is None else ("%s +/- %s, median %s (%s .. %s)"
+                                   % tuple(fmt % st[k] for k in ("mean", "std", "median", "min", "max")))
 
 
 def paired(reference, other):
@@ -114,8 +115,11 @@ def table_markdown(sets, args):
         "- time to goal: each planned path driven in closed loop by `drive_plan` (the controller core, unicycle"
         " model, Burger velocity and acceleration limits, 100 Hz) with profile `%s`'s posture regulation and"
         " I/O linearization, from the start pose to the goal pose within 5 mm and 1 deg;" % args.profile,
-        "- values are mean +/- std (min .. max) over the seeds that planned; the last column compares each"
-        " setting with K=1, R=0 seed by seed (the same seed grows the same trees up to the first connection).",
+        "- values are mean +/- std, median (min .. max) over the seeds that planned; the last column compares"
+        " each setting with K=1, R=0 seed by seed (the same seed grows the same trees up to the first"
+        " connection);",
+        "- planning time is the planner's own wall-clock time in one `plan` process per seed, on the machine"
+        " that ran the study (a shared 2-core machine: the medians are the robust figure).",
         "",
         "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
     lines += ["| " + " | ".join(r) + " |" for r in _rows(sets)]

@@ -204,23 +204,39 @@ def _driven(run):
     return None, None
 
 
+def distance_to_polyline(points, polyline):
+    """Distance of each point (N x 2) to the polyline (M x 2, M >= 1)."""
+    best = np.hypot(points[:, 0] - polyline[0, 0], points[:, 1] - polyline[0, 1])
+    for a, b in zip(polyline[:-1], polyline[1:]):
+        d = b - a
+        u = np.clip(((points - a) @ d) / max(float(d @ d), 1e-18), 0.0, 1.0)
+        best = np.minimum(best, np.hypot(*(points - (a + u[:, None] * d)).T))
+    return best
+
+
+def _plan_and_driven(ax, run, plan, driven, label, zoom=False):
+    _draw_grids(ax, run.rec)
+    if not zoom:
+        _draw_markers(ax, run.rec.markers)
+    if plan is not None:
+        ax.plot(plan[:, 0], plan[:, 1], "-o", color=plot_style.DESIRED, markersize=3, linewidth=1.6,
+                label="planned path", zorder=3)
+    if driven is not None:
+        ax.plot(driven[:, 0], driven[:, 1], color=plot_style.ACTUAL, linewidth=1.2, label=label, zorder=3)
+
+
 def _top_view(run, burger):
     plot_style.style()
     fig, ax = plt.subplots(figsize=(9.0, 7.0))
     rec = run.rec
-    _draw_grids(ax, rec)
-    _draw_markers(ax, rec.markers)
-    if run.plan is not None:
-        p = np.array([(s.pose.position.x, s.pose.position.y) for s in run.plan.poses])
-        ax.plot(p[:, 0], p[:, 1], "-o", color="tab:red", markersize=3, linewidth=1.6, label="planned path",
-                zorder=3)
+    p = np.array([(s.pose.position.x, s.pose.position.y) for s in run.plan.poses]) if run.plan is not None else None
+    driven, label = _driven(run)
+    _plan_and_driven(ax, run, p, driven, label)
+    if p is not None:
         ax.add_patch(plt.Circle(p[0], burger.radius, fill=False, color="tab:green", zorder=4))
         ax.add_patch(plt.Circle(p[-1], burger.radius, fill=False, color="tab:red", zorder=4))
         ax.annotate("start", p[0], xytext=(4, 4), textcoords="offset points", fontsize=8)
         ax.annotate("goal", p[-1], xytext=(4, 4), textcoords="offset points", fontsize=8)
-    driven, label = _driven(run)
-    if driven is not None:
-        ax.plot(driven[:, 0], driven[:, 1], color="tab:blue", linewidth=1.2, label=label, zorder=3)
     if rec.grid is not None:
         x0, x1, y0, y1 = known_extent(*_cells(rec.grid))
         ax.set_xlim(x0, x1)
@@ -232,6 +248,19 @@ def _top_view(run, burger):
     ax.set_xlabel("x [m] (map)")
     ax.set_ylabel("y [m] (map)")
     ax.set_title(_title(run, "top_view", "top view: map, costmap, trees, plan and trajectory"))
+    if p is not None and driven is not None and len(driven):
+        # The plan and the drive lie on top of each other at this scale: a 1 m x 1 m inset where they differ most.
+        off = distance_to_polyline(driven, p)
+        cx, cy = driven[int(np.argmax(off))]
+        inset = ax.inset_axes([1.03, 0.0, 0.42, 0.42])
+        _plan_and_driven(inset, run, p, driven, label, zoom=True)
+        inset.set_xlim(cx - 0.5, cx + 0.5)
+        inset.set_ylim(cy - 0.5, cy + 0.5)
+        inset.set_aspect("equal")
+        inset.grid(False)
+        inset.tick_params(labelsize=7)
+        inset.set_title("largest offset from the plan, %.0f mm (axes in m)" % (1000.0 * off.max()), fontsize=8)
+        ax.indicate_inset_zoom(inset, edgecolor="0.3")
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
     plot_style.legend_right(ax, list(unique.values()), list(unique.keys()))
