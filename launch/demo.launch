@@ -44,8 +44,9 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="lockstep_nodes"
-         value="$(eval ['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]] if lockstep else [])"/>
+    <!-- The controller, and the recorder so the bag misses nothing however fast the simulation runs. -->
+    <arg name="lockstep_nodes" value="$(eval (['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]]
+                                              + (['/recorder'] if record else [])) if lockstep else [])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -59,7 +60,7 @@
   </node>
 
   <!-- tb3_fsr's recorder takes rosbag record's options and drops nothing (rosbag record's queues of 100 lose
-       hundreds of steps while it stalls under a simulator in lockstep). -->
+       hundreds of steps while it stalls under a simulator in lockstep); it answers the simulator's lockstep. -->
   <node if="$(arg record)" pkg="tb3_fsr" type="bag_recorder" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
               /planner/markers /planner/status /controller/reference /controller/status /collision"/>

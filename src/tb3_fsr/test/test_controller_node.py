@@ -45,6 +45,7 @@ class FakeBase:
     def __init__(self):
         self.lock = threading.Lock()
         self.x = self.y = self.th = 0.0
+        self.steps = 100  # simulated time = steps * STEP, exact to the nanosecond
         self.t = 1.0
         self.cmd = (0.0, 0.0)
         self.publishing = True
@@ -74,8 +75,9 @@ class FakeBase:
                 v, w = self.cmd
                 if all(math.isfinite(c) for c in self.cmd):
                     self.x, self.y, self.th = arc(self.x, self.y, self.th, v, w, STEP)
-                self.t += STEP
-                stamp = rospy.Time.from_sec(round(self.t, 6))
+                self.steps += 1
+                stamp = rospy.Time(self.steps // 100, (self.steps % 100) * 10000000)
+                self.t = stamp.to_sec()
                 o = Odometry()
                 o.header.stamp = stamp
                 o.header.frame_id = "odom"
@@ -93,7 +95,7 @@ class FakeBase:
 
     def commands_since(self, t0):
         with self.lock:
-            return [(c[0], c[2], c[3]) for c in self.commands if c[0] >= t0]
+            return [(c[0], c[2], c[3]) for c in self.commands if c[0] >= t0 - 1e-6]
 
     def commands_since_wall(self, t0):
         with self.lock:
@@ -207,20 +209,23 @@ class ControllerNodeTest(unittest.TestCase):
         with self.base.lock:
             self.base.publishing = False
         lost = time.monotonic()
-        deadline = lost + 3.0
-        while time.monotonic() < deadline and self.status.state != ControllerStatus.FAILED:
-            time.sleep(0.02)
-        self.assertEqual(self.status.state, ControllerStatus.FAILED, self.status.message)
-        self.assertIn("no odometry for", self.status.message)
-        self.assertEqual(self.status.plan_stamp, msg.header.stamp)
-        time.sleep(0.5)
-        after = self.base.commands_since_wall(lost)
-        self.assertEqual([c[1:] for c in after], [(0.0, 0.0)], "exactly one zero command")
-        self.assertLess(after[0][0] - lost, 1.0, "within max(0.5 s, 5 steps) of wall time, give or take load")
-        self.assertGreaterEqual(after[0][0] - lost, 0.5)
-        # The robot is back: the plan stays FAILED and the controller silent.
-        with self.base.lock:
-            self.base.publishing = True
+        try:
+            deadline = lost + 3.0
+            while time.monotonic() < deadline and self.status.state != ControllerStatus.FAILED:
+                time.sleep(0.02)
+            self.assertEqual(self.status.state, ControllerStatus.FAILED, self.status.message)
+            self.assertIn("no odometry for", self.status.message)
+            self.assertEqual(self.status.plan_stamp, msg.header.stamp)
+            time.sleep(0.5)
+            # The answer to the last /odom may still arrive just after it; the watchdog cannot fire before 0.5 s.
+            after = self.base.commands_since_wall(lost + 0.3)
+            self.assertEqual([c[1:] for c in after], [(0.0, 0.0)], "exactly one zero command")
+            self.assertGreaterEqual(after[0][0] - lost, 0.5)
+            self.assertLess(after[0][0] - lost, 1.0, "within max(0.5 s, 5 steps) of wall time, give or take load")
+        finally:
+            # The robot is back (and simulated time runs again for the other tests).
+            with self.base.lock:
+                self.base.publishing = True
         time.sleep(0.5)
         self.assertEqual(self.base.commands_since_wall(lost + 0.6), [])
         self.assertEqual(self.status.state, ControllerStatus.FAILED)
@@ -242,6 +247,7 @@ class ControllerNodeTest(unittest.TestCase):
         rospy.sleep(0.5)
         after = self.base.commands_since(t_stop)
         self.check_commands(after)
+        self.assertTrue(after, "no command since the empty plan at %.2f: last %s" % (t_stop, self.base.commands[-3:]))
         self.assertEqual(after[-1][1:], (0.0, 0.0), after[-5:])
         self.assertLess(after[-1][0] - t_stop, 0.2, "the zero command comes at once")
         self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "then silence")
@@ -272,7 +278,9 @@ class ControllerNodeTest(unittest.TestCase):
         seqs = [m.seq for m in answers]
         self.assertEqual(seqs, sorted(seqs))
         self.assertGreater(seqs[-1], seqs[0] + 50, "one command per step while driving")
-        self.assertEqual(seqs[-1], received)
+        # Every command sent before the last answer has arrived; one more is the odometry watchdog's zero command
+        # when the pause outlasted its 0.5 s on a loaded machine.
+        self.assertIn(received - seqs[-1], (0, 1))
 
 
 if __name__ == "__main__":

@@ -6,9 +6,13 @@
 // Here every subscription queue is unbounded (the publishers' queues bound a stall); messages are written with
 // their receipt time and connection header (latched topics stay latched on replay), to NAME.bag.active,
 // renamed NAME.bag when closed. With --split a new file NAME_<k>.bag starts when the current one reaches
-// --size MB, and only the newest --max-splits files are kept.
+// --size MB, and only the newest --max-splits files are kept. On simulated time it answers every /clock on
+// /sim/lockstep_ack once it has written what arrived before: listed in the simulator's ~lockstep_nodes it keeps
+// a simulation at any speed from running ahead of the bag (tb3_sim2d/lockstep.h).
 #include <ros/ros.h>
 #include <rosbag/bag.h>
+#include <rosgraph_msgs/Clock.h>
+#include <std_msgs/Header.h>
 #include <topic_tools/shape_shifter.h>
 
 #include <cstdio>
@@ -89,6 +93,8 @@ class Recorder {
       ops.transport_hints = ros::TransportHints().tcpNoDelay();
       subscribers_.push_back(nh.subscribe(ops));
     }
+    ack_pub_ = nh.advertise<std_msgs::Header>("sim/lockstep_ack", 100);
+    clock_sub_ = nh.subscribe("/clock", 0, &Recorder::onClock, this, ros::TransportHints().tcpNoDelay());
     ROS_INFO_NAMED(kLog, "%zu topics to %s%s", options_.topics.size(), path().c_str(),
              options_.split ? " (split)" : "");
   }
@@ -115,6 +121,13 @@ class Recorder {
     kept_.push_back(path());
   }
 
+  void onClock(const rosgraph_msgs::Clock& clock) {
+    // Callbacks run in arrival order: what the simulator published before this step is written.
+    std_msgs::Header answer;
+    answer.stamp = clock.clock;
+    ack_pub_.publish(answer);
+  }
+
   void write(const std::string& topic, const ros::MessageEvent<const topic_tools::ShapeShifter>& event) {
     bag_->write(topic, event);
     if (!options_.split || bag_->getSize() < options_.size_bytes) return;
@@ -132,6 +145,8 @@ class Recorder {
   std::size_t index_ = 0;
   std::deque<std::string> kept_;  // closed split files, oldest first
   std::vector<ros::Subscriber> subscribers_;
+  ros::Subscriber clock_sub_;
+  ros::Publisher ack_pub_;
 };
 
 }  // namespace

@@ -41,7 +41,9 @@ def test_no_mission_with_record_is_split_and_capped():
 
 def test_simulator_waits_for_the_controller_unless_told_not_to():
     # Issue 11 item 8: the controller is the simulator's lockstep node, at any rate (rate 0: as fast as it answers).
-    for args, expected in (((), ["/posture_regulation"]), (("controller:=iofl", "rate:=0"), ["/io_linearization"]),
+    # The recorder too, when there is one: the bag then misses nothing however fast the simulation runs.
+    for args, expected in (((), ["/posture_regulation", "/recorder"]),
+                           (("controller:=iofl", "rate:=0", "record:=false"), ["/io_linearization"]),
                            (("lockstep:=false",), [])):
         config = ROSLaunchConfig()
         XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
