@@ -31,7 +31,13 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   reference_pub_ = nh.advertise<ControllerReference>("controller/reference", 10000);
   status_pub_ = nh.advertise<ControllerStatus>("controller/status", 100, true);
   ack_pub_ = nh.advertise<std_msgs::Header>("sim/lockstep_ack", 100);
-  plan_sub_ = nh.subscribe("plan", 1, &ControllerNode::onPlan, this);
+  // Under the navigator the plan comes with its goal id; alone (tests, tools) any bare /plan runs.
+  if (boolParam(pnh, "navigator", false)) {
+    plan_sub_ = nh.subscribe("navigator/plan", 1, &ControllerNode::onGoalPlan, this);
+  } else {
+    plan_sub_ = nh.subscribe<nav_msgs::Path>(
+        "plan", 1, [this](const nav_msgs::Path::ConstPtr& msg) { onPlan(*msg, ""); });
+  }
   odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::onOdom, this, ros::TransportHints().tcpNoDelay());
   // Status on ROS time; the odometry watchdog on the wall clock, which runs on when /clock stops.
   status_timer_ = nh.createTimer(status_period_, &ControllerNode::onStatusTimer, this);
@@ -118,23 +124,27 @@ void ControllerNode::publishOutput(const ControlOutput& out, const ros::Time& st
   }
 }
 
-void ControllerNode::onPlan(const nav_msgs::Path::ConstPtr& msg) {
-  // Each plan runs once: a latched plan seen again (same stamp) is not restarted. Unstamped plans always run.
-  if (have_plan_ && !msg->header.stamp.isZero() && msg->header.stamp == plan_stamp_) {
-    ROS_DEBUG_NAMED(kLog, "plan stamped %.3f already executed", msg->header.stamp.toSec());
+void ControllerNode::onGoalPlan(const GoalPlan::ConstPtr& msg) { onPlan(msg->path, msg->goal_id); }
+
+void ControllerNode::onPlan(const nav_msgs::Path& msg, const std::string& goal_id) {
+  // Each plan runs once: a latched plan seen again (same stamp and goal) is not restarted. Unstamped plans
+  // always run.
+  if (have_plan_ && !msg.header.stamp.isZero() && msg.header.stamp == plan_stamp_ && goal_id == goal_id_) {
+    ROS_DEBUG_NAMED(kLog, "plan stamped %.3f already executed", msg.header.stamp.toSec());
     return;
   }
   have_plan_ = true;
-  plan_stamp_ = msg->header.stamp;
+  plan_stamp_ = msg.header.stamp;
+  goal_id_ = goal_id;
   pending_plan_.reset();
   const ros::Time now = ros::Time::now();
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
-    controller_->fail("plan in frame '" + msg->header.frame_id + "', expected '" + global_frame_ + "'");
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_) {
+    controller_->fail("plan in frame '" + msg.header.frame_id + "', expected '" + global_frame_ + "'");
     ROS_ERROR_NAMED(kLog, "%s", controller_->message().c_str());
     publishStatus(now);
     return;
   }
-  if (msg->poses.empty()) {
+  if (msg.poses.empty()) {
     controller_->setPlan({}, {}, controllerTime(now));
     ROS_INFO_NAMED(kLog, "empty plan: stopping");
     publishStatus(now);
@@ -227,6 +237,7 @@ void ControllerNode::publishStatus(const ros::Time& now) {
   msg.limited_steps = controller_->limitedSteps();
   msg.lower_bound_time = controller_->lowerBoundTime();
   msg.message = controller_->message();
+  msg.goal_id = goal_id_;
   status_pub_.publish(msg);
   last_status_ = now;
 }
