@@ -16,12 +16,18 @@ if(CATKIN_ENABLE_TESTING)
   # Simulator + controller on a fixed path.
   add_rostest(test/controller_sim.test ARGS controller:=posture_regulation)
   add_rostest(test/controller_sim.test ARGS controller:=io_linearization)
+  # Faults: a plan through a wall ends in FAILED "no progress" (issue 11 item 6).
+  add_rostest(test/no_progress.test ARGS controller:=posture_regulation)
+  add_rostest(test/no_progress.test ARGS controller:=io_linearization)
   # Mapping runs in a small world, exact and noisy odometry.
   add_rostest(test/mapping_small_world.test)
   add_rostest(test/mapping_small_world_noisy.test)
-  # Missions through the demo's launch file: simulator, map server, planner, controller.
+  # Missions through the demo's launch file: simulator, map server, planner, controller; at rate 10 (free) and 50
+  # (lockstep).
   add_rostest(test/mission_posture.test)
+  add_rostest(test/mission_posture.test ARGS rate:=50 lockstep:=true)
   add_rostest(test/mission_iofl.test)
+  add_rostest(test/mission_iofl.test ARGS rate:=50 lockstep:=true)
   # The move_base action: the README's example, refusals, cancel, preemption, localization lost, RViz goals.
   add_rostest(test/navigator.test)
 endif()

@@ -15,6 +15,7 @@ final_approach_timeout: 60.0  # s of final approach before FAILED with the error
 rest:                    # GOAL_REACHED once the errors are within tolerance and /odom's twist within these
   linear: 0.002          # m/s
   angular: 0.01          # rad/s
+  duration: 0.05         # s of both, while the zero is commanded (a reversal passes through zero for a step)
 progress:                # TRACKING: no progress for timeout -> zero command, FAILED "no progress for N s at (x, y)"
   timeout: 10.0          # s (simulated); progress = the distance left along the plan down by `distance`
   distance: 0.01         # m              or the heading error down by `heading_deg`

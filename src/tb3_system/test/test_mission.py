@@ -3,7 +3,8 @@
 navigator's move_base action once the planner has the map, and the controller under test drives there.
 Asserts the action's result (SUCCEEDED), the planner's and the controller's outcomes for that goal id, a plan
 that turns, the final ground-truth error (<= ~final_position_tolerance, <= ~final_heading_tolerance_deg), no
-contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
+contact, the robot at rest when the goal is declared (it does not move after), and every /cmd_vel within the
+Burger's limits (burger.yaml)."""
 import math
 import time
 import unittest
@@ -29,12 +30,13 @@ class MissionTest(unittest.TestCase):
         self.goal = tuple(float(rospy.get_param("~goal_" + k)) for k in ("x", "y", "yaw"))
         self.commands, self.contacts, self.planner, self.final = [], 0, {}, {}
         self.pose = None
+        self.truth = []  # (stamp, pose) of every ground-truth message
         rospy.Subscriber("/cmd_vel", Twist, lambda m: self.commands.append((m.linear.x, m.angular.z)),
                          queue_size=1000)
         rospy.Subscriber("/collision", Bool, self.on_collision, queue_size=100)
         rospy.Subscriber("/planner/status", PlannerStatus, self.on_planner, queue_size=10)
         rospy.Subscriber("/controller/status", ControllerStatus, self.on_controller, queue_size=100)
-        rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=10)
+        rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=None)
         self.client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
 
     def on_collision(self, m):
@@ -44,12 +46,13 @@ class MissionTest(unittest.TestCase):
         self.planner[s.goal_id] = s
 
     def on_controller(self, s):
-        if s.state in (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED):
-            self.final.setdefault(s.goal_id, s)
+        if s.state in (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED) and s.goal_id not in self.final:
+            self.final[s.goal_id] = s
 
     def on_pose(self, m):
         p = m.pose.pose
         self.pose = (p.position.x, p.position.y, yaw_of(p.orientation))
+        self.truth.append((m.header.stamp, self.pose))
 
     def send_goal(self):
         rospy.wait_for_message("/odom", Odometry, timeout=60.0)
@@ -85,6 +88,13 @@ class MissionTest(unittest.TestCase):
         herr = abs(normalize_angle(self.pose[2] - self.goal[2]))
         self.assertLessEqual(err, rospy.get_param("~final_position_tolerance", 0.005))
         self.assertLessEqual(herr, math.radians(rospy.get_param("~final_heading_tolerance_deg", 1.0)))
+        # At rest when the goal was declared (issue 11 item 7): from the step it was declared at, nothing moves.
+        at_end = [p for t, p in self.truth if t >= final.header.stamp]
+        self.assertTrue(at_end, "no ground truth after the GOAL_REACHED step")
+        moved = math.hypot(self.pose[0] - at_end[0][0], self.pose[1] - at_end[0][1])
+        turned = abs(normalize_angle(self.pose[2] - at_end[0][2]))
+        self.assertLess(moved, 1e-4, "moved after GOAL_REACHED")
+        self.assertLess(turned, math.radians(0.1), "turned after GOAL_REACHED")
         self.assertEqual(self.contacts, 0, "the robot touched an obstacle")
         self.assertGreater(len(self.commands), 100)
         b = self.burger

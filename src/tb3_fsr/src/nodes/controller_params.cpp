@@ -26,6 +26,7 @@ PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
   p.progress.heading = positiveParam(pnh, "progress/heading_deg", p.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
   p.rest.linear = positiveParam(pnh, "rest/linear", p.rest.linear);
   p.rest.angular = positiveParam(pnh, "rest/angular", p.rest.angular);
+  p.rest.duration = nonNegativeParam(pnh, "rest/duration", p.rest.duration);
   p.limits = loadVelocityLimits(pnh, "robot");
   p.accel = loadAccelerationLimits(pnh, "robot");
   requireValid(pnh, validate(p));

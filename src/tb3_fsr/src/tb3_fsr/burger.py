@@ -15,6 +15,8 @@ class Burger:
     max_linear: float
     max_angular: float
     max_wheel_rim: float
+    max_linear_accel: float
+    max_angular_accel: float
 
     def wheel_rim_speed(self, v, omega):
         """Fastest wheel rim speed for a command, m/s: |v| + (d/2)|omega| (works on scalars and arrays)."""

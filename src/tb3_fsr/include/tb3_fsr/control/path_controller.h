@@ -9,7 +9,7 @@
 // Final approach (both controllers): when the route is done the robot is near the goal (within the switching
 // tolerance); the book's posture law regulates the full goal pose until the position error <= goal.position
 // and the heading error <= goal.heading; then it commands zero, and once that has taken effect (the measured
-// velocity within `rest`) with the errors still within tolerance the goal is reached (GOAL_REACHED); out of
+// velocity within `rest` for rest.duration) with the errors still within tolerance the goal is reached (GOAL_REACHED); out of
 // tolerance again it goes on correcting. A robot still turning when the goal is declared ends off by what it
 // turns while it stops. final_approach_timeout ends it in FAILED, with the errors in the message. Starting
 // close keeps the law's manoeuvre small: its paths scale with rho. Once the position is within tolerance, a
@@ -44,10 +44,11 @@ struct GoalTolerance {
   double heading = M_PI / 180.0;    // rad
 };
 
-// The robot is at rest when its measured velocity is within these.
+// The robot is at rest when its measured velocity stays within these for `duration`.
 struct RestTolerance {
   double linear = 0.002;   // m/s
   double angular = 0.01;   // rad/s
+  double duration = 0.05;  // s
 };
 
 struct PathControllerParams {
@@ -163,6 +164,7 @@ class PathController {
   bool zero_pending_ = false;
   bool state_changed_ = false;
   double final_elapsed_ = 0.0;
+  double rest_elapsed_ = 0.0;   // s the robot has been still within tolerance
   double last_time_ = 0.0;
   bool have_time_ = false;
   std::size_t steps_ = 0;

@@ -36,8 +36,8 @@ std::string validate(const PathControllerParams& p) {
   if (!positiveFinite(p.progress.timeout) || !positiveFinite(p.progress.distance) ||
       !positiveFinite(p.progress.heading))
     return "progress timeout, distance and heading must be finite and > 0";
-  if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular))
-    return "rest tolerances must be finite and > 0";
+  if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular) || !(p.rest.duration >= 0.0))
+    return "rest tolerances must be finite and > 0, rest duration >= 0";
   if (std::string why = validate(p.limits); !why.empty()) return why;
   if (std::string why = validate(p.accel); !why.empty()) return why;
   if (p.turn_acceleration > p.accel.max_angular) return "turn_acceleration exceeds the robot's max_angular_accel";
@@ -69,6 +69,7 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   steps_ = 0;
   limited_steps_ = 0;
   final_elapsed_ = 0.0;
+  rest_elapsed_ = 0.0;
   last_time_ = t;
   have_time_ = std::isfinite(t);
   lower_bound_time_ = 0.0;
@@ -151,6 +152,7 @@ Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& r
   if (r.done && r.failure.empty()) {
     enter(ControllerState::kFinalApproach, "final approach");
     final_elapsed_ = 0.0;
+    rest_elapsed_ = 0.0;
     return {};  // the reference stays the robot's own position until the final approach fills it
   }
   ref.desired = r.desired;
@@ -177,8 +179,11 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
   ref.b_reference = position(goal_);
   const bool within =
       goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading;
-  const bool at_rest = std::abs(velocity.v) <= params_.rest.linear && std::abs(velocity.omega) <= params_.rest.angular;
-  if (within && at_rest) {
+  // At rest: the measured velocity stays within `rest` for rest.duration while the zero is commanded (a
+  // reversal passes through zero for a step; a late measurement still shows the motion before the zero).
+  const bool still = std::abs(velocity.v) <= params_.rest.linear && std::abs(velocity.omega) <= params_.rest.angular;
+  rest_elapsed_ = within && still ? rest_elapsed_ + dt : 0.0;
+  if (within && still && rest_elapsed_ >= params_.rest.duration - 1e-9) {
     char msg[160];
     std::snprintf(msg, sizeof msg, "goal reached at rest: position error %.4f m, heading error %.3f deg",
                   goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
