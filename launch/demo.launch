@@ -1,6 +1,7 @@
 <launch>
   <!-- The mission, headless by default: simulator on the bookstore world, map server with the bookstore map,
-       planner, one controller, the goal sent once the planner has the map, and a bag of the run.
+       planner, navigator, one controller, the goal sent to the move_base action once the planner has the map,
+       and a bag of the run.
        roslaunch launch/demo.launch controller:=iofl rviz:=true goal_x:=...
        profile:=report runs the seed's configuration (config/profiles/report) on the seed's mission, from
        (-6, 6, 0) to (0, 0, 0); on the seed's gmapping map with
@@ -30,7 +31,7 @@
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
-  <arg name="send_goal" default="true" doc="false: no mission_runner (a test or RViz gives the goal)"/>
+  <arg name="send_goal" default="true" doc="false: no mission_runner (a test, a script or RViz gives the goals)"/>
   <arg name="record" default="$(arg send_goal)"
        doc="bag of the run; without a sent mission (goals from RViz, no end) in four 1 GB splits at most"/>
   <arg name="record_limits" value="$(eval '' if arg('send_goal') else '--split --size=1024 --max-splits=4')"/>
@@ -52,7 +53,8 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="lockstep_nodes" value="$(eval ['/' + controller_node] if lockstep else [])"/>
+    <!-- The controller, and the recorder so the bag misses nothing however fast the simulation runs. -->
+    <arg name="lockstep_nodes" value="$(eval (['/' + controller_node] + (['/recorder'] if record else [])) if lockstep else [])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -78,10 +80,11 @@
   </node>
 
   <!-- tb3_fsr's recorder takes rosbag record's options and drops nothing (rosbag record's queues of 100 lose
-       hundreds of steps while it stalls under a simulator in lockstep). -->
+       hundreds of steps while it stalls under a simulator in lockstep); it answers the simulator's lockstep. -->
   <node if="$(arg record)" pkg="tb3_fsr" type="bag_recorder" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
-              /planner/markers /planner/status /controller/reference /controller/status /collision /run_info"/>
+              /planner/markers /planner/status /controller/reference /controller/status /collision
+              /navigator/status /move_base/result /run_info"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

@@ -1,5 +1,6 @@
 // The ROS front end both controller nodes share (nodes only; the control itself is the ROS-free
-// tb3_fsr_control library). Subscribes /plan and /odom and runs one control step per /odom message: the
+// tb3_fsr_control library). Subscribes /plan (or, with ~navigator true, the navigator's /navigator/plan, whose
+// goal id it echoes in its status) and /odom and runs one control step per /odom message: the
 // control pose is the latest tf global_frame -> odom composed with that message's pose, at that message's
 // stamp (never extrapolated to now()), with its twist as the measured velocity. Publishes /cmd_vel while
 // driving, /controller/reference every step, /controller/status on every change and at status_rate, and
@@ -12,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nav_msgs/Odometry.h>
@@ -21,6 +23,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "tb3_fsr/GoalPlan.h"
 #include "tb3_fsr/control/path_controller.h"
 
 namespace tb3_fsr {
@@ -31,7 +34,9 @@ class ControllerNode {
   ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<PathController> controller);
 
  private:
-  void onPlan(const nav_msgs::Path::ConstPtr& msg);
+  void onGoalPlan(const GoalPlan::ConstPtr& msg);
+  // A plan for goal `goal_id` (empty: a bare /plan).
+  void onPlan(const nav_msgs::Path& msg, const std::string& goal_id);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onStatusTimer(const ros::TimerEvent& event);
   void onWatchdog(const ros::WallTimerEvent& event);
@@ -59,9 +64,10 @@ class ControllerNode {
   ros::Timer status_timer_;
   ros::WallTimer watchdog_;
 
-  nav_msgs::Path::ConstPtr pending_plan_;  // waits for a pose
+  std::optional<nav_msgs::Path> pending_plan_;  // waits for the next /odom
   ros::Time plan_stamp_;
   ros::Time time_origin_;  // stamp at which the current plan started
+  std::string goal_id_;
   bool have_plan_ = false;
   ros::Time last_status_;
   bool stale_ = false;         // no global_frame -> odom transform
