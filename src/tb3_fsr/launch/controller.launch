@@ -16,6 +16,7 @@
         required="$(arg required)">
     <rosparam command="load" file="$(find tb3_fsr)/config/burger.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/controller_common.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
     <rosparam command="load" file="$(find tb3_fsr)/config/$(arg controller).yaml"/>
     <rosparam if="$(eval profile != 'default')" command="load"
               file="$(find tb3_fsr)/config/profiles/$(arg profile)/$(arg controller).yaml"/>

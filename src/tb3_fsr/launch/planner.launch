@@ -8,6 +8,7 @@
   <arg name="seed" default="1"/>
   <node pkg="tb3_fsr" type="planner" name="planner" output="screen">
     <rosparam file="$(arg config)" command="load"/>
+    <rosparam file="$(find tb3_fsr)/config/caps.yaml" command="load"/>
     <rosparam if="$(eval profile != 'default')" command="load"
               file="$(find tb3_fsr)/config/profiles/$(arg profile)/planner.yaml"/>
     <param name="planner" value="$(arg planner)"/>

@@ -2,7 +2,8 @@
 //   in:  /map (latched), tf (request poses in other frames)
 //   out: /costmap (latched), /planner/markers, /planner/status (latched, with the request's goal_id)
 //   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status
-// Parameters: config/planner.yaml. Bad requests never stop the node: ROS_ERROR, status, no path.
+// Parameters: config/planner.yaml, config/caps.yaml (max_map_cells). Bad requests never stop the node:
+// ROS_ERROR, status, no path. A map it cannot use is INVALID_MAP, and planning goes on with the last good one.
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "planner_params.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
@@ -53,6 +55,8 @@ class PlannerNode {
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
     costmap_params_ = loadCostmapParams(pnh);
     const PlannerConfig config = loadPlannerConfig(pnh);
+    max_map_cells_ =
+        static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
     try {
       planner_ = makePlanner(planner_name_, config);
     } catch (const std::invalid_argument& e) {
@@ -71,13 +75,14 @@ class PlannerNode {
 
  private:
   void onMap(const nav_msgs::OccupancyGrid& msg) {
-    try {
-      costmap_.emplace(fromMsg(msg), costmap_params_);
-    } catch (const std::invalid_argument& e) {
-      costmap_.reset();
-      ROS_ERROR_NAMED(kLog, "map rejected: %s", e.what());
+    OccupancyGrid grid;
+    if (const std::string why = gridFromMsg(msg, max_map_cells_, grid); !why.empty()) {
+      // No goal of the navigator's is concerned: an empty goal_id.
+      reject("", PlanStatus::kInvalidMap, "map on " + map_sub_.getTopic() + " rejected: " + why +
+                                              (costmap_ ? "; planning on the last good map" : "; no map yet"));
       return;
     }
+    costmap_.emplace(grid, costmap_params_);  // cannot throw: grid and parameters are checked
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
     out.header.frame_id = global_frame_;
     out.header.stamp = ros::Time::now();
@@ -88,18 +93,14 @@ class PlannerNode {
 
   // A pose in the global frame, or an error message.
   std::optional<Pose2D> inGlobalFrame(const geometry_msgs::PoseStamped& pose, std::string* error) {
-    geometry_msgs::PoseStamped out = pose;
-    if (!pose.header.frame_id.empty() && pose.header.frame_id != global_frame_) {
-      try {
-        out = tf_buffer_.transform(pose, global_frame_, ros::Duration(tf_timeout_));
-      } catch (const tf2::TransformException& e) {
-        *error = "cannot transform the pose from '" + pose.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
-        return std::nullopt;
-      }
-    }
-    const auto& q = out.pose.orientation;
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
-      *error = "the orientation is not finite";
+    Pose2D planar;
+    if (*error = poseFromMsg(pose.pose, planar); !error->empty()) return std::nullopt;
+    if (pose.header.frame_id.empty() || pose.header.frame_id == global_frame_) return planar;
+    geometry_msgs::PoseStamped out;
+    try {
+      out = tf_buffer_.transform(pose, global_frame_, ros::Duration(tf_timeout_));
+    } catch (const tf2::TransformException& e) {
+      *error = "cannot transform the pose from '" + pose.header.frame_id + "' to '" + global_frame_ + "': " + e.what();
       return std::nullopt;
     }
     return toPose2D(out.pose);
@@ -199,6 +200,7 @@ class PlannerNode {
   std::string planner_name_, global_frame_;
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
+  std::size_t max_map_cells_ = caps::kMaxMapCells;
   std::unique_ptr<Planner> planner_;
   std::optional<Costmap> costmap_;
   ros::Publisher costmap_pub_, markers_pub_, status_pub_;
