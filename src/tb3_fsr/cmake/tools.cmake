@@ -6,6 +6,7 @@ add_library(tb3_fsr_tools
   src/core/tools/grid_search.cpp
   src/core/tools/random_obstacle_map.cpp
   src/core/tools/profile.cpp
+  src/core/tools/stop_counter.cpp
 )
 target_link_libraries(tb3_fsr_tools tb3_fsr_control tb3_fsr_planning tb3_fsr_ompl ${YAML_CPP_LIBRARIES})
 target_include_directories(tb3_fsr_tools PRIVATE ${YAML_CPP_INCLUDE_DIR})

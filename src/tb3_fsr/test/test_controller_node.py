@@ -293,7 +293,9 @@ class ControllerNodeTest(unittest.TestCase):
             rospy.sleep(0.5)
             msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
             spoil(msg)
-            msg.header.stamp = rospy.Time.now()
+            # A stamp of its own: on simulated time the clock may not have moved since the good plan, and a plan
+            # seen again (same stamp) does not run twice.
+            msg.header.stamp += rospy.Duration(0.001)
             t_bad = rospy.get_time()
             self.plan_pub.publish(msg)
             st = self.wait_state([ControllerStatus.FAILED], 5.0)
@@ -309,7 +311,7 @@ class ControllerNodeTest(unittest.TestCase):
         msg = self.plan([(x + 0.2, y)], 0.5)
         q = msg.poses[-1].pose.orientation
         q.z, q.w = 1.05 * q.z, 1.05 * q.w
-        msg.header.stamp = rospy.Time.now()
+        msg.header.stamp += rospy.Duration(0.001)
         self.plan_pub.publish(msg)
         self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
         st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)

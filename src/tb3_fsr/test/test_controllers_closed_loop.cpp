@@ -27,26 +27,6 @@ constexpr double kDeg = M_PI / 180.0;
 // The tracking controller's axle cuts each corner by at most its blends' max_deviation, plus its tracking error.
 const double kTrackingCrossTrack = BlendParams{}.max_deviation + 0.005;
 
-// Stops as metrics.json counts them: >= 0.2 s below 2 cm/s between the first 5 cm/s and the final approach.
-struct StopCounter {
-  bool moving = false;
-  double since = -1.0;
-  int stops = 0;
-  void update(const ClosedLoopStep& s) {
-    const bool tracking = s.output.state == ControllerState::kTracking;
-    const double v = std::abs(s.velocity.v);
-    if (!moving) {
-      moving = tracking && v >= 0.05;
-    } else if (tracking && v < 0.02) {
-      if (since < 0.0) since = s.time;
-    } else if (since >= 0.0) {
-      if (s.time - since >= 0.2 - 1e-9) ++stops;
-      since = -1.0;
-    }
-    if (!tracking) moving = false;
-  }
-};
-
 // Plans as /plan carries them (planPoses).
 std::vector<Pose2D> lPath() { return planPoses({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
 std::vector<Pose2D> polyline() {
@@ -424,14 +404,12 @@ TEST(IoLinearizationTracking, IdealLoopTracksWithinHalfAMillimetre) {
 TEST(ContinuousReference, NoStopWithinTheTimeTargetAndOneCentimetre) {
   for (const std::vector<Pose2D>& plan : {polyline(), lPath()}) {
     IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-    StopCounter stops;
     double max_b_error = 0.0;
     const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
-      stops.update(s);
       if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
     });
     expectGoalReached(r, kTrackingCrossTrack);
-    EXPECT_EQ(stops.stops, 0);
+    EXPECT_EQ(r.stops, 0);
     EXPECT_LE(max_b_error, 0.01);
     EXPECT_LE(r.time, 1.10 * r.lower_bound_time);
     EXPECT_EQ(r.velocity_sign_changes, 0);
@@ -474,13 +452,11 @@ TEST(ContinuousReference, StaysInTheFreeCellsOfTheCostmap) {
     IoLinearizationController c(PathControllerParams{}, p);
     if (checked) c.setClearanceCheck([&](const Point2D& a, const Point2D& b) { return costmap.isSegmentFree(a, b); });
     int outside = 0;
-    StopCounter stops;
     const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 120.0, [&](const ClosedLoopStep& s) {
       if (!costmap.isFree(position(s.pose))) ++outside;
-      stops.update(s);
     });
     expectGoalReached(r, 0.2 + 0.005);
-    EXPECT_EQ(stops.stops, 0);
+    EXPECT_EQ(r.stops, 0);
     if (checked)
       EXPECT_EQ(outside, 0);
     else
@@ -530,9 +506,11 @@ TEST(ReportProfile, WaypointModeWithoutTheTurnOnTheSpot) {
         ++spot_turns;
     });
     EXPECT_EQ(r.state, ControllerState::kGoalReached) << r.message;
-    if (turn_first)
+    if (turn_first) {
       EXPECT_GT(spot_turns, 50);
-    else
+      EXPECT_GE(r.stops, 3);  // standing at each of the three inner vertices while it turns
+    } else {
       EXPECT_EQ(spot_turns, 0);
+    }
   }
 }

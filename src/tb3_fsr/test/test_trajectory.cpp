@@ -12,6 +12,7 @@
 #include "tb3_fsr/control/continuous_trajectory.h"
 #include "tb3_fsr/control/polyline_trajectory.h"
 #include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/tools/stop_counter.h"
 
 using namespace tb3_fsr;
 
@@ -50,24 +51,11 @@ AxleMotion axleMotion(const OutputTrajectory& traj, double dt) {
   return m;
 }
 
-// Stops as metrics.json counts them: >= 0.2 s below 2 cm/s after the first 5 cm/s.
+// Stops of an axle driving the reference exactly (stop_counter.h).
 int stops(const AxleMotion& m) {
-  int n = 0;
-  bool moving = false;
-  double since = -1.0;
-  for (std::size_t i = 0; i < m.v.size(); ++i) {
-    if (!moving) {
-      moving = std::abs(m.v[i]) >= 0.05;
-      continue;
-    }
-    if (std::abs(m.v[i]) < 0.02) {
-      if (since < 0.0) since = m.t[i];
-    } else {
-      if (since >= 0.0 && m.t[i] - since >= 0.2) ++n;
-      since = -1.0;
-    }
-  }
-  return n;  // a slow stretch at the very end is the arrival, not a stop
+  StopCounter counter;
+  for (std::size_t i = 0; i < m.v.size(); ++i) counter.update(m.t[i], m.v[i]);
+  return counter.finish(m.t.back());
 }
 
 }  // namespace

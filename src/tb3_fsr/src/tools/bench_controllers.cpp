@@ -56,35 +56,6 @@ std::unique_ptr<PathController> makeVariant(const Profile& profile, const Varian
   return c;
 }
 
-// Stops (issue 15): intervals of >= 0.2 s with |v| < 2 cm/s, from the first |v| >= 5 cm/s until the final
-// approach (or the end).
-class StopCounter {
- public:
-  void update(double t, double v, bool final_approach) {
-    if (final_approach) done_ = true;
-    if (done_) return close(t);
-    if (!moving_) {
-      moving_ = std::abs(v) >= 0.05;
-      return;
-    }
-    if (std::abs(v) < 0.02) {
-      if (since_ < 0.0) since_ = t;
-    } else {
-      close(t);
-    }
-  }
-  void close(double t) {
-    if (since_ >= 0.0 && t - since_ >= 0.2 - 1e-9) ++stops_;
-    since_ = -1.0;
-  }
-  int stops() const { return stops_; }
-
- private:
-  bool moving_ = false, done_ = false;
-  double since_ = -1.0;
-  int stops_ = 0;
-};
-
 double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   const std::size_t n = x.size();
@@ -211,7 +182,6 @@ int main(int argc, char** argv) {
       double clearance = std::nan("");  // m, wheel-axle centre to the nearest obstacle cell (planned routes)
       int outside = 0;                  // steps with the axle outside the costmap's free cells
       double max_b_error = 0.0;
-      StopCounter stops;
       const ClosedLoopResult res =
           runClosedLoop(*controller, r.plan, r.plan.front(), kDt, 900.0, [&](const ClosedLoopStep& s) {
             const ControlReference& ref = s.output.reference;
@@ -223,7 +193,6 @@ int main(int argc, char** argv) {
             }
             const bool approach = s.output.state != ControllerState::kTracking;
             if (!approach && s.output.stepped) max_b_error = std::max(max_b_error, ref.b_error);
-            stops.update(s.time, s.velocity.v, approach);
             series << s.time << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ','
                    << s.output.command.v << ',' << s.output.command.omega << ',' << ref.desired.x << ','
                    << ref.desired.y << ',' << ref.desired.theta << ',' << ref.b_point.x << ',' << ref.b_point.y
@@ -238,17 +207,17 @@ int main(int argc, char** argv) {
           !res.limits_held || !res.accel_held)
         targets_met = false;
       if (tracking && profile.tracking.reference == ReferenceKind::kContinuous &&
-          (ratio > 1.10 || stops.stops() > 0 || max_b_error > 0.01 || outside > 0))
+          (ratio > 1.10 || res.stops > 0 || max_b_error > 0.01 || outside > 0))
         targets_met = false;
       std::printf("  %-8s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %4d %5d %7.4f %5.1f%% %6.3f %5d\n",
                   v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
                   res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
-                  res.velocity_sign_changes, stops.stops(), tracking ? max_b_error : std::nan(""), limited,
+                  res.velocity_sign_changes, res.stops, tracking ? max_b_error : std::nan(""), limited,
                   clearance, outside);
       std::fprintf(csv, "%s,%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%d,%.5f,%.4f,%.4f,%d\n", profile.name.c_str(),
                    v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
                    res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
-                   res.velocity_sign_changes, stops.stops(), tracking ? max_b_error : std::nan(""),
+                   res.velocity_sign_changes, res.stops, tracking ? max_b_error : std::nan(""),
                    limited / 100.0, clearance, outside);
     }
     std::printf("  %-8s median time / lower bound %.2f, worst %.2f\n", v.name, median(ratios),

@@ -21,6 +21,7 @@ struct ClosedLoopResult {
   double final_heading_error = 0.0;  // rad
   double max_cross_track = 0.0;      // m, wheel-axle centre to the route (start + plan targets)
   int velocity_sign_changes = 0;     // of v, from above +5 mm/s to below -5 mm/s or back
+  int stops = 0;                     // of the robot while TRACKING (stop_counter.h)
   std::size_t steps = 0;
   std::size_t limited_steps = 0;
   bool limits_held = true;           // every command within the limits and finite

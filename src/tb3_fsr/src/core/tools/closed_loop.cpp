@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tb3_fsr/common/path.h"
+#include "tb3_fsr/tools/stop_counter.h"
 
 namespace tb3_fsr {
 
@@ -28,6 +29,7 @@ ClosedLoopResult runClosedLoop(PathController& controller, const std::vector<Pos
   const long max_steps = static_cast<long>(std::ceil(max_time / dt));
   int last_sign = 0;
   bool ended = false;
+  StopCounter stops;
   // One step of the robot: it holds the last published command (a silent step changes nothing) and reaches
   // it through its acceleration limits.
   const auto move = [&] {
@@ -39,6 +41,7 @@ ClosedLoopResult runClosedLoop(PathController& controller, const std::vector<Pos
     const double t = k * dt;
     const ControlOutput out = controller.step(pose, velocity, t);
     if (observer) observer({t, pose, velocity, out});
+    stops.update(t, velocity.v, out.state == ControllerState::kTracking);
     if (out.publish) {
       if (!withinLimits(out.command)) r.limits_held = false;
       if (!withinAcceleration(last_command, out.command, dt, controller.params().accel)) r.accel_held = false;
@@ -66,6 +69,7 @@ ClosedLoopResult runClosedLoop(PathController& controller, const std::vector<Pos
   // After the end the robot stops where its drive takes it: the final pose is where it comes to rest.
   for (long k = 0; ended && k < max_steps && (std::abs(velocity.v) > kRest || std::abs(velocity.omega) > kRest); ++k)
     move();
+  r.stops = stops.finish(r.time);
   r.state = controller.state();
   r.message = controller.message();
   r.final_pose = pose;
