@@ -107,6 +107,7 @@ TEST(Profile, ReportIsTheSeedsCode) {
   expectSame(p.posture_common.final_gains, {0.2, 1.2, 0.8});
   EXPECT_FALSE(p.waypoint.turn_first);
   EXPECT_EQ(p.posture_common.final_approach_timeout, 400.0);
+  EXPECT_EQ(p.posture_common.progress.timeout, 400.0);
   EXPECT_EQ(p.tracking.gains.b, 0.2);
   EXPECT_EQ(p.tracking.gains.k1, 2.0);
   EXPECT_EQ(p.tracking.gains.k2, 1.5);

@@ -156,9 +156,10 @@ def plot_comparison(map_yaml, sets, args, path):
         ax.set_ylim(y0, y1)
         ax.set_aspect("equal")
         ax.grid(False)
-    plot_style.legend_above(axes[0][0])
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(handles))
     fig.suptitle("BiRRT + A*: K connections, roadmap link radius R (%d seeds, profile %s)"
                  % (len(sets[0].seeds), args.profile))
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.03, 1.0, 1.0))
     fig.savefig(path)
     plt.close(fig)

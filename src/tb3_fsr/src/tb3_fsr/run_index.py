@@ -4,6 +4,8 @@ import html
 import json
 import os
 
+from tb3_fsr.run_metrics import SUMMARY
+
 # Units of the metrics that have one (by key suffix or name).
 UNITS = (("_mm", "mm"), ("_ms", "ms"), ("_m", "m"), ("_s", "s"), ("_rad", "rad"), ("_accel_cmd", ""),
          ("max_linear_accel", "m/s^2"), ("max_angular_accel", "rad/s^2"), ("max_abs_v", "m/s"),
@@ -38,7 +40,10 @@ def _value(v):
 
 def write_index(out_dir, metrics, title=None):
     """Writes out_dir/index.html for a run's metrics dict (its "figures" list names the images)."""
-    flat = {k: v for k, v in sorted(metrics.items()) if not isinstance(v, (dict, list))}
+    # The summary table's keys first, in its order, then the rest alphabetically.
+    first = [k for k, _, _ in SUMMARY if k in metrics]
+    rest = sorted(k for k in metrics if k not in first)
+    flat = {k: metrics[k] for k in first + rest if not isinstance(metrics[k], (dict, list))}
     rows = "\n".join('<tr><th>%s</th><td class="v">%s</td><td>%s</td></tr>'
                      % (html.escape(k), html.escape(_value(v)), html.escape(_unit(k))) for k, v in flat.items())
     figures = [f for f in metrics.get("figures", []) if f.endswith(".png")]

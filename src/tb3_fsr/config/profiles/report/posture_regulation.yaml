@@ -7,3 +7,7 @@ gains: {k1: 0.2, k2: 1.2, k3: 0.8}
 final_gains: {k1: 0.2, k2: 1.2, k3: 0.8}
 turn_first: false
 final_approach_timeout: 400.0   # s
+# The seed's code has no progress test; with its gains the robot creeps the last centimetres to a node at
+# v = 0.2 rho (about 5 mm/s at 2.5 cm) while it turns, which the default 10 s test takes for a stall.
+progress:
+  timeout: 400.0        # s
