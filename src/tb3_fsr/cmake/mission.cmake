@@ -25,5 +25,6 @@ install(TARGETS drive_plan RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/map_odom_publisher.test)
+  add_rostest(test/bag_recorder.test)
   add_rostest(test/mission_markers.test)
 endif()

@@ -178,13 +178,22 @@ TEST(PathController, EmptyPlanStopsAndNewPlanReplacesTheOld) {
   Pose2D pose = lPath().front();
   for (int k = 1; k < 300; ++k) pose = integrateArc(pose, c.step(pose, {}, k * kDt).command, kDt);
   EXPECT_GT(pose.x, 0.2);
-  // An empty plan: IDLE, one zero command, silence.
+  // An empty plan while driving (0.22 m/s): IDLE, the commands slow down to zero within the acceleration
+  // limits (9 steps at 2.5 m/s^2), the last one zero, then silence.
+  Twist2D last = c.step(pose, {}, 2.99).command;
+  ASSERT_GT(last.v, 0.2);
   c.setPlan({}, pose, 3.0);
   EXPECT_EQ(c.state(), ControllerState::kIdle);
-  const ControlOutput stop = c.step(pose, {}, 3.01);
-  EXPECT_TRUE(stop.publish);
-  EXPECT_EQ(stop.command.v, 0.0);
-  EXPECT_FALSE(c.step(pose, {}, 3.02).publish);
+  int k = 1;
+  for (; k < 20; ++k) {
+    const ControlOutput out = c.step(pose, {}, 3.0 + k * kDt);
+    ASSERT_TRUE(out.publish) << k;
+    EXPECT_TRUE(withinAcceleration(last, out.command, kDt)) << k;
+    last = out.command;
+    if (last.v == 0.0 && last.omega == 0.0) break;
+  }
+  EXPECT_EQ(k, 9);
+  EXPECT_FALSE(c.step(pose, {}, 3.0 + (k + 1) * kDt).publish);
   // A new plan from where the robot is replaces the old one and is driven to its own goal.
   const std::vector<Pose2D> back = planPoses({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
   const ClosedLoopResult r = runClosedLoop(c, back, pose, kDt, 60.0);

@@ -296,8 +296,14 @@ class NavigatorTest(unittest.TestCase):
         refused = self.send(self.pose(*self.occupied_goal(), 0.0))
         state, text = self.wait_done(refused)
         self.assertEqual(state, "ABORTED")
-        with self.lock:
-            planner = self.planner.get(self.goal_id(refused))
+        # The planner's status and the action's result travel on two connections: either may come first.
+        deadline = time.monotonic() + 5.0
+        while time.monotonic() < deadline:
+            with self.lock:
+                planner = self.planner.get(self.goal_id(refused))
+            if planner is not None:
+                break
+            time.sleep(0.02)
         self.assertIsNotNone(planner, "no /planner/status for the refused goal")
         self.assertEqual(planner.code, PlannerStatus.GOAL_OCCUPIED)
         self.assertEqual(text, "GOAL_OCCUPIED: " + planner.message)

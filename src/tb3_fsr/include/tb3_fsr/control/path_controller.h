@@ -97,8 +97,9 @@ class PathController {
   PathController(std::string name, const PathControllerParams& params);
   virtual ~PathController() = default;
 
-  // Starts a plan from the robot's pose (time t, s). An empty plan stops (IDLE); a plan with a non-finite
-  // pose fails. Either way the next step sends one zero command.
+  // Starts a plan from the robot's pose (time t, s). An empty plan stops (IDLE): the next steps slow the
+  // commands down to zero within the acceleration limits, the last one zero. A plan with a non-finite pose
+  // fails: the next step sends one zero command.
   void setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t);
   // Ends the current plan in FAILED with `reason` (one zero command follows).
   void fail(const std::string& reason);
@@ -174,6 +175,7 @@ class PathController {
   std::vector<Point2D> route_;  // start and targets: the distance left for the progress test
   ProgressMonitor progress_;
   Twist2D last_command_;        // the acceleration limiter's reference (zero after every stop)
+  bool ramping_down_ = false;   // IDLE after an empty plan while driving: commands slow down to zero
   double lower_bound_time_ = 0.0;
   Pose2D goal_;
   double goal_position_error_ = 0.0;

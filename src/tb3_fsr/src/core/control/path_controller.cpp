@@ -63,7 +63,10 @@ void PathController::enter(ControllerState state, const std::string& message) {
   if (!active()) zero_pending_ = true;
 }
 
-void PathController::fail(const std::string& reason) { enter(ControllerState::kFailed, reason); }
+void PathController::fail(const std::string& reason) {
+  ramping_down_ = false;  // a fault stops at once: one zero command
+  enter(ControllerState::kFailed, reason);
+}
 
 void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t) {
   steps_ = 0;
@@ -75,9 +78,12 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
   lower_bound_time_ = 0.0;
   waypoint_index_ = 0;
   if (plan.empty()) {
-    enter(ControllerState::kIdle, "empty plan: stopped");
+    // A stop while driving (a cancel) slows down within the acceleration limits; FAILED stops at once.
+    ramping_down_ = last_command_.v != 0.0 || last_command_.omega != 0.0;
+    enter(ControllerState::kIdle, ramping_down_ ? "empty plan: stopping" : "empty plan: stopped");
     return;
   }
+  ramping_down_ = false;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!isFinite(plan[i])) {
       fail("plan pose " + std::to_string(i) + " is not finite");
@@ -103,7 +109,15 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
 
 ControlOutput PathController::step(const Pose2D& pose, const Twist2D& velocity, double t) {
   ControlOutput out;
-  if (!active()) {
+  if (!active() && ramping_down_) {
+    // One command per step towards zero within the acceleration limits; the zero is the last.
+    const double dt = std::isfinite(t) ? advanceClock(t) : 0.0;
+    out.command = std::isfinite(t) ? limitAcceleration({}, last_command_, dt, params_.accel).twist : Twist2D{};
+    out.publish = true;
+    last_command_ = out.command;
+    ramping_down_ = out.command.v != 0.0 || out.command.omega != 0.0;
+    zero_pending_ = ramping_down_;
+  } else if (!active()) {
     out.publish = zero_pending_;
     zero_pending_ = false;
     if (out.publish) last_command_ = {};
