@@ -112,8 +112,9 @@ class ControllerSimTest(unittest.TestCase):
         self.plan_pub.publish(plan)
 
         terminal = (ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED)
-        self.wait_for(lambda: self.status.plan_stamp == plan.header.stamp and self.status.state in terminal,
-                      timeout, "GOAL_REACHED")
+        # Wall time: in lockstep the simulation runs as fast as the controller, not as fast as this node reads.
+        self.wait_for(lambda: any(st.plan_stamp == plan.header.stamp and st.state in terminal for st in self.statuses),
+                      timeout, "GOAL_REACHED", wall=True)
         # The status of the step that ended the plan (later ones repeat it at status_rate, stamped later).
         end = next(st for st in self.statuses if st.plan_stamp == plan.header.stamp and st.state in terminal)
         # In lockstep the simulation does not wait for this node: judge by stamps, once the ground truth of a

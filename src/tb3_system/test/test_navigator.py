@@ -56,6 +56,7 @@ class NavigatorTest(unittest.TestCase):
         cls.navigator = []      # NavigatorStatus
         cls.results = []        # MoveBaseActionResult
         cls.stops = []          # stamps (s) of the empty plans: the navigator's stops
+        cls.stops_seen = 0      # len(stops) when the robot was last seen driving
         rospy.Subscriber("/odom", Odometry, cls.on_odom, queue_size=200)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, cls.on_truth, queue_size=10)
         rospy.Subscriber("/planner/status", PlannerStatus, cls.on_planner, queue_size=20)
@@ -145,6 +146,8 @@ class NavigatorTest(unittest.TestCase):
         while abs(self.latest_twist()[1]) < speed:
             self.assertLess(time.monotonic(), deadline, "the robot never reached %.2f m/s" % speed)
             time.sleep(0.02)
+        with self.lock:
+            self.stops_seen = len(self.stops)  # a stop after this is the answer to what the test does next
         return self.latest_twist()
 
     def wait_sim_until(self, t):
@@ -157,8 +160,10 @@ class NavigatorTest(unittest.TestCase):
         """At rest in time after the navigator's first stop since `requested` (simulated s)."""
         deadline = time.monotonic() + WALL_TIMEOUT
         while True:
+            # By arrival, not by stamp: the navigator's clock and this node's view of /odom lag the simulator
+            # by different amounts under load, so its stamp may even precede `requested`.
             with self.lock:
-                stop = next((t for t in self.stops if t >= requested), None)
+                stop = next(iter(self.stops[self.stops_seen:]), None)
             if stop is not None:
                 break
             self.assertLess(time.monotonic(), deadline, "the navigator never stopped the robot")

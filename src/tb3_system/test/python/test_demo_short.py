@@ -45,7 +45,8 @@ def demo(out, *args):
 def runs(tmp_path_factory):
     """The short demo at the default rate 10 and twice at rate 0: {name: (completed process, run folder)}."""
     out = {}
-    for name, args in (("rate10", ()), ("rate0_a", ("rate:=0",)), ("rate0_b", ("rate:=0",))):
+    for name, args in (("rate10", ()), ("rate0_a", ("rate:=0", "--no-figures")),
+                       ("rate0_b", ("rate:=0", "--no-figures"))):
         folder = tmp_path_factory.mktemp(name)
         out[name] = (demo(folder, *args), folder / "posture")
     return out
