@@ -9,6 +9,7 @@
 
 #include "tb3_fsr/ControllerReference.h"
 #include "tb3_fsr/ControllerStatus.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 
@@ -25,6 +26,8 @@ ControllerNode::ControllerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh,
   base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
   odom_timeout_ = positiveParam(pnh, "odom_timeout", odom_timeout_);
   status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
+  max_plan_poses_ =
+      static_cast<std::size_t>(positiveIntParam(pnh, "max_plan_poses", static_cast<int>(caps::kMaxPlanPoses)));
 
   // One message per /odom: queues that hold the seconds a recorder stalls while a simulator runs in lockstep.
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10000);
@@ -138,25 +141,42 @@ void ControllerNode::onPlan(const nav_msgs::Path& msg, const std::string& goal_i
   goal_id_ = goal_id;
   pending_plan_.reset();
   const ros::Time now = ros::Time::now();
-  if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_) {
-    controller_->fail("plan in frame '" + msg.header.frame_id + "', expected '" + global_frame_ + "'");
-    ROS_ERROR_NAMED(kLog, "%s", controller_->message().c_str());
+  std::vector<Pose2D> plan;
+  const std::string error = planFromMsg(msg, plan);
+  if (!error.empty()) {
+    // Whatever ran before stops: FAILED sends one zero command.
+    controller_->fail(error);
+    ROS_ERROR_NAMED(kLog, "plan rejected: %s", error.c_str());
     publishStatus(now);
     return;
   }
-  if (msg.poses.empty()) {
+  if (plan.empty()) {
     controller_->setPlan({}, {}, controllerTime(now));
     ROS_INFO_NAMED(kLog, "empty plan: stopping");
     publishStatus(now);
     return;
   }
   // It starts with the next /odom, from that message's pose and stamp.
-  pending_plan_ = msg;
+  pending_plan_ = std::move(plan);
+}
+
+std::string ControllerNode::planFromMsg(const nav_msgs::Path& msg, std::vector<Pose2D>& plan) const {
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != global_frame_)
+    return "plan in frame '" + msg.header.frame_id + "', expected '" + global_frame_ + "'";
+  if (msg.poses.size() > max_plan_poses_) {
+    return "plan of " + std::to_string(msg.poses.size()) + " poses exceeds max_plan_poses (" +
+           std::to_string(max_plan_poses_) + ")";
+  }
+  plan.resize(msg.poses.size());
+  for (std::size_t i = 0; i < msg.poses.size(); ++i) {
+    if (const std::string why = poseFromMsg(msg.poses[i].pose, plan[i]); !why.empty())
+      return "plan pose " + std::to_string(i) + ": " + why;
+  }
+  return "";
 }
 
 void ControllerNode::startPlan(const Pose2D& pose, const ros::Time& now) {
-  std::vector<Pose2D> plan;
-  for (const auto& p : pending_plan_->poses) plan.push_back(toPose2D(p.pose));
+  const std::vector<Pose2D> plan = std::move(*pending_plan_);
   pending_plan_.reset();
   time_origin_ = now;
   controller_->setPlan(plan, pose, 0.0);

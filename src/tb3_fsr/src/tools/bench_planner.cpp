@@ -12,14 +12,15 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
+#include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/random.h"
 #include "tb3_fsr/planning/birrt_planner.h"
 #include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/tools/grid_search.h"
-#include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/tools/bench_maps.h"
+#include "tb3_fsr/tools/grid_search.h"
 #include "tb3_fsr/tools/random_obstacle_map.h"
 
 namespace {
@@ -52,18 +53,13 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
 }
 
-bool fileExists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
 std::vector<Query> makeQueries(const Costmap& costmap, int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   const OccupancyGrid& g = costmap.grid();
   auto randomFree = [&] {
     while (true) {
-      const Point2D p{g.origin.x + unit() * g.width * g.resolution, g.origin.y + unit() * g.height * g.resolution};
+      const Point2D p{g.origin.x + uniform01(rng) * g.width * g.resolution,
+                      g.origin.y + uniform01(rng) * g.height * g.resolution};
       if (costmap.isFree(p)) return p;
     }
   };
@@ -118,14 +114,7 @@ int main(int argc, char** argv) {
     }
   }
   if (maps.empty()) {
-    // The project's own bookstore map once it is built, else the seed author's gmapping map when present.
-    for (const std::string& m : {std::string(TB3_FSR_REPO_DIR) + "/maps/bookstore.yaml",
-                                std::string(TB3_FSR_REPO_DIR) + "/../shared/maps/bookstore_gmapping.yaml"}) {
-      if (fileExists(m)) {
-        maps.push_back(m);
-        break;
-      }
-    }
+    if (const std::string m = defaultBookstoreMap(TB3_FSR_REPO_DIR); !m.empty()) maps.push_back(m);
     if (maps.empty()) std::printf("bench_planner: no bookstore map found, only the random map\n");
   }
   std::system(("mkdir -p '" + out_dir + "'").c_str());
