@@ -240,6 +240,7 @@ class ControllerNodeTest(unittest.TestCase):
             rospy.sleep(0.5)
             msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
             spoil(msg)
+            rospy.sleep(0.05)  # a new stamp (simulated time moves in steps): the same stamp is the same plan
             msg.header.stamp = rospy.Time.now()
             t_bad = rospy.get_time()
             self.plan_pub.publish(msg)
@@ -256,6 +257,7 @@ class ControllerNodeTest(unittest.TestCase):
         msg = self.plan([(x + 0.2, y)], 0.5)
         q = msg.poses[-1].pose.orientation
         q.z, q.w = 1.05 * q.z, 1.05 * q.w
+        rospy.sleep(0.05)
         msg.header.stamp = rospy.Time.now()
         self.plan_pub.publish(msg)
         self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)

@@ -26,6 +26,19 @@ TEST(Lockstep, WaitsForEveryNodeAndItsCommands) {
   EXPECT_TRUE(b.complete(step2));
 }
 
+TEST(Lockstep, CommandsLostBeforeTheConnectionHoldOneStepOnly) {
+  // The controller's first command went out before the simulator's subscription was connected: never
+  // delivered. That step times out; from then on the count is right again.
+  LockstepBarrier b({"/controller"});
+  b.onAnswer("/controller", 10, 1);
+  EXPECT_FALSE(b.complete(10));
+  b.forgetLostCommands();
+  b.onAnswer("/controller", 20, 2);
+  EXPECT_FALSE(b.complete(20));  // the second command is still in flight
+  b.onCommand("/controller");
+  EXPECT_TRUE(b.complete(20));
+}
+
 TEST(Lockstep, StrangersAreIgnoredAndNoNodesIsAlwaysComplete) {
   LockstepBarrier b({"/controller"});
   b.onAnswer("/other", 5, 0);

@@ -26,6 +26,9 @@ class LockstepBarrier {
   bool complete(int64_t stamp_ns) const;
   // The nodes that keep complete(stamp_ns) false.
   std::vector<std::string> missing(int64_t stamp_ns) const;
+  // After a step that timed out: commands promised but never delivered (sent before this node's subscription
+  // was connected, or dropped) are given up, so the count does not hold every later step too.
+  void forgetLostCommands();
   const std::vector<std::string>& nodes() const { return nodes_; }
 
  private:

@@ -24,6 +24,10 @@ bool LockstepBarrier::complete(int64_t stamp_ns) const {
   return std::all_of(state_.begin(), state_.end(), [&](const auto& s) { return done(s.second, stamp_ns); });
 }
 
+void LockstepBarrier::forgetLostCommands() {
+  for (auto& s : state_) s.second.received = std::max(s.second.received, s.second.promised);
+}
+
 std::vector<std::string> LockstepBarrier::missing(int64_t stamp_ns) const {
   std::vector<std::string> out;
   for (const std::string& n : nodes_)

@@ -158,6 +158,7 @@ void Sim2dNode::waitForLockstep() {
       for (const std::string& n : lockstep_->missing(step)) names += " " + n;
       ROS_WARN_THROTTLE_NAMED(1.0, kLog, "lockstep: no answer to step %.2f s within %.3f s of wall time from%s: "
                               "stepping on", sim_->time(), lockstep_timeout_, names.c_str());
+      lockstep_->forgetLostCommands();
       return;
     }
     // Commands, teleports and resets that arrive meanwhile apply before the next step, as in spinOnce.
