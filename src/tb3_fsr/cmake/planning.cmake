@@ -56,6 +56,6 @@ if(CATKIN_ENABLE_TESTING)
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
   target_link_libraries(test_planning tb3_fsr_tools tb3_fsr_ompl GTest::gtest_main)
   add_rostest(test/planner.test)  # the bookstore map (maps/bookstore.yaml)
-  add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml)
+  add_rostest(test/planner.test ARGS map_file:=${CMAKE_CURRENT_SOURCE_DIR}/test/data/rooms.yaml map_name:=rooms)
   add_rostest(test/planner_faults.test)  # issue 11, items 1 and 2: bad goals and maps
 endif()
