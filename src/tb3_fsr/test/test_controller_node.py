@@ -5,8 +5,8 @@ and twist (tf map -> odom is the identity). Checks the node's contract: a plan r
 GOAL_REACHED ends with one zero command and silence, a non-finite or wrongly framed plan fails with a reason,
 losing the robot (no /clock, no /odom) gives one zero command and FAILED on the wall clock, an empty plan
 stops, every /odom is answered on /sim/lockstep_ack, /cmd_vel is always finite and within the Burger's
-limits. A plan with a quaternion that is no rotation, or longer than max_plan_poses, stops a driving robot with
-FAILED and the reason; a near-unit quaternion is normalised."""
+limits. A plan with a quaternion that is no rotation, or longer than max_plan_poses, stops a driving robot
+with FAILED and the reason; a near-unit quaternion is normalised."""
 import math
 import threading
 import time
@@ -228,7 +228,45 @@ class ControllerNodeTest(unittest.TestCase):
         self.assertEqual(self.base.commands_since_wall(lost + 0.6), [])
         self.assertEqual(self.status.state, ControllerStatus.FAILED)
 
-    def test_4_empty_plan_stops(self):
+    def test_4_plans_with_bad_quaternions_or_too_many_poses_stop_the_robot(self):
+        cases = (("zero", lambda msg: setattr(msg.poses[1].pose, "orientation", type(msg.poses[1].pose.orientation)()),
+                  ("plan pose 1: orientation quaternion", "norm 0,")),
+                 ("too long", lambda msg: msg.poses.extend([msg.poses[-1]] * 10000),
+                  ("exceeds max_plan_poses (10000)",)))
+        for name, spoil, words in cases:
+            x, y, _ = self.base.pose()
+            self.plan([(x + 1.0, y)], 0.0)
+            self.wait_state([ControllerStatus.TRACKING], 5.0)
+            rospy.sleep(0.5)
+            msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
+            spoil(msg)
+            rospy.sleep(0.05)  # a new stamp (simulated time moves in steps): the same stamp is the same plan
+            msg.header.stamp = rospy.Time.now()
+            t_bad = rospy.get_time()
+            self.plan_pub.publish(msg)
+            st = self.wait_state([ControllerStatus.FAILED], 5.0)
+            for w in words:
+                self.assertIn(w, st.message, name)
+            rospy.sleep(0.5)
+            after = self.base.commands_since(t_bad)
+            self.assertTrue(after, name)
+            self.assertEqual(after[-1][1:], (0.0, 0.0), "%s: the robot is stopped" % name)
+            self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "%s: then silence" % name)
+        # Norm 1.05: a rotation, normalised.
+        x, y, _ = self.base.pose()
+        msg = self.plan([(x + 0.2, y)], 0.5)
+        q = msg.poses[-1].pose.orientation
+        q.z, q.w = 1.05 * q.z, 1.05 * q.w
+        rospy.sleep(0.05)
+        msg.header.stamp = rospy.Time.now()
+        self.plan_pub.publish(msg)
+        self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
+        st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
+        self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
+        self.assertLess(abs(math.remainder(self.base.pose()[2] - 0.5, 2 * math.pi)), math.radians(1.2))
+
+
+    def test_5_empty_plan_stops(self):
         x, y, _ = self.base.pose()
         self.plan([(x + 1.0, y)], 0.0)
         self.wait_state([ControllerStatus.TRACKING], 5.0)
@@ -251,7 +289,7 @@ class ControllerNodeTest(unittest.TestCase):
         self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "then silence")
         self.check_commands(self.base.commands_since(0.0))
 
-    def test_5_every_odometry_message_is_answered_for_lockstep(self):
+    def test_6_every_odometry_message_is_answered_for_lockstep(self):
         # Issue 11 item 8, the controller's half: the answer carries the step's stamp and the number of /cmd_vel
         # messages sent before it, so a simulator in lockstep can wait for both.
         answers = []
@@ -279,44 +317,6 @@ class ControllerNodeTest(unittest.TestCase):
         # Every command sent before the last answer has arrived; one more is the odometry watchdog's zero command
         # when the pause outlasted its 0.5 s on a loaded machine.
         self.assertIn(received - seqs[-1], (0, 1))
-
-
-    def test_6_plans_with_bad_quaternions_or_too_many_poses_stop_the_robot(self):
-        cases = (("zero", lambda msg: setattr(msg.poses[1].pose, "orientation", type(msg.poses[1].pose.orientation)()),
-                  ("plan pose 1: orientation quaternion", "norm 0,")),
-                 ("too long", lambda msg: msg.poses.extend([msg.poses[-1]] * 10000),
-                  ("exceeds max_plan_poses (10000)",)))
-        for name, spoil, words in cases:
-            x, y, _ = self.base.pose()
-            self.plan([(x + 1.0, y)], 0.0)
-            self.wait_state([ControllerStatus.TRACKING], 5.0)
-            rospy.sleep(0.5)
-            msg = self.plan([(x + 0.5, y + 0.5)], 0.0)
-            spoil(msg)
-            # A stamp of its own: on simulated time the clock may not have moved since the good plan, and a plan
-            # seen again (same stamp) does not run twice.
-            msg.header.stamp += rospy.Duration(0.001)
-            t_bad = rospy.get_time()
-            self.plan_pub.publish(msg)
-            st = self.wait_state([ControllerStatus.FAILED], 5.0)
-            for w in words:
-                self.assertIn(w, st.message, name)
-            rospy.sleep(0.5)
-            after = self.base.commands_since(t_bad)
-            self.assertTrue(after, name)
-            self.assertEqual(after[-1][1:], (0.0, 0.0), "%s: the robot is stopped" % name)
-            self.assertGreater(rospy.get_time() - after[-1][0], 0.3, "%s: then silence" % name)
-        # Norm 1.05: a rotation, normalised.
-        x, y, _ = self.base.pose()
-        msg = self.plan([(x + 0.2, y)], 0.5)
-        q = msg.poses[-1].pose.orientation
-        q.z, q.w = 1.05 * q.z, 1.05 * q.w
-        msg.header.stamp += rospy.Duration(0.001)
-        self.plan_pub.publish(msg)
-        self.wait_state([ControllerStatus.TRACKING, ControllerStatus.FINAL_APPROACH], 5.0)
-        st = self.wait_state([ControllerStatus.GOAL_REACHED, ControllerStatus.FAILED], 40.0)
-        self.assertEqual(st.state, ControllerStatus.GOAL_REACHED, st.message)
-        self.assertLess(abs(math.remainder(self.base.pose()[2] - 0.5, 2 * math.pi)), math.radians(1.2))
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ void expectSame(const PathControllerParams& a, const PathControllerParams& b) {
   EXPECT_NEAR(a.progress.heading, b.progress.heading, 1e-15);
   EXPECT_EQ(a.rest.linear, b.rest.linear);
   EXPECT_EQ(a.rest.angular, b.rest.angular);
+  EXPECT_EQ(a.rest.duration, b.rest.duration);
   EXPECT_EQ(a.limits.max_linear, b.limits.max_linear);
   EXPECT_EQ(a.limits.max_angular, b.limits.max_angular);
   EXPECT_NEAR(a.limits.max_wheel_rim, b.limits.max_wheel_rim, 1e-12);

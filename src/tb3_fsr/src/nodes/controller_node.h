@@ -42,10 +42,10 @@ class ControllerNode {
   // A plan for goal `goal_id` (empty: a bare /plan).
   void onPlan(const nav_msgs::Path& msg, const std::string& goal_id);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
-  void onStatusTimer(const ros::TimerEvent& event);
-  void onWatchdog(const ros::WallTimerEvent& event);
   // The plan's poses: empty when it may run, else why not.
   std::string planFromMsg(const nav_msgs::Path& msg, std::vector<Pose2D>& plan) const;
+  void onStatusTimer(const ros::TimerEvent& event);
+  void onWatchdog(const ros::WallTimerEvent& event);
   // The control pose of an /odom message: latest global_frame -> odom composed with its pose. False with a
   // reason when the transform is missing.
   bool controlPose(const nav_msgs::Odometry& odom, Pose2D& pose, std::string& reason);

@@ -100,6 +100,9 @@ PathControllerParams common(const Params& p) {
   c.progress.heading = p.positive("progress/heading_deg", c.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
   c.rest.linear = p.positive("rest/linear", c.rest.linear);
   c.rest.angular = p.positive("rest/angular", c.rest.angular);
+  c.rest.duration = p.get("rest/duration", c.rest.duration);
+  if (!(c.rest.duration >= 0.0) || !std::isfinite(c.rest.duration))
+    throw std::runtime_error(p.label() + ": rest/duration must be finite and >= 0");
   c.limits.max_linear = p.positive("robot/max_linear", c.limits.max_linear);
   c.limits.max_angular = p.positive("robot/max_angular", c.limits.max_angular);
   c.limits.max_wheel_rim = p.positive("robot/max_wheel_rim", c.limits.max_wheel_rim);
