@@ -54,12 +54,14 @@ class MappingRunTest(unittest.TestCase):
         saved_at = time.monotonic()
         saved = load_map(yaml_path)  # through the core's C++ loader
         # The first /map published after the save (the robot stands still at the end of the route).
-        while time.monotonic() < saved_at + 10.0:
+        # The wait starts after the load: under load the load alone can take longer than the wait.
+        later = []
+        wait_until = time.monotonic() + 10.0
+        while not later and time.monotonic() < wait_until:
             with self.lock:
                 later = [m for t, m in self.maps if t > saved_at + 0.1]
-            if later:
-                break
-            time.sleep(0.1)
+            if not later:
+                time.sleep(0.1)
         self.assertTrue(later, "no /map after the save")
         with self.lock:
             self.assertGreater(len(self.maps), 3, "the map should be published repeatedly while it grows")
