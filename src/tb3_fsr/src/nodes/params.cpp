@@ -76,6 +76,12 @@ uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t 
   return static_cast<uint32_t>(value);
 }
 
+std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name) {
+  std::vector<std::string> value;
+  read(nh, name, value, "a list of strings");
+  return value;
+}
+
 void requireValid(const ros::NodeHandle& nh, const std::string& error) {
   if (!error.empty()) throw ParamError(nh.getNamespace() + ": " + error);
 }
@@ -87,6 +93,14 @@ VelocityLimits loadVelocityLimits(const ros::NodeHandle& nh, const std::string& 
   l.max_angular = positiveParam(nh, p + "max_angular", l.max_angular);
   l.max_wheel_rim = positiveParam(nh, p + "max_wheel_rim", l.max_wheel_rim);
   l.half_wheel_separation = positiveParam(nh, p + "wheel_separation", 2.0 * l.half_wheel_separation) / 2.0;
+  return l;
+}
+
+AccelerationLimits loadAccelerationLimits(const ros::NodeHandle& nh, const std::string& ns) {
+  AccelerationLimits l;
+  const std::string p = ns.empty() ? "" : ns + "/";
+  l.max_linear = positiveParam(nh, p + "max_linear_accel", l.max_linear);
+  l.max_angular = positiveParam(nh, p + "max_angular_accel", l.max_angular);
   return l;
 }
 

@@ -7,6 +7,7 @@
 
 #include "tb3_fsr/common/pose.h"
 #include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace tb3_fsr {
 
@@ -23,8 +24,9 @@ std::vector<Route> fixedRoutes();
 // Throws std::runtime_error when the file cannot be read.
 std::vector<Route> loadPlans(const std::string& file);
 
-// n seeded queries between free cells at least 2 m apart (random start and goal yaws), planned with the seed's
-// pipeline; the routes refer to `costmap`.
-std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& label, int n, unsigned seed);
+// n seeded queries between free cells at least 2 m apart (random start and goal yaws), planned with the BiRRT
+// pipeline of `planner` (a profile's); the routes refer to `costmap`.
+std::vector<Route> plannedRoutes(const Costmap& costmap, const PlannerConfig& planner, const std::string& label, int n,
+                                 unsigned seed);
 
 }  // namespace tb3_fsr

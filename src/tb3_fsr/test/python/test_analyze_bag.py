@@ -1,7 +1,8 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
-three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
-/collision (a real robot's bag), a tracking-controller run, runs with the navigator's goal statuses (reached,
-and canceled mid-way after a preempted first goal), and unreadable input."""
+three-pose plan at 100 Hz with every mission topic (simulated run, with /run_info), the same without ground
+truth, /collision and /run_info (a real robot's bag), a tracking-controller run, runs with the navigator's goal
+statuses (reached, and canceled mid-way after a preempted first goal), and unreadable input; each writes
+metrics.json, the figures and index.html."""
 import json
 import math
 import os
@@ -16,7 +17,7 @@ rospy = pytest.importorskip("rospy")
 from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
-from std_msgs.msg import Bool  # noqa: E402
+from std_msgs.msg import Bool, String  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
@@ -88,6 +89,11 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
+RUN_INFO = {"profile": "report", "controller": "posture", "world": "w.yaml", "map_file": "m.yaml",
+            "start": [0.5, 0.5, 0.0], "goal": [1.5, 1.5, 1.5708],
+            "parameters": {"planner": {"connections": 1, "shortcut": False}, "posture_regulation": {"turn_first": False}}}
+
+
 def nav_status(goal_id, state, t, plan_stamp=None):
     s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state))
     s.header.stamp = stamp(t)
@@ -96,12 +102,17 @@ def nav_status(goal_id, state, t, plan_stamp=None):
     return s
 
 
-def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None):
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None,
+              run_info=True):
     """Records one synthetic run; returns the facts the analysis must recover. With `navigator`, goal "g2" (after
-    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops)."""
-    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
+    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops);
+    with `run_info` the latched /run_info of demo.launch."""
+    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0), "max_b_error": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
+        if run_info:
+            import yaml
+            bag.write("/run_info", String(data=yaml.safe_dump(RUN_INFO)), stamp(0.1))
         bag.write("/map", grid_msg(0.0), stamp(0.0))
         bag.write("/costmap", grid_msg(0.5, costmap=True), stamp(0.5))
         trees = MarkerArray()
@@ -158,6 +169,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                     o.header.stamp, o.header.frame_id = stamp(t), "map" if "truth" in topic else "odom"
                     o.pose.pose.position.x, o.pose.pose.position.y = x, y
                     o.pose.pose.orientation = quat(th)
+                    o.twist.twist.linear.x, o.twist.twist.angular.z = v, w
                     bag.write(topic, o, stamp(t))
                 if k % 10 == 0 or collision_at is not None:
                     hit = collision_at is not None and collision_at <= t < collision_at + 0.05
@@ -177,6 +189,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
             ref.command.linear.x, ref.command.angular.z = v, w
             bag.write("/controller/reference", ref, stamp(t))
             if not final:
+                facts["max_b_error"] = max(facts["max_b_error"], ref.b_error)
                 bag.write("/cmd_vel", ref.command, stamp(t))
                 facts["max_v"] = max(facts["max_v"], abs(v))
                 facts["max_w"] = max(facts["max_w"], abs(w))
@@ -191,8 +204,11 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                 if final and navigator:
                     bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp), stamp(t))
                     facts["outcome"] = t
-            last = (t, x, y, th)
-    t, x, y, th = last
+            if last is not None:
+                facts["accel"] = (max(facts["accel"][0], abs(v - last[4]) / DT),
+                                  max(facts["accel"][1], abs(w - last[5]) / DT))
+            last = (t, x, y, th, v, w)
+    t, x, y, th = last[:4]
     gx, gy, gth = PLAN[-1]
     facts.update(reached=t, err=math.hypot(x - gx, y - gy), herr=abs(normalize_angle(th - gth)))
     return facts
@@ -245,34 +261,65 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["max_abs_omega"] == pytest.approx(facts["max_w"])
     assert m["max_wheel_speed"] == pytest.approx(facts["max_rim"])
     assert m["cmd_vel_within_limits"] is True
+    # The synthetic drive steps its commands: the same steps seen in the truth and in the references.
+    assert facts["accel"][0] > 5.0 and facts["accel"][1] > 5.0
+    for key in ("max_linear_accel", "max_linear_accel_cmd"):
+        assert m[key] == pytest.approx(facts["accel"][0], rel=1e-6), key
+    for key in ("max_angular_accel", "max_angular_accel_cmd"):
+        assert m[key] == pytest.approx(facts["accel"][1], rel=1e-6), key
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
+    # What ran, from /run_info.
+    assert m["profile"] == "report"
+    assert m["parameters"] == RUN_INFO["parameters"]
+    assert m["mission"]["goal"] == RUN_INFO["goal"] and m["mission"]["world"] == "w.yaml"
+    # Stops of the truth: standing at the first vertex (the slow end of its approach and the turn) and the
+    # slow approach to the goal, still under 2 cm/s when the goal is reached.
+    assert m["stops"] == 2
+    assert m["max_b_error_m"] is None  # posture regulation has no point B
+    assert m["length_time_s"] == pytest.approx(2.0 / BURGER.max_linear)
+    assert m["time_over_length_time"] == pytest.approx(m["time_to_goal_s"] / m["length_time_s"])
+    assert_index(out, m)
+
+
+def assert_index(out, m):
+    """index.html: the metrics table and every PNG figure, by relative paths (opens with no server)."""
+    with open(os.path.join(out, "index.html")) as f:
+        html = f.read()
+    assert html.startswith("<!DOCTYPE html>")
+    for name in FIGS:
+        assert '<img src="%s.png"' % name in html, name
+    assert "time_to_goal_s" in html and "http" not in html.split("<body>", 1)[1]
 
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
     bag = str(tmp_path / "robot.bag")
-    write_bag(bag, ground_truth=False)
+    write_bag(bag, ground_truth=False, run_info=False)
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
-    for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s"):
+    for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s",
+                "max_linear_accel", "max_angular_accel", "profile", "parameters", "mission", "stops"):
         assert m[key] is None, key
+    assert m["max_linear_accel_cmd"] > 0.0
     assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
     assert m["time_to_goal_s"] > 0 and m["max_abs_v"] > 0
 
 
 def test_tracking_controller_run(tmp_path):
     bag = str(tmp_path / "iofl.bag")
-    write_bag(bag, controller="iofl")
+    facts = write_bag(bag, controller="iofl")
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
     assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
+    assert m["max_b_error_m"] == pytest.approx(facts["max_b_error"], abs=1e-12)
+    assert_index(out, m)
 
 
 @pytest.fixture(scope="module")

@@ -10,6 +10,7 @@ std::string validate(const SimulatorConfig& config) {
   if (!(config.step > 0.0) || !std::isfinite(config.step)) return "simulator: step must be positive";
   if (!(config.command_timeout > 0.0)) return "simulator: command_timeout must be positive";
   if (!(config.robot.radius > 0.0)) return "simulator: robot radius must be positive";
+  if (std::string why = tb3_fsr::validate(config.robot.accel); !why.empty()) return "simulator: " + why;
   if (std::string why = validate(config.laser); !why.empty()) return why;
   return validate(config.odometry);
 }
@@ -44,7 +45,7 @@ bool Simulator::commandTimedOut() const {
 bool Simulator::step() {
   const double dt = config_.step;
   const Twist2D target = commandTimedOut() ? Twist2D{} : command_;
-  const Twist2D applied = accelerationLimited(target, twist_, config_.robot, dt);
+  const Twist2D applied = tb3_fsr::limitAcceleration(target, twist_, dt, config_.robot.accel).twist;
   const Pose2D before = pose_;
   const Motion motion = moveUntilContact(*world_, pose_, applied, dt, config_.robot.radius);
   pose_ = motion.pose;

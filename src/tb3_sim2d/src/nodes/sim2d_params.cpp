@@ -14,8 +14,7 @@ RobotConfig loadRobotConfig(const ros::NodeHandle& pnh) {
   RobotConfig c;
   c.radius = positiveParam(pnh, "robot/radius", c.radius);
   c.limits = tb3_fsr::loadVelocityLimits(pnh, "robot");
-  c.max_linear_accel = nonNegativeParam(pnh, "robot/max_linear_accel", c.max_linear_accel);
-  c.max_angular_accel = nonNegativeParam(pnh, "robot/max_angular_accel", c.max_angular_accel);
+  c.accel = tb3_fsr::loadAccelerationLimits(pnh, "robot");
   return c;
 }
 

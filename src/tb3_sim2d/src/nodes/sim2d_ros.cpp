@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
@@ -81,12 +82,24 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   real_time_factor_ = factor;
   time_offset_ = publish_clock_ ? ros::Time(0) : ros::Time(ros::WallTime::now().toSec());
+  std::vector<std::string> lockstep_nodes = tb3_fsr::stringListParam(pnh, "lockstep_nodes");
+  if (!lockstep_nodes.empty() && !publish_clock_) {
+    ROS_WARN_NAMED(kLog, "~lockstep_nodes needs use_sim_time: running without lockstep");
+  } else if (!lockstep_nodes.empty()) {
+    for (std::string& n : lockstep_nodes) n = ros::names::resolve(n);
+    lockstep_ = std::make_unique<LockstepBarrier>(lockstep_nodes);
+    lockstep_timeout_ = tb3_fsr::positiveParam(pnh, "lockstep_timeout", lockstep_timeout_);
+    lockstep_sub_ = nh.subscribe("sim/lockstep_ack", 100, &Sim2dNode::onLockstepAnswer, this,
+                                 ros::TransportHints().tcpNoDelay());
+  }
 
-  // Queues hold a burst of catch-up steps (see StepPacer) without dropping messages.
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", 100);
-  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
-  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", 100);
+  // Queues hold a burst of catch-up steps (see StepPacer), and the seconds a recorder stalls in lockstep (tens
+  // of steps per wall millisecond), without dropping messages.
+  constexpr uint32_t kQueue = 10000;
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", kQueue);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("base_pose_ground_truth", kQueue);
+  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 100);
+  collision_pub_ = nh.advertise<std_msgs::Bool>("collision", kQueue);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("sim/footprint", 2);
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());
@@ -100,11 +113,21 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO_NAMED(kLog, "world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, "
                  "real-time factor %.3g%s", world.name.c_str(), world.bitmap ? "bitmap" : "primitives",
                  world_path.c_str(), start.x, start.y, start.theta, config.step,
-                 publish_clock_ ? "simulated" : "wall-clock", factor, factor == 0.0 ? " (as fast as possible)" : "");
+                 publish_clock_ ? "simulated" : "wall-clock", factor,
+                 lockstep_ ? " (lockstep)" : factor == 0.0 ? " (as fast as possible)" : "");
+  if (lockstep_) {
+    std::string names;
+    for (const std::string& n : lockstep_->nodes()) names += " " + n;
+    ROS_INFO_NAMED(kLog, "lockstep: every step waits up to %.3f s of wall time for an answer from%s",
+                   lockstep_timeout_, names.c_str());
+  }
 }
+
 ros::Time Sim2dNode::stamp() const { return time_offset_ + ros::Duration(sim_->time()); }
 
-void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
+void Sim2dNode::onCommand(const ros::MessageEvent<const geometry_msgs::Twist>& event) {
+  const geometry_msgs::Twist& msg = *event.getConstMessage();
+  if (lockstep_) lockstep_->onCommand(event.getPublisherName());
   switch (sim_->setCommand({msg.linear.x, msg.angular.z})) {
     case CommandStatus::kRejected:
       ROS_WARN_THROTTLE_NAMED(1.0, kLog, "non-finite cmd_vel (v %f, omega %f) rejected: robot stopped",
@@ -116,6 +139,30 @@ void Sim2dNode::onCommand(const geometry_msgs::Twist& msg) {
       break;
     case CommandStatus::kAccepted:
       break;
+  }
+}
+
+void Sim2dNode::onLockstepAnswer(const ros::MessageEvent<const std_msgs::Header>& event) {
+  const std_msgs::Header& h = *event.getConstMessage();
+  lockstep_->onAnswer(event.getPublisherName(), static_cast<int64_t>(h.stamp.toNSec()),
+                      h.frame_id == "cmd_vel" ? h.seq : 0);
+}
+
+void Sim2dNode::waitForLockstep() {
+  const int64_t step = static_cast<int64_t>(stamp().toNSec());
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_);
+  while (ros::ok() && !lockstep_->complete(step)) {
+    const ros::WallDuration left = deadline - ros::WallTime::now();
+    if (left <= ros::WallDuration(0)) {
+      std::string names;
+      for (const std::string& n : lockstep_->missing(step)) names += " " + n;
+      ROS_WARN_THROTTLE_NAMED(1.0, kLog, "lockstep: no answer to step %.2f s within %.3f s of wall time from%s: "
+                              "stepping on", sim_->time(), lockstep_timeout_, names.c_str());
+      lockstep_->forgetLostCommands();
+      return;
+    }
+    // Commands, teleports and resets that arrive meanwhile apply before the next step, as in spinOnce.
+    ros::getGlobalCallbackQueue()->callAvailable(left);
   }
 }
 
@@ -226,6 +273,7 @@ void Sim2dNode::run(uint64_t max_steps) {
     ros::spinOnce();  // commands, teleports and resets apply before the step
     const bool scan_due = sim_->step();
     publishStep(scan_due);
+    if (lockstep_) waitForLockstep();
     pacer.advance();
   }
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <ros/node_handle.h>
 
@@ -34,6 +35,8 @@ int positiveIntParam(const ros::NodeHandle& nh, const std::string& name, int fal
 int nonNegativeIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback);
 // An integer >= 0 (random seeds).
 uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t fallback);
+// A list of strings (empty when not set).
+std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
 
 // Throws ParamError "<namespace>: <error>" when `error` (a validate() result) is not empty.
 void requireValid(const ros::NodeHandle& nh, const std::string& error);
@@ -41,5 +44,8 @@ void requireValid(const ros::NodeHandle& nh, const std::string& error);
 // The robot's velocity limits under `ns` (max_linear, max_angular, max_wheel_rim, wheel_separation: the keys
 // of config/burger.yaml), defaulting to the Burger constants.
 VelocityLimits loadVelocityLimits(const ros::NodeHandle& nh, const std::string& ns);
+// The robot's acceleration limits under `ns` (max_linear_accel, max_angular_accel of config/burger.yaml),
+// defaulting to the Burger constants.
+AccelerationLimits loadAccelerationLimits(const ros::NodeHandle& nh, const std::string& ns);
 
 }  // namespace tb3_fsr
