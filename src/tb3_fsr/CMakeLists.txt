@@ -72,6 +72,7 @@ include(cmake/navigation.cmake)
 include(cmake/tools.cmake)
 include(cmake/mapping.cmake)
 include(cmake/mission.cmake)
+include(cmake/python.cmake)
 
 # --- Tests of the shared core and the map server.
 if(CATKIN_ENABLE_TESTING)

@@ -144,3 +144,32 @@ TEST(Profile, ErrorsNameTheProfileAndTheKey) {
   }
   std::filesystem::remove_all(bad_type);
 }
+
+// The Python binding's keyword parameters: the planner.yaml keys over a profile, checked like the file's.
+TEST(Profile, PlannerOverridesByKey) {
+  Profile p = loadProfile("report");
+  const CostmapParams costmap = p.costmap;
+  overridePlannerParams(p, {{"connections", "3"}, {"shortcut", "true"}, {"seed", "7"}, {"planner", "ompl_rrtconnect"}});
+  EXPECT_EQ(p.planner.birrt.trees.connections, 3);
+  EXPECT_TRUE(p.planner.birrt.shortcut);
+  EXPECT_EQ(p.planner.common.seed, 7u);
+  EXPECT_EQ(p.planner_name, "ompl_rrtconnect");
+  EXPECT_FALSE(p.planner.birrt.trees.balance);  // the profile's own value stays
+  EXPECT_EQ(p.costmap.inflation_radius, costmap.inflation_radius);
+
+  // The costmap's keys are no planner parameters: the costmap is made apart from the planner.
+  EXPECT_THROW(overridePlannerParams(p, {{"inflation_radius", "0.3"}}), std::invalid_argument);
+  EXPECT_THROW(overridePlannerParams(p, {{"conections", "3"}}), std::invalid_argument);
+  try {
+    overridePlannerParams(p, {{"connections", "many"}});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("connections has the wrong type"), std::string::npos) << e.what();
+  }
+  try {
+    overridePlannerParams(p, {{"time_budget", "-1"}});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(validate(PlannerParams{-1.0})), std::string::npos) << e.what();
+  }
+}

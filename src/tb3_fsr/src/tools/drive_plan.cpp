@@ -77,12 +77,7 @@ int main(int argc, char** argv) {
     }
     const Pose2D start{v[0], v[1], v[2]};
     const std::vector<Pose2D> plan = tb3_fsr::planPoses(vertices({v.begin() + 4, v.end()}), v[2], v[3]);
-    auto controller = tb3_fsr::makeController(profile, controller_name);
-    if (controller_name == "iofl" && !costmap.empty())
-      static_cast<tb3_fsr::IoLinearizationController*>(controller.get())
-          ->setClearanceCheck([&costmap](const tb3_fsr::Point2D& a, const tb3_fsr::Point2D& b) {
-            return costmap.isSegmentFree(a, b);
-          });
+    auto controller = tb3_fsr::makeController(profile, controller_name, costmap.empty() ? nullptr : &costmap);
     const tb3_fsr::ClosedLoopResult r = tb3_fsr::runClosedLoop(*controller, plan, start, kDt, kMaxTime);
     const bool reached = r.state == tb3_fsr::ControllerState::kGoalReached;
     std::printf("{\"reached\": %s, \"state\": \"%s\", \"time\": %.3f, \"lower_bound\": %.3f, "

@@ -93,7 +93,8 @@ void printResult(const tb3_fsr::PlanResult& r) {
   char buffer[64];
   out << "{\"status\": " << jsonString(tb3_fsr::statusName(r.status)) << ", \"path\": [";
   for (size_t i = 0; i < r.path.size(); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%s[%.9g, %.9g]", i ? ", " : "", r.path[i].x, r.path[i].y);
+    // %.17g: every double printed exactly (the Python binding is compared with it to 1e-9 m).
+    std::snprintf(buffer, sizeof buffer, "%s[%.17g, %.17g]", i ? ", " : "", r.path[i].x, r.path[i].y);
     out << buffer;
   }
   std::snprintf(buffer, sizeof buffer, "], \"length\": %.6f, \"time_ms\": %.3f, \"nodes\": %zu", r.length, r.time_ms, r.nodes);

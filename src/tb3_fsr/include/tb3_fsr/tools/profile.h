@@ -9,6 +9,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
@@ -34,7 +36,16 @@ std::string defaultConfigDir();
 // Throws std::runtime_error naming the file or key for a missing profile, an unreadable file or an invalid value.
 Profile loadProfile(const std::string& name, const std::string& config_dir = defaultConfigDir());
 
-// "posture" or "iofl" with the profile's parameters; throws std::invalid_argument for another name.
-std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller);
+// The planner's parameters by their keys in config/planner.yaml (planner, seed, connections, ...; not the
+// costmap's), each a YAML scalar ("8", "0.5", "true"), over the profile's, read and validated as loadProfile
+// reads that file. Throws std::invalid_argument for a key that is no planner parameter, std::runtime_error
+// naming the key for a value of the wrong type or an invalid configuration.
+void overridePlannerParams(Profile& profile, const std::vector<std::pair<std::string, std::string>>& values);
+
+// "posture" or "iofl" with the profile's parameters; throws std::invalid_argument for another name. With a
+// costmap (which must outlive the controller) the tracking controller's corner blends are checked against it,
+// as the node checks them against /costmap.
+std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller,
+                                               const Costmap* clearance = nullptr);
 
 }  // namespace tb3_fsr

@@ -1,5 +1,6 @@
 #include "tb3_fsr/tools/profile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -34,6 +35,8 @@ void merge(YAML::Node base, const YAML::Node& over) {
 // A node's parameters: the files in order, later ones over earlier ones; `robot_file` goes under robot/.
 class Params {
  public:
+  // Parameters given as one map (the overrides of overridePlannerParams).
+  Params(const std::string& label, const YAML::Node& root) : label_(label), root_(root) {}
   Params(const std::string& label, const std::vector<std::string>& files, const std::string& robot_file = {})
       : label_(label), root_(YAML::NodeType::Map) {
     if (!robot_file.empty()) {
@@ -49,6 +52,7 @@ class Params {
 
   template <typename T>
   T get(const std::string& key, const T& fallback) const {
+    asked_.push_back(key);
     // const lookups and reset(): operator[] on a non-const node or Node assignment would modify the tree.
     YAML::Node n;
     n.reset(root_);
@@ -74,10 +78,20 @@ class Params {
     return v;
   }
   const std::string& label() const { return label_; }
+  // The top-level keys that no get() has asked for.
+  std::vector<std::string> unread() const {
+    std::vector<std::string> out;
+    for (const auto& kv : root_) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) out.push_back(key);
+    }
+    return out;
+  }
 
  private:
   std::string label_;
   YAML::Node root_;
+  mutable std::vector<std::string> asked_;
 };
 
 PostureGains gains(const Params& p, const std::string& ns, const PostureGains& d) {
@@ -143,25 +157,8 @@ TrackingParams tracking(const Params& p, const PathControllerParams& c) {
   return t;
 }
 
-}  // namespace
-
-std::string defaultConfigDir() { return TB3_FSR_CONFIG_DIR; }
-
-Profile loadProfile(const std::string& name, const std::string& dir) {
-  const std::string overlay = dir + "/profiles/" + name;
-  if (name != "default" && !exists(overlay + "/planner.yaml"))
-    throw std::runtime_error("no profile '" + name + "' (" + overlay + "/planner.yaml does not exist)");
-  auto files = [&](const std::string& base, const std::vector<std::string>& own) {
-    std::vector<std::string> out;
-    for (const std::string& f : own) out.push_back(dir + "/" + f);
-    if (name != "default" && exists(overlay + "/" + base)) out.push_back(overlay + "/" + base);
-    return out;
-  };
-  Profile prof;
-  prof.name = name;
-
-  // As loadPlannerConfig and loadCostmapParams of the planner node (src/nodes/planner_params.cpp).
-  const Params planner("planner (" + name + ")", files("planner.yaml", {"planner.yaml"}));
+// The planner's keys of `planner` over what `prof` holds (readCostmap: the costmap's).
+void readPlanner(const Params& planner, Profile& prof) {
   prof.planner_name = planner.get<std::string>("planner", prof.planner_name);
   PlannerConfig& pc = prof.planner;
   pc.common.time_budget = planner.get("time_budget", pc.common.time_budget);
@@ -183,10 +180,36 @@ Profile loadProfile(const std::string& name, const std::string& dir) {
   pc.ompl.anytime_budget = planner.get("anytime_budget", pc.ompl.anytime_budget);
   pc.ompl.range = planner.get("ompl_range", pc.ompl.range);
   if (const std::string why = validate(pc); !why.empty()) throw std::runtime_error(planner.label() + ": " + why);
+}
+
+void readCostmap(const Params& planner, Profile& prof) {
   CostmapParams& cp = prof.costmap;
   cp.inflation_radius = planner.get("inflation_radius", cp.inflation_radius);
   cp.footprint_radius = planner.get("footprint_radius", cp.footprint_radius);
   cp.allow_unknown = planner.get("allow_unknown", cp.allow_unknown);
+}
+
+}  // namespace
+
+std::string defaultConfigDir() { return TB3_FSR_CONFIG_DIR; }
+
+Profile loadProfile(const std::string& name, const std::string& dir) {
+  const std::string overlay = dir + "/profiles/" + name;
+  if (name != "default" && !exists(overlay + "/planner.yaml"))
+    throw std::runtime_error("no profile '" + name + "' (" + overlay + "/planner.yaml does not exist)");
+  auto files = [&](const std::string& base, const std::vector<std::string>& own) {
+    std::vector<std::string> out;
+    for (const std::string& f : own) out.push_back(dir + "/" + f);
+    if (name != "default" && exists(overlay + "/" + base)) out.push_back(overlay + "/" + base);
+    return out;
+  };
+  Profile prof;
+  prof.name = name;
+
+  // As loadPlannerConfig and loadCostmapParams of the planner node (src/nodes/planner_params.cpp).
+  const Params planner("planner (" + name + ")", files("planner.yaml", {"planner.yaml"}));
+  readPlanner(planner, prof);
+  readCostmap(planner, prof);
 
   const std::string burger = dir + "/burger.yaml";
   const Params posture("posture_regulation (" + name + ")",
@@ -206,11 +229,31 @@ Profile loadProfile(const std::string& name, const std::string& dir) {
   return prof;
 }
 
-std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller) {
+std::unique_ptr<PathController> makeController(const Profile& profile, const std::string& controller,
+                                               const Costmap* clearance) {
   if (controller == "posture")
     return std::make_unique<WaypointPostureController>(profile.posture_common, profile.waypoint);
-  if (controller == "iofl") return std::make_unique<IoLinearizationController>(profile.tracking_common, profile.tracking);
+  if (controller == "iofl") {
+    auto tracking = std::make_unique<IoLinearizationController>(profile.tracking_common, profile.tracking);
+    if (clearance != nullptr)
+      tracking->setClearanceCheck(
+          [clearance](const Point2D& a, const Point2D& b) { return clearance->isSegmentFree(a, b); });
+    return tracking;
+  }
   throw std::invalid_argument("unknown controller '" + controller + "' (posture | iofl)");
+}
+
+}  // namespace tb3_fsr
+
+namespace tb3_fsr {
+
+void overridePlannerParams(Profile& profile, const std::vector<std::pair<std::string, std::string>>& values) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& [key, text] : values) root[key] = text;
+  const Params over("planner (" + profile.name + " with overrides)", root);
+  readPlanner(over, profile);
+  if (const std::vector<std::string> unknown = over.unread(); !unknown.empty())
+    throw std::invalid_argument("unknown planner parameter '" + unknown.front() + "'");
 }
 
 }  // namespace tb3_fsr
