@@ -14,6 +14,8 @@ find_package(catkin REQUIRED COMPONENTS ${SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES tb3_sim2d_core
@@ -37,6 +39,16 @@ add_library(tb3_sim2d_core
 target_include_directories(tb3_sim2d_core PUBLIC include ${tb3_fsr_INCLUDE_DIRS})
 target_include_directories(tb3_sim2d_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(tb3_sim2d_core tb3_fsr_common ${YAML_CPP_LIBRARIES})
+
+# --- tb3_sim2d.core, the core for Python (pybind11; tb3_fsr.core cannot link it: tb3_sim2d depends on tb3_fsr).
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(tb3_sim2d_core_python MODULE src/python/module.cpp)
+set_target_properties(tb3_sim2d_core_python PROPERTIES
+  OUTPUT_NAME core
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
+target_link_libraries(tb3_sim2d_core_python PRIVATE tb3_sim2d_core)
+install(TARGETS tb3_sim2d_core_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 
 # --- The node: messages, parameters, tf and pacing around the core.
 add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp src/nodes/sim2d_params.cpp
