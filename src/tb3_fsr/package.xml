@@ -31,6 +31,7 @@
   <depend>move_base_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>pybind11-dev</build_depend>  <!-- tb3_fsr.core, the core for Python (cmake/python.cmake) -->
   <depend>libopencv-dev</depend>
   <depend>ompl</depend>
 

@@ -26,6 +26,8 @@
   <depend>tf2_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>pybind11-dev</build_depend>  <!-- the core module for Python (python.cmake) -->
+  <exec_depend>python3-numpy</exec_depend>
 
   <exec_depend>rosmaster</exec_depend>
 

@@ -1,8 +1,5 @@
-# --- Map building: the rospy mapper and route driver, and the map dump tool their Python side loads maps
-# with. The mapping runs in the simulator and the map checker are in tb3_system.
-add_executable(dump_map src/tools/dump_map.cpp)
-target_link_libraries(dump_map tb3_fsr_common)
-install(TARGETS dump_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# --- Map building: the rospy mapper and route driver (they load maps through tb3_fsr.core, python.cmake). The
+# mapping runs in the simulator and the map checker are in tb3_system.
 
 catkin_install_python(PROGRAMS
   scripts/mapper

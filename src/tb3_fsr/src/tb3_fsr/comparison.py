@@ -130,7 +130,7 @@ def table_markdown(sets, args):
 
 def plot_comparison(map_yaml, sets, args, path):
     plot_style.style()
-    grid = load_map(map_yaml)  # the core's loader, through dump_map
+    grid = load_map(map_yaml)  # the core's loader (tb3_fsr.core)
     cells, origin = grid.cells.astype(np.int16), grid.origin[:2]
     x0, x1, y0, y1 = known_extent(cells, grid.resolution, origin)
     ks = sorted({s.connections for s in sets})

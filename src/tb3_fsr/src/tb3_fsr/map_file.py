@@ -2,13 +2,14 @@
 
 Saving: a binary PGM (254 free, 0 occupied, 205 unknown, image row 0 at the top of the map, i.e. the grid's
 rows flipped) and a YAML with image, resolution, origin, negate 0, occupied_thresh 0.65, free_thresh 0.196.
-Loading goes through `dump_map` (the core's loadMap), so Python and C++ read maps by the same rules.
+Loading goes through tb3_fsr.core.load_map (the core's loadMap), so Python and C++ read maps by the same rules.
 """
 import os
-import subprocess
 from dataclasses import dataclass
 
 import numpy as np
+
+from tb3_fsr import core
 
 # map_saver's classification of OccupancyGrid values and its pixel values.
 SAVER_FREE_MAX = 25       # 0..25 -> free
@@ -69,22 +70,19 @@ def _write_atomically(path, data):
     os.replace(tmp, path)
 
 
-class MapFileError(RuntimeError):
-    pass
+# The core's error for a map that cannot be loaded (a RuntimeError naming the file and the field).
+MapFileError = core.MapLoadError
 
 
 def load_map(yaml_path):
-    """Loads a map_server map with the core's loader (rosrun tb3_fsr dump_map). Raises MapFileError with
-    the loader's message (file and field) when the map is bad."""
-    result = subprocess.run(["rosrun", "tb3_fsr", "dump_map", yaml_path], capture_output=True, timeout=60)
-    if result.returncode != 0:
-        raise MapFileError(result.stderr.decode(errors="replace").strip() or
-                           "dump_map failed on %s (exit %d)" % (yaml_path, result.returncode))
-    return parse_dump(result.stdout)
+    """Loads a map_server map with the core's loader. Raises MapFileError (core.MapLoadError) with the loader's
+    message, file and field when the map is bad."""
+    m = core.load_map(yaml_path)
+    return GridMap(cells=np.array(m.cells), resolution=m.resolution, origin=m.origin)
 
 
 def parse_dump(output):
-    """Parses dump_map's output: a header line `width height resolution x y yaw`, then the cells as raw
+    """Parses a grid dump (tb3_sim2d's rasterize_world writes one): a header line `width height resolution x y yaw`, then the cells as raw
     int8 bytes, rows bottom to top."""
     newline = output.index(b"\n")
     fields = output[:newline].split()
@@ -93,6 +91,6 @@ def parse_dump(output):
     origin = tuple(float(v) for v in fields[3:6])
     body = output[newline + 1:]
     if len(body) != width * height:
-        raise MapFileError("dump_map: expected %d cells, got %d bytes" % (width * height, len(body)))
+        raise MapFileError("grid dump: expected %d cells, got %d bytes" % (width * height, len(body)))
     cells = np.frombuffer(body, dtype=np.int8).reshape(height, width).copy()
     return GridMap(cells=cells, resolution=resolution, origin=origin)

@@ -2,7 +2,7 @@
 // built in simulation can be compared with the world they came from.
 //   rasterize_world WORLD.yaml RESOLUTION ORIGIN_X ORIGIN_Y WIDTH HEIGHT
 //     writes one line "width height resolution origin_x origin_y 0", then width*height int8 cells as raw
-//     bytes, rows from the bottom up (tb3_fsr's dump_map format): 100 where an obstacle comes within half a
+//     bytes, rows from the bottom up (what tb3_fsr.map_file.parse_dump reads): 100 where an obstacle comes within half a
 //     cell of the cell's centre, 0 elsewhere.
 //   rasterize_world --start WORLD.yaml
 //     writes the start pose the simulator uses by default, "x y yaw" (the world's hint, or the origin).
