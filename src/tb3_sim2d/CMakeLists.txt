@@ -49,6 +49,7 @@ set_target_properties(tb3_sim2d_core_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 target_link_libraries(tb3_sim2d_core_python PRIVATE tb3_sim2d_core)
 install(TARGETS tb3_sim2d_core_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+configure_file(src/tb3_sim2d/core.pyi ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION}/core.pyi COPYONLY)
 
 # --- The node: messages, parameters, tf and pacing around the core.
 add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp src/nodes/sim2d_params.cpp

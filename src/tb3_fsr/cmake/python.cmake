@@ -19,3 +19,5 @@ set_target_properties(tb3_fsr_core_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
 target_link_libraries(tb3_fsr_core_python PRIVATE tb3_fsr_tools tb3_fsr_ompl)
 install(TARGETS tb3_fsr_core_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+# The type hints beside the module in the devel space too (setup.py installs them with the package).
+configure_file(src/tb3_fsr/core.pyi ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION}/core.pyi COPYONLY)

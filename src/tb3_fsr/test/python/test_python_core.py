@@ -177,3 +177,12 @@ def test_costmap_queries(bookstore):
     assert not bookstore.segment_free(DEMO_START[:2], DEMO_GOAL[:2])
     with pytest.raises(ValueError):
         core.Costmap(m, inflation_radius=-1.0)
+
+
+def test_the_plan_and_drive_example_runs(tmp_path):
+    example = os.path.join(REPO, "examples", "plan_and_drive.py")
+    r = subprocess.run(["/usr/bin/python3", example, "--out", str(tmp_path)], capture_output=True, text=True,
+                       timeout=120, env=dict(os.environ, MPLBACKEND="Agg"))
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "plan_and_drive.png").stat().st_size > 10000
+    assert r.stdout.count("GOAL_REACHED") == 2, r.stdout
