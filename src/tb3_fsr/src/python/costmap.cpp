@@ -3,6 +3,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "profiles.h"
 #include "tb3_fsr/planning/costmap.h"
 
 namespace tb3_fsr::python {
@@ -18,6 +19,15 @@ void bindCostmap(py::module_& m) {
            "Inflates the map's obstacles (and unknown cells unless allow_unknown) by inflation_radius (m); a start "
            "within the inflation whose footprint (footprint_radius) is free is still accepted by the planners. "
            "Raises ValueError for a negative radius.")
+      .def_static("from_profile",
+                  [](const OccupancyGrid& grid, const std::string& profile) {
+                    const CostmapParams params = cachedProfile(profile).costmap;
+                    py::gil_scoped_release release;
+                    return Costmap(grid, params);
+                  },
+                  py::arg("map"), py::arg("profile") = "default",
+                  "The costmap with the profile's parameters (config/planner.yaml and its overlay), as the planner "
+                  "node, plan and drive_plan make it.")
       .def("is_free",
            [](const Costmap& c, const py::object& x, const py::object& y) -> py::object {
              const py::tuple xy = py::module_::import("numpy").attr("broadcast_arrays")(x, y);

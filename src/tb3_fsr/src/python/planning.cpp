@@ -29,8 +29,10 @@ py::array_t<double> segments(const std::vector<Segment>& s) {
 }
 
 PlanResult plan(const Costmap& costmap, const std::array<double, 2>& start, const std::array<double, 2>& goal,
-                const std::string& planner_name, uint64_t seed, const std::string& profile_name, const py::kwargs& params) {
+                const std::string& planner_name, uint64_t seed, const std::string& profile_name, bool seed_growth,
+                const py::kwargs& params) {
   Profile profile = cachedProfile(profile_name);  // a copy: the overrides are this call's
+  if (seed_growth) profile.planner.birrt.useSeedGrowth();  // before the keywords, as plan --seed-growth
   std::vector<std::pair<std::string, std::string>> values;
   for (const auto& [key, value] : params) {
     const std::string k = py::str(key);
@@ -84,10 +86,11 @@ void bindPlanning(py::module_& m) {
       });
 
   m.def("plan", &plan, py::arg("costmap"), py::arg("start"), py::arg("goal"), py::arg("planner") = "birrt",
-        py::arg("seed") = 1, py::arg("profile") = "default",
+        py::arg("seed") = 1, py::arg("profile") = "default", py::arg("seed_growth") = false,
         "Plans from start (x, y) to goal (x, y) on the costmap with the profile's parameters (config/planner.yaml "
         "and its overlay) and the keyword parameters over them, by their planner.yaml keys (connections=8, "
-        "shortcut=False, time_budget=2.0, ...), as `rosrun tb3_fsr plan` does. Bad requests are results (status "
+        "shortcut=False, time_budget=2.0, ...), as `rosrun tb3_fsr plan` does; seed_growth: the BiRRT grown as the "
+        "seed grows it, stopped after `connections` connections (plan --seed-growth). Bad requests are results (status "
         "\"start_occupied\", \"invalid_request\", ...); an unknown planner, profile or parameter, or an invalid "
         "value, raises ValueError. Releases the GIL while planning.");
 }

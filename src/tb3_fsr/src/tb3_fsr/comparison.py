@@ -17,9 +17,9 @@ class ConnectionSet:
     connections: int
     link_radius: float
     seeds: list
-    results: list          # plan CLI JSON objects, one per seed
+    results: list          # plan results as the plan CLI's JSON objects, one per seed
     ok: list               # [(seed, result)] that planned
-    drives: dict = field(default_factory=dict)  # controller -> drive_plan JSON objects, one per ok result
+    drives: dict = field(default_factory=dict)  # controller -> drive_plan-like JSON objects, one per ok result
 
     @property
     def label(self):
@@ -104,7 +104,8 @@ def table_markdown(sets, args):
         "- query (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f) on `%s`, seeds %d..%d (%d per setting);"
         % (tuple(args.start) + tuple(args.goal) + (args.map_label, sets[0].seeds[0], sets[0].seeds[-1],
                                                    len(sets[0].seeds))),
-        "- planner: the `plan` CLI with profile `%s` (BiRRT grown as the seed grows it, `--seed-growth`: trees of"
+        "- planner: `tb3_fsr.core.plan` (the `plan` CLI's planner) with profile `%s` (BiRRT grown as the seed grows"
+        " it, `seed_growth`: trees of"
         " %s nodes, %s m edges, then A*), shortcutting %s;"
         % (args.profile, args.planner.get("tree_size"), args.planner.get("step"),
            "on" if args.shortcut else "off (as in the seed)"),
@@ -113,13 +114,13 @@ def table_markdown(sets, args):
         " their connection edges only), R > 0 also joins any two tree nodes closer than R (checked by A* when"
         " it uses them), so that A* can leave a branch, and can join the trees even without a connection;"
         % (sorted({s.connections for s in sets}), radii),
-        "- time to goal: each planned path driven in closed loop by `drive_plan` (the controller core, unicycle"
+        "- time to goal: each planned path driven in closed loop by `core.simulate` (drive_plan's controller core, unicycle"
         " model, Burger velocity and acceleration limits, 100 Hz) with profile `%s`'s posture regulation and"
         " I/O linearization, from the start pose to the goal pose within 5 mm and 1 deg;" % args.profile,
         "- values are mean +/- std, median (min .. max) over the seeds that planned; the last column compares"
         " each setting with K=1, R=0 seed by seed (the same seed grows the same trees up to the first"
         " connection);",
-        "- planning time is the planner's own wall-clock time in one `plan` process per seed, on the machine"
+        "- planning time is the planner's own wall-clock time of each call, in one process, on the machine"
         " that ran the study (a shared 2-core machine: the medians are the robust figure).",
         "",
         "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]

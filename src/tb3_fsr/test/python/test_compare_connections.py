@@ -21,18 +21,6 @@ def planner_connections():
         return int(yaml.safe_load(f)["connections"])
 
 
-def built(name):
-    from catkin.find_in_workspaces import find_in_workspaces
-    return bool(find_in_workspaces(["libexec"], project="tb3_fsr", path=name))
-
-
-@pytest.fixture
-def tools():
-    missing = [n for n in ("plan", "drive_plan") if not built(n)]
-    if missing:
-        pytest.skip("not built yet: %s" % missing)
-
-
 def run(*args):
     return subprocess.run([sys.executable, SCRIPT] + list(args), capture_output=True, text=True, timeout=300)
 
@@ -43,7 +31,7 @@ def planner_link_radius():
         return float(yaml.safe_load(f)["roadmap_link_radius"])
 
 
-def test_few_seeds_every_setting(tmp_path, tools):
+def test_few_seeds_every_setting(tmp_path):
     out, docs = tmp_path / "out", tmp_path / "docs"
     k = planner_connections()
     r = run("--map", MAP, "--seeds", "2", "--connections", "1", str(k), "--out", str(out), "--docs", str(docs))

@@ -43,13 +43,13 @@ def bookstore():
 @pytest.mark.parametrize("profile, seed, options, params", [
     ("default", 1, [], {}),
     ("default", 5, ["--connections", 3, "--no-shortcut"], {"connections": 3, "shortcut": False}),
+    ("default", 3, ["--seed-growth", "--connections", 1, "--link-radius", 0],
+     {"seed_growth": True, "connections": 1, "roadmap_link_radius": 0.0}),
     ("report", 2, ["--seed-growth"], {}),  # the report profile is the seed's growth already
 ])
 def test_plan_gives_the_cli_paths(bookstore, tmp_path, profile, seed, options, params):
     expected, _ = cli_plan(BOOKSTORE, QUERIES, tmp_path, "--profile", profile, "--seed", seed, *options)
-    costmap = bookstore
-    if profile == "report":  # the CLI inflates by the profile's radius
-        costmap = core.Costmap(core.load_map(BOOKSTORE), inflation_radius=0.2)
+    costmap = core.Costmap.from_profile(core.load_map(BOOKSTORE), profile)  # what the CLI plans on
     for (start, goal), want in zip(QUERIES, expected):
         got = core.plan(costmap, start, goal, seed=seed, profile=profile, **params)
         assert got.status == want["status"] == "ok", got.message
