@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 
+from tb3_fsr import core
 from tb3_fsr.orientation import yaw_of
 from tb3_fsr.planar import normalize_angle
 
@@ -154,6 +155,19 @@ def max_b_error(run):
     return float(max(errors)) if errors else None
 
 
+def lower_bound_time(run):
+    """The time-to-goal lower bound of the plan (core.lower_bound_time, the controllers' own) from the robot's
+    true pose when the plan arrived; without ground truth (a real robot) the one the controller reported (from
+    its odometry); None without a plan."""
+    gt = run.rec.ground_truth
+    if run.plan is not None and len(gt):
+        i = max(int(np.searchsorted(gt[:, 0], run.arrival, side="right")) - 1, 0)
+        plan = [(p.pose.position.x, p.pose.position.y, yaw_of(p.pose.orientation)) for p in run.plan.poses]
+        return core.lower_bound_time(tuple(gt[i, 1:4]), plan)
+    bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
+    return float(bounds[0]) if bounds else None
+
+
 def compute_metrics(rec, burger, wall_time_s=None):
     """Flat dict of the run's metrics (see module docstring)."""
     run = Run(rec)
@@ -175,8 +189,7 @@ def compute_metrics(rec, burger, wall_time_s=None):
     m["node_count"] = int(status.node_count) if status is not None else None
     m["time_to_goal_s"] = round(run.reached_at - run.arrival, 9) if run.reached_at is not None else None
     m["result"], m["time_to_outcome_s"] = run.outcome()
-    bounds = [s.lower_bound_time for _, s in run.status if s.lower_bound_time > 0.0]
-    m["lower_bound_time_s"] = float(bounds[0]) if bounds else None
+    m["lower_bound_time_s"] = lower_bound_time(run)
     # The plan's length at the top speed, and the time to goal against it (issue 15's target: <= 1.10).
     m["length_time_s"] = m["path_length_m"] / burger.max_linear if m["path_length_m"] else None
     m["time_over_length_time"] = (m["time_to_goal_s"] / m["length_time_s"]

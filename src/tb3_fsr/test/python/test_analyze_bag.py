@@ -253,7 +253,10 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     # The first TRACKING status is stamped when the plan arrived (T_PLAN).
     assert m["time_to_goal_s"] == pytest.approx(facts["reached"] - T_PLAN, abs=1e-6)
     assert m["time_to_goal_s"] > m["path_length_m"] / BURGER.max_linear
-    assert m["lower_bound_time_s"] == pytest.approx(LOWER_BOUND)
+    # From the true start pose (on PLAN[0], heading along the first segment) by time_bound.h's rule: the route
+    # at the top speed plus the turn at the vertex at the top turn rate (the controller's own report aside).
+    assert m["lower_bound_time_s"] == pytest.approx(2.0 / BURGER.max_linear + (math.pi / 2) / BURGER.max_angular,
+                                                    rel=1e-12)
     assert m["final_position_error_m"] == pytest.approx(facts["err"], abs=1e-9)
     assert m["final_position_error_m"] < 0.005
     assert m["final_heading_error_rad"] == pytest.approx(facts["herr"], abs=1e-9)
@@ -305,6 +308,7 @@ def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
                 "max_linear_accel", "max_angular_accel", "profile", "parameters", "mission", "stops"):
         assert m[key] is None, key
     assert m["max_linear_accel_cmd"] > 0.0
+    assert m["lower_bound_time_s"] == pytest.approx(LOWER_BOUND)  # without ground truth: the controller's
     assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
     assert m["time_to_goal_s"] > 0 and m["max_abs_v"] > 0
 
