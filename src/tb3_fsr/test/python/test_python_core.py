@@ -81,13 +81,14 @@ def test_errors_have_the_cli_statuses(tmp_path):
                ((0.5, 0.5), (1.02, 1.02)),   # goal on the obstacle
                ((0.5, 0.5), (3.12, 1.62)),   # goal in unknown space
                ((0.5, 0.5), (9.0, 0.5)),     # outside the map
-               ((0.5, 0.5), (3.0, 0.5))]     # behind the wall
+               ((0.5, 0.5), (3.0, 0.5)),     # behind the wall
+               ((math.nan, 0.5), (1.5, 1.5))]  # not a number (the CLI refuses the line, core.plan the request)
     expected, _ = cli_plan(map_file, queries, tmp_path)
     costmap = core.Costmap(core.load_map(map_file))
     statuses = [core.plan(costmap, s, g).status for s, g in queries]
     assert statuses == [o["status"] for o in expected]
-    assert statuses == ["ok", "start_occupied", "goal_occupied", "goal_occupied", "outside_map", "no_path"]
-    assert core.plan(costmap, (math.nan, 0.5), (1.5, 1.5)).status == "invalid_request"
+    assert statuses == ["ok", "start_occupied", "goal_occupied", "goal_occupied", "outside_map", "no_path",
+                        "invalid_request"]
     assert set(statuses) <= set(core.PLAN_STATUSES)
 
 
