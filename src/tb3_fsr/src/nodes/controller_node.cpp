@@ -144,7 +144,7 @@ void ControllerNode::onTimer(const ros::TimerEvent&) {
   } else {
     if (stale_ && have_pose) ROS_INFO_NAMED(kLog, "pose is back");
     stale_ = false;
-    const ControlOutput out = controller_->step(pose, now.toSec());
+    const ControlOutput out = controller_->step(pose, odom_ ? Twist2D{odom_->twist.twist.linear.x, odom_->twist.twist.angular.z} : Twist2D{}, now.toSec());
     if (out.pose_invalid)
       ROS_ERROR_THROTTLE_NAMED(1.0, kLog, "pose is not finite: zero command");
     if (out.publish) publishCommand(out.command);

@@ -69,6 +69,12 @@ uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t 
   return static_cast<uint32_t>(value);
 }
 
+std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name) {
+  std::vector<std::string> value;
+  read(nh, name, value, "a list of strings");
+  return value;
+}
+
 void requireValid(const ros::NodeHandle& nh, const std::string& error) {
   if (!error.empty()) throw ParamError(nh.getNamespace() + ": " + error);
 }

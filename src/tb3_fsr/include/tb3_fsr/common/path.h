@@ -24,6 +24,9 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
 // polyline from there to its end (0 for an empty polyline; `next` past the end counts as the last vertex).
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t next);
 
+// Length along the polyline from its point nearest to p to its end: what is left to drive.
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
+
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <ros/node_handle.h>
 
@@ -32,6 +33,9 @@ double nonNegativeParam(const ros::NodeHandle& nh, const std::string& name, doub
 int positiveIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback);
 // An integer >= 0 (random seeds).
 uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t fallback);
+
+// A list of strings; empty when not set.
+std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
 
 // Throws ParamError "<namespace>: <error>" when `error` (a validate() result) is not empty.
 void requireValid(const ros::NodeHandle& nh, const std::string& error);
