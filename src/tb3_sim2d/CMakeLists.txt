@@ -26,6 +26,9 @@ add_library(tb3_sim2d_core
   src/core/world.cpp
   src/core/primitive_world.cpp
   src/core/bitmap_world.cpp
+  src/core/union_world.cpp
+  src/core/mover.cpp
+  src/core/scene.cpp
   src/core/world_file.cpp
   src/core/robot.cpp
   src/core/laser.cpp
@@ -42,6 +45,7 @@ target_link_libraries(tb3_sim2d_core tb3_fsr_common ${YAML_CPP_LIBRARIES})
 add_executable(sim2d src/nodes/sim2d_node.cpp src/nodes/sim2d_ros.cpp src/nodes/sim2d_params.cpp)
 target_include_directories(sim2d SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim2d tb3_sim2d_core tb3_fsr_ros ${catkin_LIBRARIES})
+add_dependencies(sim2d ${catkin_EXPORTED_TARGETS})  # tb3_fsr's messages (Contact)
 
 # --- Benchmark (run by `make bench`, never a test).
 add_executable(bench_sim src/tools/bench_sim.cpp)
@@ -64,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_robot.cpp
     test/test_simulator.cpp
     test/test_lockstep.cpp
+    test/test_movers.cpp
   )
   target_compile_definitions(test_sim2d_core PRIVATE
     TB3_SIM2D_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds"
@@ -75,6 +80,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/wall_clock.test)
   add_rostest(test/gmapping_world.test)
   add_rostest(test/noise.test)
+  add_rostest(test/movers.test)
 endif()
 
 # --- rasterize_world: the world's obstacles on a grid (tb3_fsr's mapping benchmark and tests compare built

@@ -32,3 +32,7 @@ laser:                   # LDS-01
 odom_noise:              # exact odometry unless enabled (defaults for noisy runs: config/noise.yaml)
   enabled: false
   seed: 1
+
+movers:                  # the world file's movers (people, trolleys): they walk their routes and stop at the robot
+  seed: 1
+  random_phase: false    # true: each starts at a seeded random point of its route (launch: random_movers:=true)

@@ -10,7 +10,8 @@
   <!-- At rate 0: the nodes every step waits for (/sim/lockstep_ack), a YAML list, e.g. [/io_linearization]. -->
   <arg name="lockstep_nodes" default="[]"/>
   <arg name="noise" default="false"/>          <!-- laser and odometry noise from config/noise.yaml -->
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1"/>               <!-- laser and odometry noise, movers' random phases -->
+  <arg name="random_movers" default="false"/>  <!-- each mover starts at a seeded random point of its route -->
   <arg name="publish_map_odom" default="true"/>
   <arg name="required" default="true"/>
 
@@ -24,6 +25,8 @@
     <param name="publish_map_odom" value="$(arg publish_map_odom)"/>
     <param name="laser/seed" value="$(arg seed)"/>
     <param name="odom_noise/seed" value="$(arg seed)"/>
+    <param name="movers/seed" value="$(arg seed)"/>
+    <param name="movers/random_phase" value="$(arg random_movers)"/>
     <param if="$(eval arg('x') != '')" name="start_x" value="$(arg x)"/>
     <param if="$(eval arg('y') != '')" name="start_y" value="$(arg y)"/>
     <param if="$(eval arg('yaw') != '')" name="start_yaw" value="$(arg yaw)"/>

@@ -1,6 +1,6 @@
 // One simulated Burger in a world, stepped at a fixed period: command handling (limits, watchdog,
-// rejection of non-finite input), motion with contact, odometry, the laser schedule, teleport and reset.
-// No ROS here: the node translates messages and paces the steps.
+// rejection of non-finite input), the movers, motion with contact, odometry, the laser schedule, teleport and
+// reset. No ROS here: the node translates messages and paces the steps.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "tb3_sim2d/laser.h"
+#include "tb3_sim2d/mover.h"
 #include "tb3_sim2d/odometry.h"
 #include "tb3_sim2d/robot.h"
+#include "tb3_sim2d/scene.h"
 #include "tb3_sim2d/world.h"
 
 namespace tb3_sim2d {
@@ -23,6 +25,16 @@ struct SimulatorConfig {
   RobotConfig robot;
   LaserConfig laser;
   OdometryNoiseConfig odometry;
+  uint32_t mover_seed = 1;          // seeds the movers' random start phases
+  bool mover_random_phase = false;  // true: each mover starts at a random point of its cycle (seeded)
+};
+
+// What the robot touches after a step.
+struct Contact {
+  bool static_world = false;   // the world's fixed obstacles
+  std::vector<int> movers;     // indices of the movers touching it
+  bool robot_at_rest = false;  // the robot did not move in the step: whatever touches it ran into it
+  bool any() const { return static_world || !movers.empty(); }
 };
 
 // Empty when valid (laser and odometry included), else what is wrong.
@@ -32,21 +44,27 @@ enum class CommandStatus { kAccepted, kLimited, kRejected };
 
 class Simulator {
  public:
-  // Throws std::invalid_argument for a bad configuration or a start pose that is not finite or collides.
-  Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start);
+  // Throws std::invalid_argument for a bad configuration or mover, or a start pose that is not finite or
+  // collides with the world or a mover (random phases are drawn again until the start is free).
+  Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start,
+            const std::vector<MoverConfig>& movers = {});
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
 
   // A new velocity command at the current time: kLimited when scaled back to the limits (curvature kept),
   // kRejected when not finite (the robot then stops).
   CommandStatus setCommand(const Twist2D& command);
 
-  // Advances one step; returns true when a laser scan is due at the new time.
+  // Advances one step (the movers walk, then the robot moves); returns true when a laser scan is due at the
+  // new time.
   bool step();
   std::vector<float> scan();
 
   // Moves the robot to `pose` (map frame) keeping odometry continuous: map -> odom changes so that
-  // map -> odom -> base_footprint is the new pose. False (and nothing changes) when it would collide.
+  // map -> odom -> base_footprint is the new pose. False (and nothing changes) when it would collide with the
+  // world or a mover.
   bool teleport(const Pose2D& pose);
-  // Back to the start pose, stopped, without a command.
+  // Back to the start pose, stopped, without a command; the movers back where they started.
   void reset();
 
   double time() const { return static_cast<double>(steps_) * config_.step; }
@@ -55,15 +73,24 @@ class Simulator {
   const Pose2D& odomPose() const { return odometry_.pose(); }
   const Pose2D& mapToOdom() const { return map_to_odom_; }
   const Twist2D& twist() const { return twist_; }  // the velocity actually applied in the last step
-  bool inCollision() const { return in_collision_; }
+  bool inCollision() const { return contact_.any(); }
+  const Contact& contact() const { return contact_; }
+  const std::vector<Mover>& movers() const { return movers_; }
   bool commandTimedOut() const;
   const Pose2D& start() const { return start_; }
   const SimulatorConfig& config() const { return config_; }
-  const World& world() const { return *world_; }
+  const World& world() const { return *world_; }  // the static world
+  const Scene& scene() const { return scene_; }  // the world with the movers where they stand now
 
  private:
+  // Contacts after the robot moved (or was placed); `at_rest`: it did not move.
+  void updateContact(bool at_rest);
+
   std::shared_ptr<const World> world_;
   SimulatorConfig config_;
+  std::vector<Mover> movers_;
+  std::vector<double> mover_phases_;  // where each mover started (reset)
+  Scene scene_;
   Laser laser_;
   Odometry odometry_;
   Pose2D start_;
@@ -72,7 +99,7 @@ class Simulator {
   Twist2D command_;
   Twist2D twist_;
   std::optional<double> command_time_;
-  bool in_collision_ = false;
+  Contact contact_;
   uint64_t steps_ = 0;
   uint64_t steps_per_scan_ = 20;
 };

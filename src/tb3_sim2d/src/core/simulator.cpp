@@ -1,6 +1,7 @@
 #include "tb3_sim2d/simulator.h"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -16,15 +17,42 @@ std::string validate(const SimulatorConfig& config) {
   return validate(config.odometry);
 }
 
-Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start)
-    : world_(std::move(world)), config_(config), laser_(config.laser), odometry_(config.odometry), start_(start) {
-  if (!world_) throw std::invalid_argument("simulator: no world");
+namespace {
+
+std::string point(const Point2D& p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
+
+}  // namespace
+
+Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& config, const Pose2D& start,
+                     const std::vector<MoverConfig>& movers)
+    : world_(world ? std::move(world) : throw std::invalid_argument("simulator: no world")),
+      config_(config),
+      scene_(world_, movers_),
+      laser_(config.laser),
+      odometry_(config.odometry),
+      start_(start) {
   if (const std::string why = validate(config_); !why.empty()) throw std::invalid_argument(why);
   if (!tb3_fsr::isFinite(start)) throw std::invalid_argument("simulator: the start pose must be finite");
   start_.theta = tb3_fsr::normalizeAngle(start_.theta);
-  if (world_->discCollides({start_.x, start_.y}, config_.robot.radius))
-    throw std::invalid_argument("simulator: the start pose (" + std::to_string(start_.x) + ", " +
-                                std::to_string(start_.y) + ") collides with the world");
+  const Point2D at{start_.x, start_.y};
+  if (world_->discCollides(at, config_.robot.radius))
+    throw std::invalid_argument("simulator: the start pose " + point(at) + " collides with the world");
+  std::mt19937 rng(config_.mover_seed);
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    const std::string name = "simulator: mover " + std::to_string(i);
+    if (const std::string why = validate(movers[i]); !why.empty()) throw std::invalid_argument(name + ": " + why);
+    Mover m(movers[i]);
+    std::uniform_real_distribution<double> phase(0.0, m.cycleLength());
+    // A random start is drawn again where it would overlap the robot; a fixed one there is an error.
+    for (int tries = 0; config_.mover_random_phase && tries < 100; ++tries) {
+      m = Mover(movers[i], phase(rng));
+      if (tb3_fsr::distance(m.position(), at) >= m.config().radius + config_.robot.radius) break;
+    }
+    if (tb3_fsr::distance(m.position(), at) < m.config().radius + config_.robot.radius)
+      throw std::invalid_argument(name + " at " + point(m.position()) + " overlaps the start pose " + point(at));
+    mover_phases_.push_back(m.phase());
+    movers_.push_back(m);
+  }
   steps_per_scan_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(1.0 / (config_.laser.rate * config_.step))));
   pose_ = start_;
   map_to_odom_ = start_;
@@ -45,33 +73,48 @@ bool Simulator::commandTimedOut() const {
 
 bool Simulator::step() {
   const double dt = config_.step;
+  // The movers walk first and stop short of the robot where it stands; then the robot moves among them.
+  for (Mover& m : movers_) m.advance(time(), dt, {pose_.x, pose_.y}, config_.robot.radius);
   const Twist2D target = commandTimedOut() ? Twist2D{} : command_;
   const Twist2D applied = tb3_fsr::limitAcceleration(target, twist_, dt, config_.robot.accel).twist;
   const Pose2D before = pose_;
-  const Motion motion = moveUntilContact(*world_, pose_, applied, dt, config_.robot.radius);
+  const Motion motion = moveUntilContact(scene_, pose_, applied, dt, config_.robot.radius);
   pose_ = motion.pose;
   // Blocked: the robot stands at contact; the twist that moved it this step is the one it kept.
   twist_ = motion.blocked ? Twist2D{} : applied;
   odometry_.update(before, pose_);
-  in_collision_ =
-      motion.blocked || world_->discCollides({pose_.x, pose_.y}, config_.robot.radius + config_.contact_margin);
+  updateContact(applied.v == 0.0 && applied.omega == 0.0);
   ++steps_;
   return steps_ % steps_per_scan_ == 0;
 }
 
-std::vector<float> Simulator::scan() { return laser_.scan(*world_, pose_); }
+void Simulator::updateContact(bool at_rest) {
+  // Contact at stopping is within the bisection tolerance (1e-6 m), well inside the margin.
+  const Point2D at{pose_.x, pose_.y};
+  const double reach = config_.robot.radius + config_.contact_margin;
+  const bool was = contact_.any();
+  contact_.static_world = world_->discCollides(at, reach);
+  contact_.movers = scene_.moversTouching(at, reach);
+  // Who ran into whom is decided when the contact begins.
+  if (!was) contact_.robot_at_rest = at_rest;
+  if (!contact_.any()) contact_.robot_at_rest = false;
+}
+
+std::vector<float> Simulator::scan() { return laser_.scan(scene_, pose_); }
 
 bool Simulator::teleport(const Pose2D& pose) {
-  if (!tb3_fsr::isFinite(pose) || world_->discCollides({pose.x, pose.y}, config_.robot.radius)) return false;
+  if (!tb3_fsr::isFinite(pose) || scene_.discCollides({pose.x, pose.y}, config_.robot.radius)) return false;
   pose_ = {pose.x, pose.y, tb3_fsr::normalizeAngle(pose.theta)};
   map_to_odom_ = tb3_fsr::compose(pose_, tb3_fsr::inverse(odometry_.pose()));
   twist_ = {};
-  in_collision_ = world_->discCollides({pose_.x, pose_.y}, config_.robot.radius + config_.contact_margin);
+  contact_ = {};
+  updateContact(true);
   return true;
 }
 
 void Simulator::reset() {
-  teleport(start_);  // the start pose was checked collision-free
+  for (std::size_t i = 0; i < movers_.size(); ++i) movers_[i] = Mover(movers_[i].config(), mover_phases_[i]);
+  teleport(start_);  // the start pose was checked free of the world and of the movers' starts
   command_ = {};
   command_time_.reset();
 }

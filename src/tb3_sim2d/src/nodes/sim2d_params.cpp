@@ -53,6 +53,8 @@ SimulatorConfig loadSimulatorConfig(const ros::NodeHandle& pnh) {
   c.robot = loadRobotConfig(pnh);
   c.laser = loadLaserConfig(pnh);
   c.odometry = loadOdometryNoiseConfig(pnh);
+  c.mover_seed = tb3_fsr::seedParam(pnh, "movers/seed", c.mover_seed);
+  c.mover_random_phase = tb3_fsr::boolParam(pnh, "movers/random_phase", c.mover_random_phase);
   tb3_fsr::requireValid(pnh, validate(c));
   return c;
 }

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "sim2d_params.h"
+#include "tb3_fsr/Contact.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 #include "tb3_sim2d/primitive_world.h"
@@ -57,7 +58,8 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   start.theta = finiteParam(pnh, "start_yaw", start.theta);
 
   const SimulatorConfig config = loadSimulatorConfig(pnh);
-  sim_ = std::make_unique<Simulator>(world.world, config, start);
+  sim_ = std::make_unique<Simulator>(world.world, config, start, world.movers);
+  shapes_ = world.shapes;
 
   frames_.map = stringParam(pnh, "map_frame", frames_.map);
   frames_.odom = stringParam(pnh, "odom_frame", frames_.odom);
@@ -99,11 +101,15 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
 
   world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world", 1, true);
+  contact_pub_ = nh.advertise<tb3_fsr::Contact>("sim/contact", 10, true);
+  if (!sim_->movers().empty()) movers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/movers", 2);
 
   publishStatic();
   publishWorld();
-  ROS_INFO_NAMED(kLog, "world '%s' (%s) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, "
-                 "real-time factor %.3g%s", world.name.c_str(), world.bitmap ? "bitmap" : "primitives",
+  publishContact();
+  ROS_INFO_NAMED(kLog, "world '%s' (%s, %zu movers) from %s, start (%.3f, %.3f, %.3f), step %.3f s, %s time, "
+                 "real-time factor %.3g%s", world.name.c_str(),
+                 world.bitmap ? (world.shapes ? "bitmap and shapes" : "bitmap") : "shapes", world.movers.size(),
                  world_path.c_str(), start.x, start.y, start.theta, config.step,
                  publish_clock_ ? "simulated" : "wall-clock", factor,
                  lockstep_ ? " (lockstep)" : factor == 0.0 ? " (as fast as possible)" : "");
@@ -185,9 +191,8 @@ void Sim2dNode::publishStatic() {
 }
 
 void Sim2dNode::publishWorld() {
-  // The shapes of a primitive world for RViz (a bitmap world is its own picture: serve it as a map).
-  const auto* primitives = dynamic_cast<const PrimitiveWorld*>(&sim_->world());
-  if (!primitives) return;
+  // The shapes of the world for RViz (a bitmap is its own picture: serve it as a map).
+  if (!shapes_) return;
   visualization_msgs::Marker m;
   m.header.stamp = stamp();
   m.header.frame_id = frames_.map;
@@ -198,7 +203,7 @@ void Sim2dNode::publishWorld() {
   m.scale.x = 0.02;
   m.color.r = m.color.g = m.color.b = 0.2;
   m.color.a = 1.0;
-  for (const auto& outline : primitives->outlines()) {
+  for (const auto& outline : shapes_->outlines()) {
     const std::size_t n = outline.size();
     for (std::size_t i = 0; i < (n == 2 ? 1 : n); ++i) {
       for (const auto& p : {outline[i], outline[(i + 1) % n]}) {
@@ -244,6 +249,8 @@ void Sim2dNode::publishStep(bool scan_due) {
   std_msgs::Bool collision;
   collision.data = sim_->inCollision();
   collision_pub_.publish(collision);
+  publishContact();
+  if (movers_pub_ && sim_->steps() % steps_per_marker_ == 0) publishMovers();
 
   if (scan_due) {
     const LaserConfig& lc = sim_->config().laser;
@@ -292,6 +299,55 @@ void Sim2dNode::publishStep(bool scan_due) {
     m.points.push_back(front);
     marker_pub_.publish(m);
   }
+}
+
+void Sim2dNode::publishContact() {
+  const Contact& c = sim_->contact();
+  if (contact_published_ && c.static_world == last_contact_.static_world && c.movers == last_contact_.movers &&
+      c.robot_at_rest == last_contact_.robot_at_rest)
+    return;
+  tb3_fsr::Contact msg;
+  msg.header.stamp = stamp();
+  msg.header.frame_id = frames_.map;
+  msg.static_world = c.static_world;
+  msg.movers.assign(c.movers.begin(), c.movers.end());
+  msg.kind = (c.static_world ? tb3_fsr::Contact::STATIC : 0) | (c.movers.empty() ? 0 : tb3_fsr::Contact::MOVER);
+  msg.robot_at_rest = c.robot_at_rest;
+  contact_pub_.publish(msg);
+  if (c.any() && !last_contact_.any())
+    ROS_WARN_NAMED(kLog, "contact with %s at (%.3f, %.3f)%s",
+                   c.static_world ? (c.movers.empty() ? "the world" : "the world and a mover") : "a mover",
+                   sim_->pose().x, sim_->pose().y, c.robot_at_rest ? " (the robot stood still)" : "");
+  last_contact_ = c;
+  contact_published_ = true;
+}
+
+void Sim2dNode::publishMovers() {
+  // One cylinder per mover, as tall as a person's legs, and the id to tell them apart.
+  visualization_msgs::MarkerArray array;
+  const std::vector<Mover>& movers = sim_->movers();
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    visualization_msgs::Marker m;
+    m.header.stamp = stamp();
+    m.header.frame_id = frames_.map;
+    m.ns = "movers";
+    m.id = static_cast<int>(i);
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = movers[i].position().x;
+    m.pose.position.y = movers[i].position().y;
+    m.pose.position.z = 0.25;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 2.0 * movers[i].config().radius;
+    m.scale.z = 0.5;
+    m.color.r = 1.0;
+    m.color.g = 0.5;
+    m.color.b = 0.0;
+    m.color.a = 0.8;
+    m.lifetime = ros::Duration(1.0);
+    array.markers.push_back(m);
+  }
+  movers_pub_.publish(array);
 }
 
 void Sim2dNode::run(uint64_t max_steps) {

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "tb3_sim2d/lockstep.h"
+#include "tb3_sim2d/primitive_world.h"
 #include "tb3_sim2d/simulator.h"
 #include "tb3_sim2d/step_pacer.h"
 
@@ -47,8 +48,11 @@ class Sim2dNode {
   void publishStatic();
   void publishWorld();
   void publishStep(bool scan_due);
+  void publishContact();
+  void publishMovers();
 
   std::unique_ptr<Simulator> sim_;
+  std::shared_ptr<const PrimitiveWorld> shapes_;  // the world's shapes, drawn on /sim/world
   Frames frames_;
   bool publish_map_odom_ = true;
   bool publish_clock_ = false;
@@ -60,7 +64,10 @@ class Sim2dNode {
   std::unique_ptr<LockstepBarrier> lockstep_;  // null unless in lockstep
   double lockstep_timeout_ = 0.1;              // wall s per step
 
-  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_;
+  ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_, contact_pub_,
+      movers_pub_;
+  Contact last_contact_;
+  bool contact_published_ = false;
   ros::Subscriber cmd_sub_, initial_pose_sub_, lockstep_sub_;
   ros::ServiceServer reset_srv_;
   tf2_ros::TransformBroadcaster tf_;
