@@ -1,5 +1,6 @@
 <launch>
-  <!-- Map server, planner, navigator and one controller: everything but the robot. On a real TurtleBot3 start its own
+  <!-- Map server, planner (with its obstacle layer from /scan), navigator, one controller and the collision
+       monitor between the controller and /cmd_vel: everything but the robot. On a real TurtleBot3 start its own
        bringup (it publishes /scan, /odom, odom->base_footprint and listens on /cmd_vel), then
          roslaunch launch/navigation.launch map_file:=/abs/path/map.yaml controller:=iofl rviz:=true
        give the start with RViz's "2D Pose Estimate" (map->odom comes from map_odom_publisher) and the goal
@@ -25,13 +26,16 @@
   <!-- The move_base action: owns each goal, plans it with the planner, hands the plan to the controller. -->
   <include file="$(find tb3_fsr)/launch/navigator.launch"/>
 
-  <!-- An unknown controller name stops the launch with a KeyError naming it. -->
+  <!-- An unknown controller name stops the launch with a KeyError naming it. Its commands go through the
+       collision monitor, which drives /cmd_vel. -->
   <include file="$(find tb3_fsr)/launch/controller.launch">
     <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="output" value="log"/>
     <arg name="navigator" value="true"/>
+    <arg name="cmd_vel" value="controller/cmd_vel"/>
   </include>
+  <include file="$(find tb3_fsr)/launch/collision_monitor.launch"/>
 
   <node if="$(arg localizer)" pkg="tb3_fsr" type="map_odom_publisher" name="map_odom_publisher">
     <param name="initial_x" value="$(arg initial_x)"/>

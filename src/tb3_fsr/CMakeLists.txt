@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-set(TB3_CATKIN_COMPONENTS roscpp std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+set(TB3_CATKIN_COMPONENTS roscpp std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs map_msgs
     tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${TB3_CATKIN_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
@@ -26,7 +26,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_control tb3_fsr_navigation tb3_fsr_tools tb3_fsr_ros
+  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_obstacles tb3_fsr_control tb3_fsr_navigation tb3_fsr_tools
+            tb3_fsr_ros
   CATKIN_DEPENDS ${TB3_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3
 )
@@ -64,9 +65,10 @@ install(TARGETS tb3_fsr_common tb3_fsr_ros map_server
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- Areas of the package, one file each (libraries, nodes, tools and their tests), in dependency order:
-# control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both; navigation
-# hands planning's plans to control.
+# control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both; obstacles
+# marks planning's costmap; navigation hands planning's plans to control.
 include(cmake/planning.cmake)
+include(cmake/obstacles.cmake)
 include(cmake/control.cmake)
 include(cmake/navigation.cmake)
 include(cmake/tools.cmake)

@@ -1,0 +1,8 @@
+<launch>
+  <!-- The collision monitor between the controllers and the robot: controller/cmd_vel in, /cmd_vel out
+       (config/collision_monitor.yaml, the footprint and deceleration limit from burger.yaml). -->
+  <node pkg="tb3_fsr" type="collision_monitor" name="collision_monitor" output="log">
+    <rosparam command="load" file="$(find tb3_fsr)/config/burger.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/collision_monitor.yaml"/>
+  </node>
+</launch>
