@@ -58,8 +58,9 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static
-              /map /costmap /planner/markers /planner/status /controller/reference /controller/status /collision
-              /navigator/status /move_base/result"/>
+              /map /costmap /costmap_updates /planner/markers /planner/status /controller/reference
+              /controller/status /collision /navigator/status /move_base/result /controller/cmd_vel /safety/status
+              /sim/contact /sim/movers"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

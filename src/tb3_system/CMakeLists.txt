@@ -16,6 +16,8 @@ if(CATKIN_ENABLE_TESTING)
   # Simulator + controller on a fixed path.
   add_rostest(test/controller_sim.test ARGS controller:=posture_regulation)
   add_rostest(test/controller_sim.test ARGS controller:=io_linearization)
+  # The planner's obstacle layer marks a box the map does not have and clears it on request.
+  add_rostest(test/obstacle_layer.test)
   # The collision monitor stops a full-speed command short of a laser return.
   add_rostest(test/collision_monitor.test)
   # Mapping runs in a small world, exact and noisy odometry.

@@ -22,6 +22,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>nav_msgs</test_depend>
+  <test_depend>map_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>std_srvs</test_depend>
   <test_depend>python3-pytest</test_depend>

@@ -1,5 +1,7 @@
-# Obstacles area: the collision monitor (ROS-free), its node and their tests.
+# Obstacles area: the obstacle layer the planner node hosts (marks from /scan on the static costmap) and the
+# collision monitor (ROS-free), the collision monitor node and their tests.
 add_library(tb3_fsr_obstacles
+  src/core/obstacles/obstacle_layer.cpp
   src/core/obstacles/collision_monitor.cpp
 )
 target_include_directories(tb3_fsr_obstacles PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -15,6 +17,6 @@ install(TARGETS tb3_fsr_obstacles collision_monitor
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_obstacles test/test_collision_monitor.cpp)
+  catkin_add_gtest(test_obstacles test/test_obstacle_layer.cpp test/test_collision_monitor.cpp)
   target_link_libraries(test_obstacles tb3_fsr_obstacles GTest::gtest_main)
 endif()

@@ -31,7 +31,7 @@ target_compile_definitions(bench_planner PRIVATE
 target_link_libraries(bench_planner tb3_fsr_tools tb3_fsr_ompl)
 
 add_executable(planner src/nodes/planner_node.cpp src/nodes/planner_params.cpp)
-target_link_libraries(planner tb3_fsr_ompl tb3_fsr_ros)
+target_link_libraries(planner tb3_fsr_ompl tb3_fsr_obstacles tb3_fsr_ros)
 add_dependencies(planner ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS tb3_fsr_planning tb3_fsr_ompl tb3_fsr_plan bench_planner planner

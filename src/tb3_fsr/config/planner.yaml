@@ -21,3 +21,15 @@ seed: 1                        # random seed: the same seed gives the same path
 time_budget: 1.0               # s per request (TIMEOUT beyond it)
 anytime_budget: 0.25           # s, fixed planning time of ompl_rrtstar / ompl_prmstar
 ompl_range: 0.8                # m, OMPL tree step
+
+# Obstacle layer: marks from /scan on top of the static map (the combined costmap the planner plans on)
+obstacles:
+  enabled: true                # false: the static map alone (no /scan needed)
+  obstacle_range: 3.0          # m: returns up to this far mark an obstacle
+  raytrace_range: 3.5          # m: beams clear the cells they cross up to their return or this far
+  persistence: 30.0            # s: a still obstacle's mark not seen again for this long is forgotten
+  moving_persistence: 1.0      # s: the same for a moving obstacle's marks (its wake clears)
+  moving_window: 1.0           # s: a return on a cell seen free this recently is a moving obstacle
+  moving_clearance: 0.15       # m: cells within this of a return are not seen free (range noise, pose error)
+  static_margin: 0.10          # m: returns this close to a mapped obstacle are that obstacle (pose error)
+  tf_wait: 0.5                 # s a scan waits for its map -> laser transform, then it is dropped

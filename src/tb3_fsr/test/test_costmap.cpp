@@ -163,4 +163,75 @@ TEST(Costmap, RejectsInconsistentGrids) {
 }
 
 }  // namespace
+// The windowed update against a costmap built from scratch on the same grid: every cell's value, the
+// clearances up to the horizon, the free components and the sampling box agree.
+void expectSameCostmap(const Costmap& updated, const Costmap& fresh) {
+  const OccupancyGrid& g = fresh.grid();
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const Cell c{x, y};
+      ASSERT_EQ(updated.value(c), fresh.value(c)) << x << "," << y;
+      ASSERT_EQ(updated.isFree(c), fresh.isFree(c)) << x << "," << y;
+      ASSERT_EQ(updated.isLethal(c), fresh.isLethal(c)) << x << "," << y;
+      const double d = fresh.clearance(c);
+      if (d <= updated.clearanceHorizon()) {
+        ASSERT_NEAR(updated.clearance(c), d, 1e-5) << x << "," << y;
+      } else {
+        ASSERT_GE(updated.clearance(c), updated.clearanceHorizon() - 1e-5) << x << "," << y;
+      }
+      // Components are labelled in scan order, so equal labels mean the same partition.
+      ASSERT_EQ(updated.component(c), fresh.component(c)) << x << "," << y;
+    }
+  }
+  EXPECT_EQ(updated.freeCellCount(), fresh.freeCellCount());
+  EXPECT_EQ(updated.freeMin().x, fresh.freeMin().x);
+  EXPECT_EQ(updated.freeMax().y, fresh.freeMax().y);
+}
+
+TEST(Costmap, WindowedUpdateEqualsARebuild) {
+  // Two rooms joined by a doorway (x 40..41, y 25..34); boxes appear and vanish (the obstacle layer's marks),
+  // one closing the doorway so that the free space splits into components.
+  OccupancyGrid g(80, 60, 0.05, Pose2D{-1.0, -0.5, 0.0}, OccupancyGrid::kFree);
+  fill(g, 0, 0, 80, 2, OccupancyGrid::kOccupied);
+  fill(g, 0, 58, 80, 60, OccupancyGrid::kOccupied);
+  fill(g, 40, 0, 42, 25, OccupancyGrid::kOccupied);
+  fill(g, 40, 35, 42, 60, OccupancyGrid::kOccupied);
+  fill(g, 60, 40, 64, 44, OccupancyGrid::kUnknown);
+  CostmapParams params;
+  params.inflation_radius = 0.2;
+  Costmap costmap(g, params);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> X(0, 75), Y(0, 55), size(1, 5);
+  for (int round = 0; round < 30; ++round) {
+    OccupancyGrid next = costmap.grid();
+    GridWindow changed;
+    const int x0 = round == 7 ? 40 : X(rng), y0 = round == 7 ? 25 : Y(rng);
+    const int w = round == 7 ? 2 : size(rng), h = round == 7 ? 10 : size(rng);
+    const int8_t v = round % 3 == 2 ? OccupancyGrid::kFree : OccupancyGrid::kOccupied;
+    for (int y = y0; y < std::min(60, y0 + h); ++y) {
+      for (int x = x0; x < std::min(80, x0 + w); ++x) {
+        next.at({x, y}) = v;
+        changed.include(Cell{x, y});
+      }
+    }
+    const GridWindow affected = costmap.update(next, changed);
+    EXPECT_EQ(affected.min_x, std::max(0, changed.min_x - 5));  // 0.2 m = 4 cells, and one more
+    EXPECT_EQ(affected.max_y, std::min(59, changed.max_y + 5));
+    const Costmap fresh(next, params);
+    expectSameCostmap(costmap, fresh);
+    if (round == 7) {  // the doorway closed: the rooms are apart
+      const Cell left = fresh.cellOf({0.0, 0.9}), right = fresh.cellOf({2.5, 0.9});
+      if (fresh.isFree(left) && fresh.isFree(right)) EXPECT_NE(fresh.component(left), fresh.component(right));
+    }
+  }
+  // Cells outside the window are not read: a grid that differs only there changes nothing.
+  OccupancyGrid other = costmap.grid();
+  other.at({70, 10}) = OccupancyGrid::kOccupied;
+  const GridWindow w{0, 0, 3, 3};
+  costmap.update(other, w);
+  EXPECT_TRUE(costmap.isFree(Cell{70, 12}));
+  EXPECT_TRUE(costmap.update(other, GridWindow{}).empty());
+  EXPECT_THROW(costmap.update(OccupancyGrid(10, 10, 0.05, Pose2D{}), w), std::invalid_argument);
+}
+
 }  // namespace tb3_fsr

@@ -1,14 +1,22 @@
-// planner: plans on the latched /map with the planning core; the navigator asks it for each goal's route.
-//   in:  /map (latched), tf (request poses in other frames)
-//   out: /costmap (latched), /planner/markers, /planner/status (latched, with the request's goal_id)
+// planner: plans on the latched /map and the obstacle layer's marks from /scan (the combined costmap) with the
+// planning core; the navigator asks it for each goal's route.
+//   in:  /map (latched), /scan, tf (map -> the laser at each scan; request poses in other frames)
+//   out: /costmap (the current one to each new subscriber, and on every map), /costmap_updates (map_msgs/OccupancyGridUpdate: the
+//        window an update changed), /costmap/moving (nav_msgs/GridCells: marks of moving obstacles),
+//        /planner/markers, /planner/status (latched, with the request's goal_id)
 //   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status
+//   service /planner/clear_obstacles (tb3_fsr/ClearObstacles): forget the marks around a point (recovery)
 // Parameters: config/planner.yaml. Bad requests never stop the node: ROS_ERROR, status, no path.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/GridCells.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/LaserScan.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -17,6 +25,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "planner_params.h"
+#include "tb3_fsr/ClearObstacles.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
 #include "tb3_fsr/planning/costmap.h"
@@ -58,11 +67,26 @@ class PlannerNode {
       throw ParamError(pnh.resolveName("planner") + ": " + e.what());
     }
 
-    costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
+    obstacles_ = boolParam(pnh, "obstacles/enabled", true);
+    layer_params_ = loadObstacleLayerParams(pnh);
+    scan_wait_ = nonNegativeParam(pnh, "obstacles/tf_wait", 0.5);
+
+    // Latched in effect: each subscriber gets the current costmap (marks included) when it connects, as
+    // costmap_2d does (a latched message would be the first costmap), then the updates.
+    costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, [this](const ros::SingleSubscriberPublisher& s) {
+      if (costmap_) s.publish(costmapMsg());
+    });
+    update_pub_ = nh.advertise<map_msgs::OccupancyGridUpdate>("costmap_updates", 10);
+    moving_pub_ = nh.advertise<nav_msgs::GridCells>("costmap/moving", 2, true);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner/markers", 1, true);
     status_pub_ = nh.advertise<tb3_fsr::PlannerStatus>("planner/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
     service_ = nh.advertiseService("planner/make_plan", &PlannerNode::onMakePlan, this);
+    clear_service_ = nh.advertiseService("planner/clear_obstacles", &PlannerNode::onClearObstacles, this);
+    if (obstacles_) {
+      scan_sub_ = nh.subscribe("scan", 5, &PlannerNode::onScan, this);
+      scan_timer_ = nh.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { placePendingScan(); });
+    }
     ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
                    planner_name_.c_str(), costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
                    static_cast<unsigned long long>(p.birrt.seed));
@@ -72,17 +96,95 @@ class PlannerNode {
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     try {
       costmap_.emplace(fromMsg(msg), costmap_params_);
+      layer_.emplace(*costmap_, layer_params_);  // marks of an older map do not carry over
     } catch (const std::invalid_argument& e) {
       costmap_.reset();
+      layer_.reset();
       ROS_ERROR_NAMED(kLog, "map rejected: %s", e.what());
       return;
     }
+    map_load_time_ = msg.info.map_load_time;
+    costmap_pub_.publish(costmapMsg());
+    const std::string layer = obstacles_ ? ", obstacle layer from " + scan_sub_.getTopic() : "";
+    ROS_INFO_NAMED(kLog, "costmap %ux%u, %zu free cells%s", msg.info.width, msg.info.height, costmap_->freeCellCount(),
+                   layer.c_str());
+  }
+
+  nav_msgs::OccupancyGrid costmapMsg() const {
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
     out.header.frame_id = global_frame_;
     out.header.stamp = ros::Time::now();
-    out.info.map_load_time = msg.info.map_load_time;
-    costmap_pub_.publish(out);
-    ROS_INFO_NAMED(kLog, "costmap %ux%u, %zu free cells", msg.info.width, msg.info.height, costmap_->freeCellCount());
+    out.info.map_load_time = map_load_time_;
+    return out;
+  }
+
+  // A scan waits (at most obstacles/tf_wait) for the transform at its stamp: with a localizer, map -> odom
+  // arrives a little after the scan.
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
+    pending_scan_ = scan;
+    placePendingScan();
+  }
+
+  void placePendingScan() {
+    if (!pending_scan_ || !layer_) return;
+    const sensor_msgs::LaserScan& scan = *pending_scan_;
+    geometry_msgs::TransformStamped tf;
+    try {
+      tf = tf_buffer_.lookupTransform(global_frame_, scan.header.frame_id, scan.header.stamp);
+    } catch (const tf2::TransformException& e) {
+      ROS_DEBUG_NAMED(kLog, "scan stamped %.3f waits: %s", scan.header.stamp.toSec(), e.what());
+      if ((ros::Time::now() - scan.header.stamp).toSec() > scan_wait_) {
+        ROS_WARN_THROTTLE_NAMED(5.0, kLog, "scan stamped %.3f dropped: %s", scan.header.stamp.toSec(), e.what());
+        pending_scan_.reset();
+      }
+      return;
+    }
+    pending_scan_.reset();
+    PlacedScan placed;
+    placed.time = scan.header.stamp.toSec();
+    placed.sensor = toPose2D(tf.transform);
+    placed.angle_min = scan.angle_min;
+    placed.angle_increment = scan.angle_increment;
+    placed.range_min = scan.range_min;
+    placed.range_max = scan.range_max;
+    placed.ranges = scan.ranges;
+    applyLayerChange(layer_->addScan(placed), scan.header.stamp);
+  }
+
+  // Re-inflates the combined costmap where the marks changed and publishes that window.
+  void applyLayerChange(const GridWindow& changed, const ros::Time& stamp) {
+    const bool moving_before = !moving_.cells.empty();
+    if (!changed.empty()) {
+      const GridWindow w = costmap_->update(layer_->combined(), changed);
+      map_msgs::OccupancyGridUpdate u;
+      u.header.frame_id = global_frame_;
+      u.header.stamp = stamp;
+      u.x = w.min_x;
+      u.y = w.min_y;
+      u.width = w.width();
+      u.height = w.height();
+      u.data.reserve(static_cast<std::size_t>(u.width) * u.height);
+      for (int y = w.min_y; y <= w.max_y; ++y)
+        for (int x = w.min_x; x <= w.max_x; ++x) u.data.push_back(costmap_->value({x, y}));
+      update_pub_.publish(u);
+    }
+    moving_.header.frame_id = global_frame_;
+    moving_.header.stamp = stamp;
+    moving_.cell_width = moving_.cell_height = static_cast<float>(costmap_->resolution());
+    moving_.cells.clear();
+    for (const Cell& c : layer_->movingCells()) moving_.cells.push_back(toPointMsg(costmap_->grid().cellToWorld(c)));
+    if (!moving_.cells.empty() || moving_before) moving_pub_.publish(moving_);
+  }
+
+  bool onClearObstacles(ClearObstacles::Request& req, ClearObstacles::Response& res) {
+    if (!layer_) return true;
+    const std::size_t before = layer_->markedCount();
+    const double radius = req.radius > 0.0 && std::isfinite(req.radius) ? req.radius : std::numeric_limits<double>::infinity();
+    applyLayerChange(layer_->clear({req.x, req.y}, radius), ros::Time::now());
+    res.cleared = static_cast<uint32_t>(before - layer_->markedCount());
+    ROS_INFO_NAMED(kLog, "obstacle layer: %u marks cleared within %.2f m of (%.2f, %.2f)", res.cleared, req.radius,
+                   req.x, req.y);
+    return true;
   }
 
   // A pose in the global frame, or an error message.
@@ -206,10 +308,18 @@ class PlannerNode {
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
   std::unique_ptr<Planner> planner_;
-  std::optional<Costmap> costmap_;
-  ros::Publisher costmap_pub_, markers_pub_, status_pub_;
-  ros::Subscriber map_sub_;
-  ros::ServiceServer service_;
+  std::optional<Costmap> costmap_;  // the static map with the obstacle layer's marks
+  bool obstacles_ = true;
+  ObstacleLayerParams layer_params_;
+  std::optional<ObstacleLayer> layer_;
+  double scan_wait_ = 0.5;
+  sensor_msgs::LaserScan::ConstPtr pending_scan_;
+  nav_msgs::GridCells moving_;
+  ros::Time map_load_time_;
+  ros::Publisher costmap_pub_, update_pub_, moving_pub_, markers_pub_, status_pub_;
+  ros::Subscriber map_sub_, scan_sub_;
+  ros::ServiceServer service_, clear_service_;
+  ros::Timer scan_timer_;
 };
 
 }  // namespace tb3_fsr

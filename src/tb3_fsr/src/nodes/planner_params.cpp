@@ -29,4 +29,17 @@ PlannerParams loadPlannerParams(const ros::NodeHandle& pnh) {
   return p;
 }
 
+ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh) {
+  ObstacleLayerParams p;
+  p.obstacle_range = positiveParam(pnh, "obstacles/obstacle_range", p.obstacle_range);
+  p.raytrace_range = positiveParam(pnh, "obstacles/raytrace_range", p.raytrace_range);
+  p.persistence = positiveParam(pnh, "obstacles/persistence", p.persistence);
+  p.moving_persistence = positiveParam(pnh, "obstacles/moving_persistence", p.moving_persistence);
+  p.moving_window = nonNegativeParam(pnh, "obstacles/moving_window", p.moving_window);
+  p.moving_clearance = nonNegativeParam(pnh, "obstacles/moving_clearance", p.moving_clearance);
+  p.static_margin = nonNegativeParam(pnh, "obstacles/static_margin", p.static_margin);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
 }  // namespace tb3_fsr

@@ -4,6 +4,7 @@
 
 #include <ros/node_handle.h>
 
+#include "tb3_fsr/obstacles/obstacle_layer.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner.h"
 
@@ -11,5 +12,7 @@ namespace tb3_fsr {
 
 CostmapParams loadCostmapParams(const ros::NodeHandle& pnh);
 PlannerParams loadPlannerParams(const ros::NodeHandle& pnh);
+// Under obstacles/ (obstacle_range, raytrace_range, persistence, ...).
+ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh);
 
 }  // namespace tb3_fsr

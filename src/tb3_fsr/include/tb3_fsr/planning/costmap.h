@@ -1,11 +1,13 @@
 // The planner's costmap: an occupancy grid whose obstacles are inflated isotropically by an exact
-// Euclidean distance transform, with point and segment checks that miss no cell a segment crosses.
+// Euclidean distance transform, with point and segment checks that miss no cell a segment crosses. An
+// update of a window of cells (the obstacle layer's marks) re-inflates only around that window.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "tb3_fsr/common/burger.h"
+#include "tb3_fsr/common/grid_window.h"
 #include "tb3_fsr/common/occupancy_grid.h"
 #include "tb3_fsr/common/pose.h"
 
@@ -42,7 +44,8 @@ class Costmap {
   // The obstacle itself (occupied, or unknown when unknown blocks).
   bool isLethal(const Cell& c) const { return !grid_.contains(c) || lethal_[grid_.index(c)] != 0; }
   bool isUnknown(const Point2D& p) const;
-  // Distance (m) from the cell centre to the nearest obstacle cell centre (large where none).
+  // Distance (m) from the cell centre to the nearest obstacle cell centre (large where none). Around a window
+  // that update() changed, distances beyond clearanceHorizon() are stored as that horizon.
   double clearance(const Cell& c) const { return grid_.contains(c) ? clearance_[grid_.index(c)] : 0.0; }
   // The robot's footprint at p touches no obstacle (the relaxed test for a start inside the inflation).
   bool isFootprintFree(const Point2D& p) const;
@@ -64,12 +67,26 @@ class Costmap {
   Point2D freeMax() const { return free_max_; }
   size_t freeCellCount() const { return free_count_; }
 
+  // The /costmap value of a cell (kFreeValue, kInflatedValue, kLethalValue or unknown); the cell must be in the map.
+  int8_t value(const Cell& c) const;
   OccupancyGrid toOccupancyGrid() const;
+
+  // Takes the occupancy of the cells in `changed` from `grid` (the same geometry as this costmap's; the cells
+  // outside the window are not read) and re-inflates around them. Returns the window whose values may have
+  // changed (`changed` grown by the inflation radius). Throws std::invalid_argument for another geometry.
+  GridWindow update(const OccupancyGrid& grid, const GridWindow& changed);
+  // After update(), clearance() is exact up to this distance (m): beyond the inflation radius by a cell.
+  double clearanceHorizon() const { return inflationCells() * grid_.resolution; }
 
  private:
   template <typename CellTest, typename EndTest>
   bool traverse(const Point2D& a, const Point2D& b, CellTest&& test, EndTest&& end_test) const;
   void labelComponents();
+  bool lethalValue(int8_t v) const;
+  int inflationCells() const;
+  // Distance transform of the lethal cells of `source` into clearance_ and blocked_ of the cells in `target`
+  // (inside `source`); distances beyond `cap` (m) are stored as cap.
+  void inflate(const GridWindow& source, const GridWindow& target, double cap);
 
   OccupancyGrid grid_;
   CostmapParams params_;

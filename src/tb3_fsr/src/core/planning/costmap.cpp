@@ -26,28 +26,66 @@ Costmap::Costmap(const OccupancyGrid& grid, const CostmapParams& params) : grid_
     throw std::invalid_argument("costmap: inflation and footprint radii must be >= 0");
   }
   const size_t n = grid.data.size();
-  lethal_.assign(n, 0);
-  cv::Mat source(grid.height, grid.width, CV_8U);
-  for (size_t i = 0; i < n; ++i) {
-    const int8_t v = grid.data[i];
-    const bool unknown = v < 0;
-    // map_server's trinary values are 0/100; anything above the midpoint counts as an obstacle.
-    const bool occupied = v > 50;
-    lethal_[i] = (occupied || (unknown && !params.allow_unknown)) ? 1 : 0;
-    source.data[i] = lethal_[i] ? 0 : 255;
+  lethal_.resize(n);
+  for (size_t i = 0; i < n; ++i) lethal_[i] = lethalValue(grid.data[i]) ? 1 : 0;
+  clearance_.resize(n);
+  blocked_.resize(n);
+  const GridWindow all{0, 0, grid.width - 1, grid.height - 1};
+  inflate(all, all, std::numeric_limits<double>::infinity());
+  labelComponents();
+}
+
+bool Costmap::lethalValue(int8_t v) const {
+  // map_server's trinary values are 0/100; anything above the midpoint counts as an obstacle.
+  return v > 50 || (v < 0 && !params_.allow_unknown);
+}
+
+int Costmap::inflationCells() const {
+  return static_cast<int>(std::ceil(params_.inflation_radius / grid_.resolution - kEps)) + 1;
+}
+
+void Costmap::inflate(const GridWindow& source, const GridWindow& target, double cap) {
+  const int w = source.width(), h = source.height();
+  cv::Mat in(h, w, CV_8U);
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* lethal = &lethal_[grid_.index({source.min_x, source.min_y + y})];
+    uint8_t* row = in.ptr<uint8_t>(y);
+    for (int x = 0; x < w; ++x) row[x] = lethal[x] ? 0 : 255;
   }
   // Exact Euclidean distance (in cells) from every cell centre to the nearest lethal cell centre.
   cv::Mat dist;
-  cv::distanceTransform(source, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  const double radius_cells = params.inflation_radius / grid.resolution;
-  clearance_.resize(n);
-  blocked_.resize(n);
-  const float* d = dist.ptr<float>(0);
-  for (size_t i = 0; i < n; ++i) {
-    clearance_[i] = static_cast<float>(d[i] * grid.resolution);
-    blocked_[i] = (lethal_[i] || d[i] <= radius_cells + kEps) ? 1 : 0;
+  cv::distanceTransform(in, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const double radius_cells = params_.inflation_radius / grid_.resolution;
+  for (int y = target.min_y; y <= target.max_y; ++y) {
+    const float* d = dist.ptr<float>(y - source.min_y) - source.min_x;
+    for (int x = target.min_x; x <= target.max_x; ++x) {
+      const size_t i = static_cast<size_t>(grid_.index({x, y}));
+      clearance_[i] = static_cast<float>(std::min<double>(d[x] * grid_.resolution, cap));
+      blocked_[i] = (lethal_[i] || d[x] <= radius_cells + kEps) ? 1 : 0;
+    }
   }
+}
+
+GridWindow Costmap::update(const OccupancyGrid& grid, const GridWindow& changed) {
+  if (grid.width != grid_.width || grid.height != grid_.height || grid.resolution != grid_.resolution ||
+      grid.origin.x != grid_.origin.x || grid.origin.y != grid_.origin.y || grid.data.size() != grid_.data.size())
+    throw std::invalid_argument("costmap update: the grid's geometry differs from the costmap's");
+  const GridWindow window = changed.grown(0, grid_.width, grid_.height);
+  if (window.empty()) return {};
+  for (int y = window.min_y; y <= window.max_y; ++y) {
+    for (int x = window.min_x; x <= window.max_x; ++x) {
+      const int i = grid_.index({x, y});
+      grid_.data[i] = grid.data[i];
+      lethal_[i] = lethalValue(grid.data[i]) ? 1 : 0;
+    }
+  }
+  // A cell's inflation can change only within the inflation radius of a changed cell; its distance up to the
+  // horizon needs the lethal cells up to the horizon around it.
+  const int reach = inflationCells();
+  const GridWindow affected = window.grown(reach, grid_.width, grid_.height);
+  inflate(affected.grown(reach, grid_.width, grid_.height), affected, clearanceHorizon());
   labelComponents();
+  return affected;
 }
 
 void Costmap::labelComponents() {
@@ -199,18 +237,18 @@ std::vector<int> Costmap::startComponents(const Point2D& start) const {
   return found;
 }
 
+int8_t Costmap::value(const Cell& c) const {
+  const int i = grid_.index(c);
+  const bool unknown = grid_.data[i] < 0;
+  if (lethal_[i]) return unknown ? OccupancyGrid::kUnknown : kLethalValue;
+  if (blocked_[i]) return kInflatedValue;
+  return unknown ? OccupancyGrid::kUnknown : kFreeValue;
+}
+
 OccupancyGrid Costmap::toOccupancyGrid() const {
   OccupancyGrid out = grid_;
-  for (size_t i = 0; i < out.data.size(); ++i) {
-    const bool unknown = grid_.data[i] < 0;
-    if (lethal_[i]) {
-      out.data[i] = unknown ? OccupancyGrid::kUnknown : kLethalValue;
-    } else if (blocked_[i]) {
-      out.data[i] = kInflatedValue;
-    } else {
-      out.data[i] = unknown ? OccupancyGrid::kUnknown : kFreeValue;
-    }
-  }
+  for (int y = 0; y < grid_.height; ++y)
+    for (int x = 0; x < grid_.width; ++x) out.data[grid_.index({x, y})] = value({x, y});
   return out;
 }
 

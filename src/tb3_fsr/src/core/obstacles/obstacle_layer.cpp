@@ -1,0 +1,193 @@
+#include "tb3_fsr/obstacles/obstacle_layer.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace tb3_fsr {
+
+namespace {
+
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+
+bool nonNegativeFinite(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+std::string validate(const ObstacleLayerParams& p) {
+  if (!(std::isfinite(p.obstacle_range) && p.obstacle_range > 0.0)) return "obstacle_range must be finite and > 0";
+  if (!(std::isfinite(p.raytrace_range) && p.raytrace_range > 0.0)) return "raytrace_range must be finite and > 0";
+  if (!(std::isfinite(p.persistence) && p.persistence > 0.0)) return "persistence must be finite and > 0";
+  if (!(std::isfinite(p.moving_persistence) && p.moving_persistence > 0.0))
+    return "moving_persistence must be finite and > 0";
+  if (!nonNegativeFinite(p.moving_window)) return "moving_window must be finite and >= 0";
+  if (!nonNegativeFinite(p.moving_clearance)) return "moving_clearance must be finite and >= 0";
+  if (!nonNegativeFinite(p.static_margin)) return "static_margin must be finite and >= 0";
+  return {};
+}
+
+ObstacleLayer::ObstacleLayer(const Costmap& static_costmap, const ObstacleLayerParams& params)
+    : params_(params), static_(static_costmap.grid()), combined_(static_costmap.grid()) {
+  if (static_costmap.empty()) throw std::invalid_argument("obstacle layer: empty costmap");
+  if (const std::string why = validate(params); !why.empty()) throw std::invalid_argument("obstacle layer: " + why);
+  const std::size_t n = static_.data.size();
+  near_static_.assign(n, 0);
+  for (int y = 0; y < static_.height; ++y) {
+    for (int x = 0; x < static_.width; ++x) {
+      const Cell c{x, y};
+      near_static_[static_.index(c)] =
+          static_costmap.isLethal(c) || static_costmap.clearance(c) <= params.static_margin + 1e-9;
+    }
+  }
+  state_.assign(n, kNone);
+  marked_at_.assign(n, kNever);
+  crossed_at_.assign(n, kNever);
+  guard_.assign(n, 0);
+  near_return_.assign(n, 0);
+  touched_.assign(n, 0);
+  was_marked_.assign(n, 0);
+}
+
+void ObstacleLayer::setMark(int i, uint8_t state) {
+  if (state_[i] == state) return;
+  if (touched_[i] != updates_) {  // the first change of this update: remember what it was
+    touched_[i] = updates_;
+    was_marked_[i] = state_[i] != kNone;
+    touched_list_.push_back(i);
+  }
+  state_[i] = state;
+}
+
+GridWindow ObstacleLayer::commit() {
+  GridWindow changed;
+  for (int i : touched_list_) {
+    const bool marked = state_[i] != kNone;
+    if (marked == (was_marked_[i] != 0)) continue;
+    combined_.data[i] = marked ? OccupancyGrid::kOccupied : static_.data[i];
+    changed.include(Cell{i % combined_.width, i / combined_.width});
+  }
+  touched_list_.clear();
+  ++updates_;
+  return changed;
+}
+
+void ObstacleLayer::stampAround(int index, int cells, std::vector<uint32_t>& stamps) const {
+  const int w = combined_.width, h = combined_.height, x0 = index % w, y0 = index / w;
+  for (int y = std::max(0, y0 - cells); y <= std::min(h - 1, y0 + cells); ++y)
+    for (int x = std::max(0, x0 - cells); x <= std::min(w - 1, x0 + cells); ++x)
+      if ((x - x0) * (x - x0) + (y - y0) * (y - y0) <= cells * cells) stamps[y * w + x] = scans_;
+}
+
+GridWindow ObstacleLayer::addScan(const PlacedScan& scan) {
+  const Point2D origin = position(scan.sensor);
+  const Cell from = combined_.worldToCell(origin.x, origin.y);
+  if (!combined_.contains(from)) return expire(scan.time);  // the sensor is off the map: nothing to place
+  ++scans_;
+  const auto cellAt = [&](double range, double c, double s) {
+    return combined_.worldToCell(origin.x + range * c, origin.y + range * s);
+  };
+  // Where each beam ends and what it hit (the mapped obstacles' returns too: they guard their neighbours).
+  std::vector<Cell> ends;
+  std::vector<int> returns, hits;
+  for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+    const double r = scan.ranges[b];
+    if (std::isnan(r)) continue;
+    const double a = scan.sensor.theta + scan.angle_min + static_cast<double>(b) * scan.angle_increment;
+    const double c = std::cos(a), s = std::sin(a);
+    const bool no_return = r > scan.range_max;  // +inf: nothing within range
+    const bool too_close = r < scan.range_min;  // -inf: an obstacle at range_min; nothing to clear
+    const double at = too_close ? scan.range_min : r;
+    if (!too_close) ends.push_back(cellAt(no_return ? params_.raytrace_range : std::min(at, params_.raytrace_range), c, s));
+    if (no_return) continue;
+    const Cell cell = cellAt(at, c, s);
+    if (!combined_.contains(cell)) continue;
+    const int i = combined_.index(cell);
+    returns.push_back(i);
+    if (at <= params_.obstacle_range && !near_static_[i]) hits.push_back(i);
+  }
+  // Beams clear what they cross, except right next to a return (a beam grazing an obstacle's face crosses its
+  // cells), and see free only what lies beyond moving_clearance of every return (range noise, pose error).
+  const int guard_cells = static_cast<int>(std::ceil(params_.moving_clearance / combined_.resolution));
+  for (int i : returns) {
+    stampAround(i, 1, guard_);
+    stampAround(i, guard_cells, near_return_);
+  }
+  std::vector<int> seen_free;
+  for (const Cell& end : ends) {
+    cv::LineIterator it(cv::Size(combined_.width, combined_.height), cv::Point(from.x, from.y), cv::Point(end.x, end.y), 8);
+    for (int k = 0; k + 1 < it.count; ++k, ++it) {  // the end cell holds the return
+      const int i = combined_.index({it.pos().x, it.pos().y});
+      if (guard_[i] == scans_) continue;
+      setMark(i, kNone);
+      if (near_return_[i] != scans_) seen_free.push_back(i);
+    }
+  }
+  // A return on a cell seen free by an earlier scan not long ago is a moving obstacle; a mark that is moving
+  // stays so while it is seen.
+  for (int i : hits) {
+    const bool moving = state_[i] == kMoving || scan.time - crossed_at_[i] <= params_.moving_window;
+    marked_at_[i] = scan.time;
+    setMark(i, moving ? kMoving : kStill);
+  }
+  for (int i : seen_free) crossed_at_[i] = scan.time;
+  // A blob of recent marks with a moving cell is a moving obstacle as a whole (its first sighting too).
+  std::vector<int> queue;
+  for (int i : hits)
+    if (state_[i] == kMoving) queue.push_back(i);
+  const int w = combined_.width, h = combined_.height;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int x = queue[q] % w, y = queue[q] / w;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const int j = ny * w + nx;
+        if (state_[j] != kStill || scan.time - marked_at_[j] > params_.moving_persistence) continue;
+        setMark(j, kMoving);
+        queue.push_back(j);
+      }
+    }
+  }
+  forget(scan.time);
+  return commit();
+}
+
+void ObstacleLayer::forget(double time) {
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    if (state_[i] == kNone) continue;
+    const double keep = state_[i] == kMoving ? params_.moving_persistence : params_.persistence;
+    if (time - marked_at_[i] > keep) setMark(static_cast<int>(i), kNone);
+  }
+}
+
+GridWindow ObstacleLayer::expire(double time) {
+  forget(time);
+  return commit();
+}
+
+GridWindow ObstacleLayer::clear(const Point2D& centre, double radius) {
+  for (int y = 0; y < combined_.height; ++y) {
+    for (int x = 0; x < combined_.width; ++x) {
+      const int i = combined_.index({x, y});
+      if (state_[i] != kNone && distance(combined_.cellToWorld({x, y}), centre) <= radius) setMark(i, kNone);
+    }
+  }
+  return commit();
+}
+
+std::size_t ObstacleLayer::markedCount() const {
+  std::size_t n = 0;
+  for (uint8_t s : state_) n += s != kNone;
+  return n;
+}
+
+std::vector<Cell> ObstacleLayer::movingCells() const {
+  std::vector<Cell> out;
+  for (std::size_t i = 0; i < state_.size(); ++i)
+    if (state_[i] == kMoving) out.push_back({static_cast<int>(i) % combined_.width, static_cast<int>(i) / combined_.width});
+  return out;
+}
+
+}  // namespace tb3_fsr
