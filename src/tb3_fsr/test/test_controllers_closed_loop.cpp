@@ -9,11 +9,11 @@
 #include <memory>
 #include <random>
 
-#include "tb3_fsr/tools/closed_loop.h"
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/progress_monitor.h"
 #include "tb3_fsr/control/waypoint_controller.h"
+#include "tb3_fsr/tools/closed_loop.h"
 
 using namespace tb3_fsr;
 
@@ -21,20 +21,10 @@ namespace {
 constexpr double kDt = 0.01;
 constexpr double kDeg = M_PI / 180.0;
 
-// A plan as /plan carries it: intermediate yaws along the arriving segment, last = goal yaw.
-std::vector<Pose2D> makePlan(const std::vector<Point2D>& v, double start_yaw, double goal_yaw) {
-  std::vector<Pose2D> plan;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    double yaw = i == 0 ? start_yaw : std::atan2(v[i].y - v[i - 1].y, v[i].x - v[i - 1].x);
-    if (i + 1 == v.size()) yaw = goal_yaw;
-    plan.push_back({v[i].x, v[i].y, yaw});
-  }
-  return plan;
-}
-
-std::vector<Pose2D> lPath() { return makePlan({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
+// Plans as /plan carries them (planPoses).
+std::vector<Pose2D> lPath() { return planPoses({{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}}, 0.0, M_PI / 2); }
 std::vector<Pose2D> polyline() {
-  return makePlan({{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}, {4.3, -0.3}}, 0.5, -2.5);
+  return planPoses({{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}, {4.3, -0.3}}, 0.5, -2.5);
 }
 
 void expectGoalReached(const ClosedLoopResult& r, double max_cross_track = 0.05) {
@@ -88,7 +78,7 @@ TEST(WaypointPosture, SeedGainsReachTheGoalSlowly) {
 
 TEST(IoLinearizationTracking, TracksAStraightLine) {
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
   double max_b_error = 0.0;
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 60.0, [&](const ClosedLoopStep& s) {
     if (s.output.state == ControllerState::kTracking) max_b_error = std::max(max_b_error, s.output.reference.b_error);
@@ -196,7 +186,7 @@ TEST(PathController, EmptyPlanStopsAndNewPlanReplacesTheOld) {
   EXPECT_EQ(stop.command.v, 0.0);
   EXPECT_FALSE(c.step(pose, {}, 3.02).publish);
   // A new plan from where the robot is replaces the old one and is driven to its own goal.
-  const std::vector<Pose2D> back = makePlan({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
+  const std::vector<Pose2D> back = planPoses({{pose.x, pose.y}, {0.0, 0.5}}, pose.theta, M_PI);
   const ClosedLoopResult r = runClosedLoop(c, back, pose, kDt, 60.0);
   expectGoalReached(r);
   EXPECT_NEAR(r.final_pose.x, 0.0, 0.005);
@@ -210,7 +200,7 @@ TEST(PathController, FinalApproachTimeoutFails) {
   WaypointParams wp;
   wp.gains = kSeedPostureGains;
   WaypointPostureController c(common, wp);
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {0.5, 0.0}}, 0.0, M_PI / 2);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {0.5, 0.0}}, 0.0, M_PI / 2);
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 300.0);
   EXPECT_EQ(r.state, ControllerState::kFailed);
   EXPECT_NE(r.message.find("final approach timed out"), std::string::npos) << r.message;
@@ -220,7 +210,7 @@ TEST(PathController, FinalApproachTimeoutFails) {
 
 TEST(PathController, StalePoseStopsTheReferenceClock) {
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
   c.setPlan(plan, plan.front(), 0.0);
   Pose2D pose = plan.front();
   ControlOutput out;
@@ -253,7 +243,7 @@ TEST(AccelerationLimits, PostureRegulationRampsEveryLeg) {
 TEST(AccelerationLimits, TurnsOnTheSpotBrakeWithoutOvershoot) {
   // A half turn at the start: the braking curve ends it within the turn tolerance, without turning back.
   WaypointPostureController c(PathControllerParams{}, WaypointParams{});
-  const std::vector<Pose2D> plan = makePlan({{0.0, 0.0}, {-1.0, 0.0}}, 0.0, M_PI);
+  const std::vector<Pose2D> plan = planPoses({{0.0, 0.0}, {-1.0, 0.0}}, 0.0, M_PI);
   int omega_reversals = 0;
   double last_w = 0.0;
   const ClosedLoopResult r = runClosedLoop(c, plan, plan.front(), kDt, 60.0, [&](const ClosedLoopStep& s) {
@@ -269,7 +259,7 @@ TEST(AccelerationLimits, TurnsOnTheSpotBrakeWithoutOvershoot) {
 TEST(AccelerationLimits, NewPlanWhileDrivingSlowsDownWithinTheLimits) {
   // Today a new plan dropped I/O linearization from 0.20 to 0 m/s in one step.
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});
-  const std::vector<Pose2D> first = makePlan({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
+  const std::vector<Pose2D> first = planPoses({{0.0, 0.0}, {3.0, 0.0}}, 0.0, 0.0);
   c.setPlan(first, first.front(), 0.0);
   Pose2D pose = first.front();
   Twist2D velocity, command;
@@ -280,7 +270,7 @@ TEST(AccelerationLimits, NewPlanWhileDrivingSlowsDownWithinTheLimits) {
     pose = integrateArc(pose, velocity, kDt);
   }
   ASSERT_GT(command.v, 0.19);
-  const std::vector<Pose2D> second = makePlan({{pose.x, pose.y}, {pose.x, pose.y + 1.0}}, pose.theta, M_PI / 2);
+  const std::vector<Pose2D> second = planPoses({{pose.x, pose.y}, {pose.x, pose.y + 1.0}}, pose.theta, M_PI / 2);
   c.setPlan(second, pose, k * kDt);
   for (int i = 0; i < 100; ++i, ++k) {
     const Twist2D next = c.step(pose, velocity, k * kDt).command;

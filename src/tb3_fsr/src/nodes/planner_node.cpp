@@ -28,6 +28,7 @@
 #include "tb3_fsr/ClearObstacles.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
 #include "tb3_fsr/ros/conversions.h"
@@ -60,9 +61,9 @@ class PlannerNode {
     global_frame_ = stringParam(pnh, "global_frame", "map");
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
     costmap_params_ = loadCostmapParams(pnh);
-    const PlannerParams p = loadPlannerParams(pnh);
+    const PlannerConfig config = loadPlannerConfig(pnh);
     try {
-      planner_ = makePlanner(planner_name_, p);
+      planner_ = makePlanner(planner_name_, config);
     } catch (const std::invalid_argument& e) {
       throw ParamError(pnh.resolveName("planner") + ": " + e.what());
     }
@@ -88,8 +89,8 @@ class PlannerNode {
       scan_timer_ = nh.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { placePendingScan(); });
     }
     ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
-                   planner_name_.c_str(), costmap_params_.inflation_radius, p.birrt.connections, p.time_budget,
-                   static_cast<unsigned long long>(p.birrt.seed));
+                   planner_name_.c_str(), costmap_params_.inflation_radius, config.birrt.trees.connections,
+                   config.common.time_budget, static_cast<unsigned long long>(config.common.seed));
   }
 
  private:
@@ -232,17 +233,10 @@ class PlannerNode {
     path->header.frame_id = global_frame_;
     path->header.stamp = stamp;
     path->poses.clear();
-    for (size_t i = 0; i < r.path.size(); ++i) {
-      // Pose 0 keeps the robot's yaw, the others the yaw of the segment arriving there, the last the goal's.
-      double yaw = start.theta;
-      if (i + 1 == r.path.size()) {
-        yaw = goal.theta;
-      } else if (i > 0) {
-        yaw = std::atan2(r.path[i].y - r.path[i - 1].y, r.path[i].x - r.path[i - 1].x);
-      }
+    for (const Pose2D& p : planPoses(r.path, start.theta, goal.theta)) {
       geometry_msgs::PoseStamped pose;
       pose.header = path->header;
-      pose.pose = toPoseMsg({r.path[i].x, r.path[i].y, normalizeAngle(yaw)});
+      pose.pose = toPoseMsg(p);
       path->poses.push_back(pose);
     }
     ROS_INFO_NAMED(kLog, "%zu vertices, %.2f m, %.2f ms, %zu nodes", r.path.size(), r.length, r.time_ms, r.nodes);

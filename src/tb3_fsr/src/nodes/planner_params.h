@@ -6,12 +6,16 @@
 
 #include "tb3_fsr/obstacles/obstacle_layer.h"
 #include "tb3_fsr/planning/costmap.h"
-#include "tb3_fsr/planning/planner.h"
+#include "tb3_fsr/planning/planner_factory.h"
 
 namespace tb3_fsr {
 
 CostmapParams loadCostmapParams(const ros::NodeHandle& pnh);
 PlannerParams loadPlannerParams(const ros::NodeHandle& pnh);
+BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh);
+OmplParams loadOmplParams(const ros::NodeHandle& pnh);
+// The three above.
+PlannerConfig loadPlannerConfig(const ros::NodeHandle& pnh);
 // Under obstacles/ (obstacle_range, raytrace_range, persistence, ...).
 ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh);
 

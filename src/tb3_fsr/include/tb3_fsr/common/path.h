@@ -2,12 +2,16 @@
 // intermediate pose carrying the yaw of the segment arriving at it, the last the goal yaw.
 #pragma once
 
-#include <cstddef>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
 
 namespace tb3_fsr {
+
+// The /plan rule: the plan through the route's sparse vertices. Pose 0 is the start with start_yaw, every
+// intermediate pose carries the yaw of the segment arriving at it (the robot arrives heading that way and
+// turns on the spot towards the next), the last the goal yaw; yaws normalised to (-pi, pi]. Empty for no vertex.
+std::vector<Pose2D> planPoses(const std::vector<Point2D>& vertices, double start_yaw, double goal_yaw);
 
 // The poses a controller drives to: every pose but the start (pose 0), or the only pose of a one-pose plan.
 std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan);
@@ -19,10 +23,6 @@ double polylineLength(const std::vector<Point2D>& polyline);
 
 // Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
 double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
-
-// Length still to drive from p, heading for vertex `next` of the polyline: |p - polyline[next]| plus the
-// polyline from there to its end (0 for an empty polyline; `next` past the end counts as the last vertex).
-double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t next);
 
 // Length along the polyline from its point nearest to p to its end: what is left to drive.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
