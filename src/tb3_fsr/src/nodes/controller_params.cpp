@@ -18,9 +18,16 @@ PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh) {
   p.goal.heading = positiveParam(pnh, "goal_tolerance/heading_deg", p.goal.heading * 180.0 / M_PI) * M_PI / 180.0;
   p.turn_gain = positiveParam(pnh, "turn_gain", p.turn_gain);
   p.turn_tolerance = positiveParam(pnh, "turn_tolerance_deg", p.turn_tolerance * 180.0 / M_PI) * M_PI / 180.0;
+  p.turn_acceleration = positiveParam(pnh, "turn_acceleration", p.turn_acceleration);
   p.final_approach_timeout = positiveParam(pnh, "final_approach_timeout", p.final_approach_timeout);
   p.max_time_gap = positiveParam(pnh, "max_time_gap", p.max_time_gap);
+  p.progress.timeout = positiveParam(pnh, "progress/timeout", p.progress.timeout);
+  p.progress.distance = positiveParam(pnh, "progress/distance", p.progress.distance);
+  p.progress.heading = positiveParam(pnh, "progress/heading_deg", p.progress.heading * 180.0 / M_PI) * M_PI / 180.0;
+  p.rest.linear = positiveParam(pnh, "rest/linear", p.rest.linear);
+  p.rest.angular = positiveParam(pnh, "rest/angular", p.rest.angular);
   p.limits = loadVelocityLimits(pnh, "robot");
+  p.accel = loadAccelerationLimits(pnh, "robot");
   requireValid(pnh, validate(p));
   return p;
 }
@@ -33,7 +40,8 @@ WaypointParams loadWaypointParams(const ros::NodeHandle& pnh) {
   return p;
 }
 
-TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimits& limits) {
+TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimits& limits,
+                                  const AccelerationLimits& accel) {
   TrackingParams p;
   p.gains.k1 = positiveParam(pnh, "gains/k1", p.gains.k1);
   p.gains.k2 = positiveParam(pnh, "gains/k2", p.gains.k2);
@@ -45,7 +53,7 @@ TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimi
   t.max_turn_acceleration = positiveParam(pnh, "trajectory/max_turn_acceleration", t.max_turn_acceleration);
   p.switch_distance = positiveParam(pnh, "switch_distance", p.switch_distance);
   p.settle_timeout = positiveParam(pnh, "settle_timeout", p.settle_timeout);
-  requireValid(pnh, validate(p, limits));
+  requireValid(pnh, validate(p, limits, accel));
   return p;
 }
 

@@ -17,7 +17,8 @@ namespace tb3_fsr {
 PostureGains loadPostureGains(const ros::NodeHandle& pnh, const std::string& ns, const PostureGains& defaults);
 PathControllerParams loadPathControllerParams(const ros::NodeHandle& pnh);
 WaypointParams loadWaypointParams(const ros::NodeHandle& pnh);
-// `limits` bound the trajectory (validate(TrackingParams, limits)).
-TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimits& limits);
+// `limits` and `accel` bound the trajectory (validate(TrackingParams, limits, accel)).
+TrackingParams loadTrackingParams(const ros::NodeHandle& pnh, const VelocityLimits& limits,
+                                  const AccelerationLimits& accel);
 
 }  // namespace tb3_fsr

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(pnh);
     tb3_fsr::ControllerNode node(nh, pnh,
                                  std::make_unique<tb3_fsr::IoLinearizationController>(
-                                     common, tb3_fsr::loadTrackingParams(pnh, common.limits)));
+                                     common, tb3_fsr::loadTrackingParams(pnh, common.limits, common.accel)));
     ros::spin();
   } catch (const tb3_fsr::ParamError& e) {
     ROS_FATAL_NAMED("controller", "invalid parameter: %s", e.what());

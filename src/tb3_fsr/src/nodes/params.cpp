@@ -89,4 +89,12 @@ VelocityLimits loadVelocityLimits(const ros::NodeHandle& nh, const std::string& 
   return l;
 }
 
+AccelerationLimits loadAccelerationLimits(const ros::NodeHandle& nh, const std::string& ns) {
+  AccelerationLimits l;
+  const std::string p = ns.empty() ? "" : ns + "/";
+  l.max_linear = positiveParam(nh, p + "max_linear_accel", l.max_linear);
+  l.max_angular = positiveParam(nh, p + "max_angular_accel", l.max_angular);
+  return l;
+}
+
 }  // namespace tb3_fsr

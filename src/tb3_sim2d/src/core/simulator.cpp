@@ -11,8 +11,7 @@ std::string validate(const SimulatorConfig& config) {
   if (!(config.step > 0.0) || !std::isfinite(config.step)) return "simulator: step must be positive";
   if (!(config.command_timeout > 0.0)) return "simulator: command_timeout must be positive";
   if (!(config.robot.radius > 0.0)) return "simulator: robot radius must be positive";
-  if (!(config.robot.accel.max_linear > 0.0) || !(config.robot.accel.max_angular > 0.0))
-    return "simulator: acceleration limits must be positive";
+  if (std::string why = tb3_fsr::validate(config.robot.accel); !why.empty()) return "simulator: " + why;
   if (std::string why = validate(config.laser); !why.empty()) return why;
   return validate(config.odometry);
 }

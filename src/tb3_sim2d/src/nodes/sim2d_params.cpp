@@ -14,8 +14,7 @@ RobotConfig loadRobotConfig(const ros::NodeHandle& pnh) {
   RobotConfig c;
   c.radius = positiveParam(pnh, "robot/radius", c.radius);
   c.limits = tb3_fsr::loadVelocityLimits(pnh, "robot");
-  c.accel.max_linear = positiveParam(pnh, "robot/max_linear_accel", c.accel.max_linear);
-  c.accel.max_angular = positiveParam(pnh, "robot/max_angular_accel", c.accel.max_angular);
+  c.accel = tb3_fsr::loadAccelerationLimits(pnh, "robot");
   return c;
 }
 

@@ -30,6 +30,9 @@ struct AccelerationLimits {
   double max_angular = burger::kMaxAngularAccel;  // rad/s^2
 };
 
+// Empty when both limits are finite and > 0, else what is wrong.
+std::string validate(const AccelerationLimits& limits);
+
 // The change from `from` to `to` in dt > 0 within the acceleration limits.
 bool withinAcceleration(const Twist2D& from, const Twist2D& to, double dt, const AccelerationLimits& limits = {},
                         double tolerance = 1e-9);

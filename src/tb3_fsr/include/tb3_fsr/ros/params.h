@@ -33,6 +33,8 @@ double nonNegativeParam(const ros::NodeHandle& nh, const std::string& name, doub
 int positiveIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback);
 // An integer >= 0 (random seeds).
 uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t fallback);
+// A list of strings (empty when not set).
+std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
 
 // A list of strings; empty when not set.
 std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
@@ -43,5 +45,8 @@ void requireValid(const ros::NodeHandle& nh, const std::string& error);
 // The robot's velocity limits under `ns` (max_linear, max_angular, max_wheel_rim, wheel_separation: the keys
 // of config/burger.yaml), defaulting to the Burger constants.
 VelocityLimits loadVelocityLimits(const ros::NodeHandle& nh, const std::string& ns);
+// The robot's acceleration limits under `ns` (max_linear_accel, max_angular_accel of config/burger.yaml),
+// defaulting to the Burger constants.
+AccelerationLimits loadAccelerationLimits(const ros::NodeHandle& nh, const std::string& ns);
 
 }  // namespace tb3_fsr

@@ -11,6 +11,12 @@ std::string validate(const VelocityLimits& l) {
   return {};
 }
 
+std::string validate(const AccelerationLimits& l) {
+  for (double x : {l.max_linear, l.max_angular})
+    if (!std::isfinite(x) || x <= 0.0) return "acceleration limits must be finite and > 0";
+  return {};
+}
+
 double wheelRimSpeed(const Twist2D& t, const VelocityLimits& l) {
   return std::abs(t.v) + l.half_wheel_separation * std::abs(t.omega);
 }

@@ -39,8 +39,7 @@ std::string validate(const PathControllerParams& p) {
   if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular))
     return "rest tolerances must be finite and > 0";
   if (std::string why = validate(p.limits); !why.empty()) return why;
-  if (!positiveFinite(p.accel.max_linear) || !positiveFinite(p.accel.max_angular))
-    return "acceleration limits must be finite and > 0";
+  if (std::string why = validate(p.accel); !why.empty()) return why;
   if (p.turn_acceleration > p.accel.max_angular) return "turn_acceleration exceeds the robot's max_angular_accel";
   return {};
 }
