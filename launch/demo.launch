@@ -12,8 +12,8 @@
   <arg name="rate" default="10.0"
        doc="real-time factor: simulated seconds per wall second (0: as fast as the CPU allows)"/>
   <arg name="lockstep" default="true"
-       doc="every simulation step waits for the controller's answer: runs repeat exactly at any rate (false: the
-            controller runs free, with the machine's latency; rate 0 needs lockstep)"/>
+       doc="every simulation step waits for the controller's answer (relayed by the collision monitor): runs repeat
+            exactly at any rate (false: the controller runs free, with the machine's latency; rate 0 needs lockstep)"/>
   <!-- Across the store: from the top-left corner (by the tables) to the bottom-right one. -->
   <arg name="start_x" default="-6.5"/>
   <arg name="start_y" default="6.3"/>
@@ -45,9 +45,9 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <!-- The controller, and the recorder so the bag misses nothing however fast the simulation runs. -->
-    <arg name="lockstep_nodes" value="$(eval (['/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller]]
-                                              + (['/recorder'] if record else [])) if lockstep else [])"/>
+    <!-- The collision monitor (it answers for the controller once the controller's commands went out on
+         /cmd_vel), and the recorder so the bag misses nothing however fast the simulation runs. -->
+    <arg name="lockstep_nodes" value="$(eval (['/collision_monitor'] + (['/recorder'] if record else [])) if lockstep else [])"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"

@@ -35,7 +35,9 @@
     <arg name="navigator" value="true"/>
     <arg name="cmd_vel" value="controller/cmd_vel"/>
   </include>
-  <include file="$(find tb3_fsr)/launch/collision_monitor.launch"/>
+  <include file="$(find tb3_fsr)/launch/collision_monitor.launch">
+    <arg name="upstream" value="$(eval '/' + {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
+  </include>
 
   <node if="$(arg localizer)" pkg="tb3_fsr" type="map_odom_publisher" name="map_odom_publisher">
     <param name="initial_x" value="$(arg initial_x)"/>

@@ -2,13 +2,17 @@
 //   in:  controller/cmd_vel (the controllers' commands), /scan, /odom, tf odom -> the laser frame
 //   out: /cmd_vel (each command as it may be driven), /safety/status (tb3_fsr/SafetyStatus, latched)
 // Parameters: config/collision_monitor.yaml; the footprint and the deceleration limit from burger.yaml (robot/).
+// Lockstep (a simulator listing it in ~lockstep_nodes): it relays the answers of ~lockstep_upstream (the
+// controller) on /sim/lockstep_ack once that node's commands of the step went out on /cmd_vel.
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -46,10 +50,18 @@ class CollisionMonitorNode {
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.1);
     status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
-    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-    status_pub_ = nh.advertise<SafetyStatus>("safety/status", 10, true);
-    cmd_sub_ = nh.subscribe("controller/cmd_vel", 10, &CollisionMonitorNode::onCommand, this,
+    upstream_ = stringParam(pnh, "lockstep_upstream", "");
+    // Deep queues: a simulator in lockstep may run far ahead of a stalled subscriber in wall time.
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10000);
+    status_pub_ = nh.advertise<SafetyStatus>("safety/status", 100, true);
+    cmd_sub_ = nh.subscribe("controller/cmd_vel", 10000, &CollisionMonitorNode::onCommand, this,
                             ros::TransportHints().tcpNoDelay());
+    if (!upstream_.empty()) {
+      upstream_ = ros::names::resolve(upstream_);
+      ack_pub_ = nh.advertise<std_msgs::Header>("sim/lockstep_ack", 100);
+      ack_sub_ = nh.subscribe("sim/lockstep_ack", 1000, &CollisionMonitorNode::onLockstepAnswer, this,
+                              ros::TransportHints().tcpNoDelay());
+    }
     scan_sub_ = nh.subscribe("scan", 2, &CollisionMonitorNode::onScan, this);
     odom_sub_ = nh.subscribe("odom", 10, &CollisionMonitorNode::onOdom, this, ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(status_period_, [this](const ros::TimerEvent&) { publishStatus(); });
@@ -89,7 +101,8 @@ class CollisionMonitorNode {
     have_odom_ = isFinite(pose_) && std::isfinite(speed_);
   }
 
-  void onCommand(const geometry_msgs::Twist& msg) {
+  void onCommand(const ros::MessageEvent<const geometry_msgs::Twist>& event) {
+    const geometry_msgs::Twist& msg = *event.getConstMessage();
     const ros::Time now = ros::Time::now();
     SafetyDecision d;
     if (!have_odom_) {
@@ -102,12 +115,35 @@ class CollisionMonitorNode {
     out.linear.x = d.command.v;
     out.angular.z = d.command.omega;
     cmd_pub_.publish(out);
+    ++sent_;
+    if (event.getPublisherName() == upstream_) ++from_upstream_;
+    relayAnswers();
     const bool changed = d.state != last_.state;
     if (d.state == SafetyState::kStopped && last_.state != SafetyState::kStopped) ++stops_;
     if (changed && d.state != SafetyState::kClear)
       ROS_WARN_THROTTLE_NAMED(0.5, kLog, "%s: %s", toString(d.state), d.reason.c_str());
     last_ = d;
     if (changed) publishStatus();
+  }
+
+  // The upstream node answered a step after sending `seq` commands in all.
+  void onLockstepAnswer(const ros::MessageEvent<const std_msgs::Header>& event) {
+    if (event.getPublisherName() != upstream_) return;
+    const std_msgs::Header& h = *event.getConstMessage();
+    answers_.push_back({h.stamp, h.frame_id == "cmd_vel" ? h.seq : 0});
+    relayAnswers();
+  }
+
+  // Answers, in order, every upstream answer whose commands have all gone out, with this node's count.
+  void relayAnswers() {
+    while (!answers_.empty() && answers_.front().promised <= from_upstream_) {
+      std_msgs::Header ack;
+      ack.stamp = answers_.front().stamp;
+      ack.frame_id = "cmd_vel";
+      ack.seq = sent_;
+      ack_pub_.publish(ack);
+      answers_.pop_front();
+    }
   }
 
   void publishStatus() {
@@ -134,8 +170,16 @@ class CollisionMonitorNode {
   bool have_odom_ = false;
   SafetyDecision last_;
   uint32_t stops_ = 0;
-  ros::Publisher cmd_pub_, status_pub_;
-  ros::Subscriber cmd_sub_, scan_sub_, odom_sub_;
+  struct Answer {
+    ros::Time stamp;
+    uint32_t promised;
+  };
+  std::string upstream_;        // resolved name of the node whose lockstep answers are relayed; empty: none
+  std::deque<Answer> answers_;  // upstream answers waiting for their commands
+  uint32_t sent_ = 0;           // commands published on /cmd_vel
+  uint32_t from_upstream_ = 0;  // commands received from upstream
+  ros::Publisher cmd_pub_, status_pub_, ack_pub_;
+  ros::Subscriber cmd_sub_, scan_sub_, odom_sub_, ack_sub_;
   ros::Timer timer_;
 };
 

@@ -40,11 +40,14 @@ def test_no_mission_with_record_is_split_and_capped():
 
 
 def test_simulator_waits_for_the_controller_unless_told_not_to():
-    # Issue 11 item 8: the controller is the simulator's lockstep node, at any rate (rate 0: as fast as it answers).
-    # The recorder too, when there is one: the bag then misses nothing however fast the simulation runs.
-    for args, expected in (((), ["/posture_regulation", "/recorder"]),
-                           (("controller:=iofl", "rate:=0", "record:=false"), ["/io_linearization"]),
-                           (("lockstep:=false",), [])):
+    # Issue 11 item 8: the controller is the simulator's lockstep node, at any rate (rate 0: as fast as it answers),
+    # through the collision monitor between it and /cmd_vel (issue 14), which answers for it once its commands
+    # went out. The recorder too, when there is one: the bag then misses nothing however fast the simulation runs.
+    for args, expected, controller in (((), ["/collision_monitor", "/recorder"], "/posture_regulation"),
+                                       (("controller:=iofl", "rate:=0", "record:=false"), ["/collision_monitor"],
+                                        "/io_linearization"),
+                                       (("lockstep:=false",), [], "/posture_regulation")):
         config = ROSLaunchConfig()
         XmlLoader().load(DEMO, config, argv=["roslaunch"] + list(args), verbose=False)
         assert config.params["/sim2d/lockstep_nodes"].value == expected, args
+        assert config.params["/collision_monitor/lockstep_upstream"].value == controller, args
