@@ -16,3 +16,5 @@ string planner             # e.g. birrt, ompl_rrtconnect
 float64 planning_time_ms   # time spent planning this request
 float64 length             # m, length of the returned path (0 when none)
 uint32 node_count          # vertices in all trees / roadmaps
+bool obstacles_block      # START_OCCUPIED, GOAL_OCCUPIED or NO_PATH only because of the obstacle layer's marks:
+                          # the request is feasible on the static map alone

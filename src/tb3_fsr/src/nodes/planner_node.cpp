@@ -97,9 +97,11 @@ class PlannerNode {
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     try {
       costmap_.emplace(fromMsg(msg), costmap_params_);
+      static_costmap_ = costmap_;
       layer_.emplace(*costmap_, layer_params_);  // marks of an older map do not carry over
     } catch (const std::invalid_argument& e) {
       costmap_.reset();
+      static_costmap_.reset();
       layer_.reset();
       ROS_ERROR_NAMED(kLog, "map rejected: %s", e.what());
       return;
@@ -128,7 +130,8 @@ class PlannerNode {
 
   void placePendingScan() {
     if (!pending_scan_ || !layer_) return;
-    const sensor_msgs::LaserScan& scan = *pending_scan_;
+    const sensor_msgs::LaserScan::ConstPtr held = pending_scan_;  // the message outlives pending_scan_.reset()
+    const sensor_msgs::LaserScan& scan = *held;
     geometry_msgs::TransformStamped tf;
     try {
       tf = tf_buffer_.lookupTransform(global_frame_, scan.header.frame_id, scan.header.stamp);
@@ -229,7 +232,15 @@ class PlannerNode {
     const PlanResult r = planner_->plan(*costmap_, position(start), position(goal));
     const ros::Time stamp = ros::Time::now();
     publishMarkers(r, stamp);
-    if (!r.ok()) return reject(goal_id, r.status, r.message, &r);
+    if (!r.ok()) {
+      // Is it the obstacle layer's doing? The request on the static map alone says.
+      const bool blocking = r.status == PlanStatus::kStartOccupied || r.status == PlanStatus::kGoalOccupied ||
+                            r.status == PlanStatus::kNoPath;
+      if (blocking && static_costmap_ && checkRequest(*static_costmap_, position(start), position(goal)).ok())
+        return reject(goal_id, r.status, r.message + " (free on the map: obstacles that are not on it block the way)",
+                      &r, true);
+      return reject(goal_id, r.status, r.message, &r);
+    }
     path->header.frame_id = global_frame_;
     path->header.stamp = stamp;
     path->poses.clear();
@@ -244,16 +255,16 @@ class PlannerNode {
   }
 
   PlannerStatus reject(const std::string& goal_id, PlanStatus status, const std::string& message,
-                       const PlanResult* r = nullptr) {
+                       const PlanResult* r = nullptr, bool obstacles_block = false) {
     ROS_ERROR_NAMED(kLog, "%s: %s", statusName(status), message.c_str());
     PlanResult failed;
     if (r != nullptr) failed = *r;
     failed.status = status;
-    return publishStatus(goal_id, failed, message, ros::Time::now());
+    return publishStatus(goal_id, failed, message, ros::Time::now(), obstacles_block);
   }
 
   PlannerStatus publishStatus(const std::string& goal_id, const PlanResult& r, const std::string& message,
-                              const ros::Time& stamp) {
+                              const ros::Time& stamp, bool obstacles_block = false) {
     tb3_fsr::PlannerStatus s;
     s.header.stamp = stamp;
     s.header.frame_id = global_frame_;
@@ -264,6 +275,7 @@ class PlannerNode {
     s.planning_time_ms = r.time_ms;
     s.length = r.ok() ? r.length : 0.0;
     s.node_count = static_cast<uint32_t>(r.nodes);
+    s.obstacles_block = obstacles_block;
     status_pub_.publish(s);
     return s;
   }
@@ -302,7 +314,8 @@ class PlannerNode {
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
   std::unique_ptr<Planner> planner_;
-  std::optional<Costmap> costmap_;  // the static map with the obstacle layer's marks
+  std::optional<Costmap> costmap_;         // the static map with the obstacle layer's marks
+  std::optional<Costmap> static_costmap_;  // the static map alone
   bool obstacles_ = true;
   ObstacleLayerParams layer_params_;
   std::optional<ObstacleLayer> layer_;
