@@ -26,6 +26,11 @@ if(CATKIN_ENABLE_TESTING)
   # Missions through the demo's launch file: simulator, map server, planner, controller.
   add_rostest(test/mission_posture.test)
   add_rostest(test/mission_iofl.test)
+  # Obstacles that are not on the map (issue 14): a box on the way (replanned round), a person crossing (waited
+  # for), the blocked doorway (recoveries, then ABORTED with the reason).
+  add_rostest(test/obstacle_box.test)
+  add_rostest(test/obstacle_mover.test)
+  add_rostest(test/obstacle_doorway.test)
   # The move_base action: the README's example, refusals, cancel, preemption, localization lost, RViz goals.
   add_rostest(test/navigator.test)
 endif()

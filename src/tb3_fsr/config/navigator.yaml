@@ -4,3 +4,21 @@ robot_frame: base_footprint    # the start of each plan and the feedback pose
 tf_timeout: 0.5                # s to wait for a transform
 planner_wait: 10.0             # s to wait for /planner/make_plan before a goal aborts "planner unavailable"
 feedback_rate: 5.0             # Hz: action feedback and /navigator/status while a goal is active
+
+# Obstacles the map does not have (the planner's obstacle layer, the collision monitor): check, wait, recover.
+obstacles:
+  enabled: true                # false: no path checks, no recoveries (the goal's plan is driven as it is)
+  check_rate: 10.0             # Hz: the remaining plan against /costmap (+ /costmap_updates)
+  look_ahead: 2.0              # m of the remaining plan checked
+  escape: 0.25                 # m: inflated cells this close to the robot do not block (plans may start there)
+  unknown_blocks: true         # as the planner's allow_unknown: false
+  mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
+  blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
+  max_recoveries: 3            # recoveries without a plan before the goal aborts "blocked at (x, y): ..."
+  clear_radius: 1.0            # m of the obstacle layer forgotten round the robot in a recovery
+  back_off_distance: 0.15      # m driven backwards in a recovery (a half turn on the spot when that is blocked)
+  back_off_speed: 0.1          # m/s
+  rotate_speed: 1.0            # rad/s
+  settle_time: 0.6             # s for fresh scans to mark what is there before replanning
+  safety_stop_limit: 5.0       # s held by the collision monitor while driving counts as stuck
+  progress_reset: 1.0          # m of progress that start the recovery count again

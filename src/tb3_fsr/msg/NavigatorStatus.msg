@@ -14,3 +14,6 @@ string message
 geometry_msgs/PoseStamped goal  # in the global frame (zero before a goal was transformed)
 time plan_stamp                 # header stamp of the /plan driving it (zero before)
 float64 distance_remaining      # m: along the plan while driving, straight to the goal otherwise
+uint32 replans                  # plans after the first for this goal (round obstacles the map does not have)
+uint32 recoveries               # recoveries (stop, clear the obstacle layer, back off, replan) for this goal
+float64 replan_ms               # wall ms of the latest replan's /planner/make_plan call (0 before one)

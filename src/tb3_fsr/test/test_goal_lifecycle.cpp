@@ -181,6 +181,34 @@ TEST(GoalLifecycle, DistanceRemaining) {
   EXPECT_NEAR(g.distanceRemaining({1.0, 0.999}), 0.001, 1e-12);  // ended: straight to the goal
 }
 
+TEST(GoalLifecycle, ReplannedPlansReplaceTheOldOneAndHoldStopsWhileDriving) {
+  GoalLifecycle g = driving("a");
+  const std::vector<Pose2D> round{{0.5, 0.0, 0.0}, {0.5, 0.5, M_PI / 2}, {1.0, 1.0, M_PI / 2}};
+  Transition t = g.replanned(round, "round an obstacle");
+  EXPECT_EQ(t.robot, Robot::kDrive);
+  EXPECT_TRUE(t.ended.empty());
+  EXPECT_EQ(g.state(), GoalState::kDriving);
+  EXPECT_EQ(g.message(), "round an obstacle");
+  EXPECT_EQ(g.plan().front().x, 0.5);
+  t = g.hold("waiting for a moving obstacle");
+  EXPECT_EQ(t.robot, Robot::kStop);
+  EXPECT_EQ(g.state(), GoalState::kDriving);
+  EXPECT_TRUE(g.drivingGoalId().empty());
+  EXPECT_EQ(g.hold("again").robot, Robot::kNone);  // already stopped
+  t = g.note("recovery 1 of 3");
+  EXPECT_TRUE(t.changed);
+  EXPECT_EQ(t.robot, Robot::kNone);
+  EXPECT_FALSE(g.note("recovery 1 of 3").changed);
+  EXPECT_EQ(g.replanned(round, "on again").robot, Robot::kDrive);
+  EXPECT_EQ(g.drivingGoalId(), "a");
+  // An empty replan aborts; nothing applies once the goal ended.
+  t = g.replanned({}, "");
+  ASSERT_EQ(t.ended.size(), 1u);
+  EXPECT_EQ(t.ended[0].state, GoalState::kAborted);
+  EXPECT_EQ(g.replanned(round, "late").robot, Robot::kNone);
+  EXPECT_EQ(g.hold("late").robot, Robot::kNone);
+}
+
 TEST(GoalLifecycle, StateNames) {
   EXPECT_STREQ(toString(GoalState::kIdle), "IDLE");
   EXPECT_STREQ(toString(GoalState::kPlanning), "PLANNING");

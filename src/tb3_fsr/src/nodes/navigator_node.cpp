@@ -2,12 +2,15 @@
 //   action move_base (move_base_msgs/MoveBaseAction): a new goal preempts the current one, cancel stops;
 //          results SUCCEEDED, ABORTED or PREEMPTED with the reason as the status text; feedback: the robot pose
 //   in:  /move_base_simple/goal (RViz's 2D Nav Goal; re-sent as an action goal, as move_base does),
-//        /controller/status, /localization/status (LOST aborts), tf global_frame -> robot_frame
+//        /controller/status, /localization/status (LOST aborts), tf global_frame -> robot_frame,
+//        /costmap + /costmap_updates (the planner's combined costmap), /costmap/moving, /safety/status
 //   out: /navigator/plan (tb3_fsr/GoalPlan: the controllers' input, with the goal id), /plan (latched
 //        nav_msgs/Path, the same plan for RViz and bags), /navigator/status (latched)
-//   uses /planner/make_plan (tb3_fsr/MakePlan)
-// A stop is an empty plan: the controller decelerates within the acceleration limits. Parameters:
-// config/navigator.yaml.
+//        controller/cmd_vel (recovery manoeuvres only, through the collision monitor)
+//   uses /planner/make_plan (tb3_fsr/MakePlan), /planner/clear_obstacles (tb3_fsr/ClearObstacles)
+// A stop is an empty plan: the controller decelerates within the acceleration limits. Each check period the
+// remaining plan is checked against the costmap; what to do about a blockage is tb3_fsr::BlockageHandler's.
+// Parameters: config/navigator.yaml.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -17,20 +20,30 @@
 
 #include <actionlib/server/action_server.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/GridCells.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "tb3_fsr/ClearObstacles.h"
 #include "tb3_fsr/ControllerStatus.h"
 #include "tb3_fsr/GoalPlan.h"
 #include "tb3_fsr/LocalizationStatus.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/NavigatorStatus.h"
 #include "tb3_fsr/PlannerStatus.h"
+#include "tb3_fsr/SafetyStatus.h"
+#include "tb3_fsr/common/burger.h"
+#include "tb3_fsr/common/path.h"
+#include "tb3_fsr/navigation/blockage_handler.h"
 #include "tb3_fsr/navigation/goal_lifecycle.h"
+#include "tb3_fsr/navigation/path_blockage.h"
 #include "tb3_fsr/planning/planner.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
@@ -60,6 +73,32 @@ std::string goalOrientationError(const geometry_msgs::Quaternion& q) {
   return text;
 }
 
+BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
+  BlockageParams p;
+  p.blocked_wait = nonNegativeParam(pnh, "obstacles/blocked_wait", p.blocked_wait);
+  p.max_recoveries = positiveIntParam(pnh, "obstacles/max_recoveries", p.max_recoveries);
+  p.clear_radius = nonNegativeParam(pnh, "obstacles/clear_radius", p.clear_radius);
+  p.back_off_distance = nonNegativeParam(pnh, "obstacles/back_off_distance", p.back_off_distance);
+  p.back_off_speed = positiveParam(pnh, "obstacles/back_off_speed", p.back_off_speed);
+  p.rotate_speed = positiveParam(pnh, "obstacles/rotate_speed", p.rotate_speed);
+  p.settle_time = nonNegativeParam(pnh, "obstacles/settle_time", p.settle_time);
+  p.safety_stop_limit = positiveParam(pnh, "obstacles/safety_stop_limit", p.safety_stop_limit);
+  p.progress_reset = positiveParam(pnh, "obstacles/progress_reset", p.progress_reset);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+BlockageCheck loadBlockageCheck(const ros::NodeHandle& pnh) {
+  BlockageCheck c;
+  c.look_ahead = positiveParam(pnh, "obstacles/look_ahead", c.look_ahead);
+  c.escape = nonNegativeParam(pnh, "obstacles/escape", c.escape);
+  c.unknown_blocks = boolParam(pnh, "obstacles/unknown_blocks", c.unknown_blocks);
+  return c;
+}
+
+// The controllers' "no progress" failure (ProgressMonitor): the robot is stuck, a recovery may free it.
+bool noProgress(const std::string& message) { return message.rfind("no progress", 0) == 0; }
+
 }  // namespace
 
 class NavigatorNode {
@@ -73,6 +112,12 @@ class NavigatorNode {
     tf_timeout_ = positiveParam(pnh, "tf_timeout", 0.5);
     planner_wait_ = positiveParam(pnh, "planner_wait", 10.0);
     const double feedback_rate = positiveParam(pnh, "feedback_rate", 5.0);
+    obstacles_ = boolParam(pnh, "obstacles/enabled", true);
+    check_ = loadBlockageCheck(pnh);
+    blockage_ = BlockageHandler(loadBlockageParams(pnh));
+    mover_radius_ = nonNegativeParam(pnh, "obstacles/mover_radius", mover_radius_);
+    robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
+    const double check_rate = positiveParam(pnh, "obstacles/check_rate", 10.0);
 
     goal_plan_pub_ = nh.advertise<GoalPlan>("navigator/plan", 1, true);
     plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
@@ -84,6 +129,15 @@ class NavigatorNode {
     localization_sub_ = nh.subscribe("localization/status", 10, &NavigatorNode::onLocalization, this);
     make_plan_ = nh.serviceClient<MakePlan>("planner/make_plan");
     timer_ = nh.createTimer(ros::Duration(1.0 / feedback_rate), &NavigatorNode::onTimer, this);
+    if (obstacles_) {
+      costmap_sub_ = nh.subscribe("costmap", 1, &NavigatorNode::onCostmap, this);
+      update_sub_ = nh.subscribe("costmap_updates", 100, &NavigatorNode::onCostmapUpdate, this);
+      moving_sub_ = nh.subscribe("costmap/moving", 2, &NavigatorNode::onMoving, this);
+      safety_sub_ = nh.subscribe("safety/status", 10, &NavigatorNode::onSafety, this);
+      clear_obstacles_ = nh.serviceClient<ClearObstacles>("planner/clear_obstacles");
+      cmd_pub_ = nh.advertise<geometry_msgs::Twist>("controller/cmd_vel", 10);
+      check_timer_ = nh.createTimer(ros::Duration(1.0 / check_rate), &NavigatorNode::onCheck, this);
+    }
     server_.start();
     publishStatus();
     ROS_INFO_NAMED(kLog, "action move_base, plans from %s, goals in '%s'", make_plan_.getService().c_str(),
@@ -122,27 +176,199 @@ class NavigatorNode {
     }
   }
 
-  // Plans from the robot's pose to the current goal and hands the plan to the controller.
+  // Plans from the robot's pose to the current goal and hands the plan to the controller. A goal the obstacle
+  // layer alone blocks is a blockage from the start: the blockage handler recovers or aborts.
   void plan(const std::string& id) {
+    std::vector<Pose2D> poses;
     std::string reason;
+    bool obstacles_block = false;
+    blockage_.reset();
+    endManoeuvre();
+    if (requestPlan(id, poses, reason, &obstacles_block)) return apply(life_.planned(poses));
+    std::string pose_error;
+    const std::optional<geometry_msgs::PoseStamped> pose = robotPose(pose_error);
+    if (!obstacles_ || !obstacles_block || !pose) return apply(life_.abort(reason));
+    const BlockageHandler::Situation s = situation(toPose2D(pose->pose));
+    act(blockage_.stuck(ros::Time::now().toSec(), reason, s), s);
+  }
+
+  // A plan from the robot's pose to the current goal, or why not (planner status name and message), and
+  // whether the obstacle layer alone is in the way.
+  bool requestPlan(const std::string& id, std::vector<Pose2D>& poses, std::string& reason,
+                   bool* obstacles_block = nullptr) {
     const std::optional<geometry_msgs::PoseStamped> start = robotPose(reason);
-    if (!start) return apply(life_.abort("INVALID_REQUEST: no start: " + reason));
-    if (!make_plan_.waitForExistence(ros::Duration(planner_wait_)))
-      return apply(life_.abort("planner unavailable: no service " + make_plan_.getService()));
+    if (!start) {
+      reason = "INVALID_REQUEST: no start: " + reason;
+      return false;
+    }
+    if (!make_plan_.waitForExistence(ros::Duration(planner_wait_))) {
+      reason = "planner unavailable: no service " + make_plan_.getService();
+      return false;
+    }
     MakePlan srv;
     srv.request.goal_id = id;
     srv.request.start = *start;
     srv.request.goal = goal_msg_;
-    if (!make_plan_.call(srv)) return apply(life_.abort("planner unavailable: " + make_plan_.getService() + " failed"));
+    if (!make_plan_.call(srv)) {
+      reason = "planner unavailable: " + make_plan_.getService() + " failed";
+      return false;
+    }
     const PlannerStatus& status = srv.response.status;
-    if (status.code != PlannerStatus::OK)
-      return apply(life_.abort(plannerCodeName(status.code) + ": " + status.message));
-    std::vector<Pose2D> poses;
+    if (obstacles_block != nullptr) *obstacles_block = status.obstacles_block;
+    if (status.code != PlannerStatus::OK) {
+      reason = plannerCodeName(status.code) + ": " + status.message;
+      return false;
+    }
+    poses.clear();
     for (const auto& p : srv.response.plan.poses) poses.push_back(toPose2D(p.pose));
-    apply(life_.planned(poses));
+    return true;
+  }
+
+  void onCostmap(const nav_msgs::OccupancyGrid& msg) {
+    try {
+      costmap_ = fromMsg(msg);
+    } catch (const std::invalid_argument& e) {
+      ROS_ERROR_NAMED(kLog, "costmap rejected: %s", e.what());
+      costmap_ = OccupancyGrid();
+    }
+  }
+
+  void onCostmapUpdate(const map_msgs::OccupancyGridUpdate& u) {
+    const long x1 = static_cast<long>(u.x) + u.width, y1 = static_cast<long>(u.y) + u.height;
+    if (costmap_.empty() || x1 > costmap_.width || y1 > costmap_.height ||
+        u.data.size() != static_cast<std::size_t>(u.width) * u.height) {
+      ROS_WARN_THROTTLE_NAMED(5.0, kLog, "costmap update (%d, %d) %ux%u does not fit the costmap: ignored", u.x, u.y,
+                              u.width, u.height);
+      return;
+    }
+    for (uint32_t row = 0; row < u.height; ++row)
+      std::copy_n(u.data.begin() + static_cast<long>(row) * u.width, u.width,
+                  costmap_.data.begin() + static_cast<long>(u.y + row) * costmap_.width + u.x);
+  }
+
+  void onMoving(const nav_msgs::GridCells& msg) {
+    moving_.clear();
+    for (const auto& p : msg.cells) moving_.push_back({p.x, p.y});
+  }
+
+  void onSafety(const SafetyStatus& s) {
+    const bool stopped = s.state == SafetyStatus::STOPPED;
+    if (stopped && !safety_stopped_) safety_since_ = ros::Time::now().toSec();
+    safety_stopped_ = stopped;
+  }
+
+  // Where the robot stands against the costmap: the path check and what the handler needs with it.
+  BlockageHandler::Situation situation(const Pose2D& robot) const {
+    BlockageHandler::Situation s;
+    s.robot = position(robot);
+    std::vector<Point2D> route;
+    for (const Pose2D& p : life_.plan()) route.push_back(position(p));
+    s.blockage = findBlockage(costmap_, s.robot, route, check_);
+    const std::vector<Point2D> ahead = remainingPolyline(s.robot, route);
+    for (const Point2D& m : moving_) {
+      s.moving = s.moving || (s.blockage.blocked && distance(m, s.blockage.at) <= mover_radius_);
+      s.mover_near_path = s.mover_near_path || (distance(m, s.robot) <= check_.look_ahead + mover_radius_ &&
+                                                distanceToPolyline(m, ahead) <= mover_radius_);
+    }
+    s.safety_stopped = safety_stopped_;
+    s.safety_stopped_since = safety_since_;
+    s.remaining = life_.distanceRemaining(s.robot);
+    // Backing off: the footprint where it would end must meet no obstacle cell of the costmap.
+    const double back = blockage_.params().back_off_distance;
+    const Point2D end{robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)};
+    s.can_back_off = !costmap_.empty();
+    for (int k = 0; k <= 16 && s.can_back_off; ++k) {
+      const double r = k == 16 ? 0.0 : robot_radius_, a = k * M_PI / 8.0;
+      const Cell c = costmap_.worldToCell(end.x + r * std::cos(a), end.y + r * std::sin(a));
+      s.can_back_off = costmap_.contains(c) && costmap_.at(c) >= 0 && costmap_.at(c) != Costmap::kLethalValue;
+    }
+    return s;
+  }
+
+  void onCheck(const ros::TimerEvent&) {
+    const double now = ros::Time::now().toSec();
+    if (manoeuvre_end_ > 0.0) {
+      if (now < manoeuvre_end_) {
+        publishTwist(manoeuvre_.twist);
+        return;
+      }
+      publishTwist({});
+      manoeuvre_end_ = 0.0;
+      blockage_.manoeuvreDone(now);
+    }
+    // While DRIVING; while PLANNING only to go on with a recovery from a goal blocked from the start.
+    const bool planning_recovery = life_.state() == GoalState::kPlanning &&
+                                   blockage_.phase() != BlockageHandler::Phase::kDriving;
+    if ((life_.state() != GoalState::kDriving && !planning_recovery) || costmap_.empty()) return;
+    std::string reason;
+    const std::optional<geometry_msgs::PoseStamped> pose = robotPose(reason);
+    if (!pose) return;
+    const BlockageHandler::Situation s = situation(toPose2D(pose->pose));
+    act(blockage_.update(now, s), s);
+  }
+
+  // Carries out what the blockage handler asks: stop first, then the layer, the manoeuvre, the plan or the end.
+  void act(const BlockageAction& a, const BlockageHandler::Situation& s) {
+    const double now = ros::Time::now().toSec();
+    if (a.abort) return apply(life_.abort(a.reason));
+    if (a.stop) apply(life_.hold(a.reason));
+    if (!a.reason.empty()) apply(life_.note(a.reason));  // also while PLANNING, when hold has nothing to stop
+    if (!a.reason.empty()) ROS_INFO_NAMED(kLog, "goal %s: %s", life_.goalId().c_str(), a.reason.c_str());
+    if (a.clear_obstacles) {
+      ClearObstacles srv;
+      srv.request.x = s.robot.x;
+      srv.request.y = s.robot.y;
+      srv.request.radius = blockage_.params().clear_radius;
+      if (!clear_obstacles_.call(srv))
+        ROS_WARN_NAMED(kLog, "%s failed: the obstacle layer is not cleared", clear_obstacles_.getService().c_str());
+    }
+    if (a.manoeuvre) {
+      manoeuvre_ = a.motion;
+      manoeuvre_end_ = now + a.motion.duration;
+      publishTwist(manoeuvre_.twist);
+    }
+    if (a.replan) {
+      std::vector<Pose2D> poses;
+      std::string why;
+      const ros::WallTime start = ros::WallTime::now();
+      const bool ok = requestPlan(life_.goalId(), poses, why);
+      replan_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
+      if (ok && life_.state() == GoalState::kPlanning) {
+        apply(life_.planned(poses));
+      } else if (ok) {
+        apply(life_.replanned(poses, a.reason + ": a plan of " + std::to_string(poses.size()) + " poses"));
+      } else {
+        ROS_WARN_NAMED(kLog, "goal %s: no plan (%s)", life_.goalId().c_str(), why.c_str());
+      }
+      act(blockage_.planResult(now, ok, why, s), s);
+      return;
+    }
+  }
+
+  void publishTwist(const Twist2D& t) {
+    geometry_msgs::Twist msg;
+    msg.linear.x = t.v;
+    msg.angular.z = t.omega;
+    cmd_pub_.publish(msg);
+  }
+
+  // A new goal, a cancel or an end: no manoeuvre goes on.
+  void endManoeuvre() {
+    if (manoeuvre_end_ > 0.0) publishTwist({});
+    manoeuvre_end_ = 0.0;
   }
 
   void onController(const ControllerStatus& s) {
+    // Stuck: a recovery rather than the end of the goal.
+    if (obstacles_ && s.state == ControllerStatus::FAILED && noProgress(s.message) && s.goal_id == life_.goalId() &&
+        life_.state() == GoalState::kDriving && !costmap_.empty()) {
+      std::string reason;
+      if (const std::optional<geometry_msgs::PoseStamped> pose = robotPose(reason)) {
+        const BlockageHandler::Situation situ = situation(toPose2D(pose->pose));
+        const BlockageAction a = blockage_.stuck(ros::Time::now().toSec(), "controller: " + s.message, situ);
+        if (a.stop || a.abort) return act(a, situ);
+      }
+    }
     if (s.state == ControllerStatus::GOAL_REACHED || s.state == ControllerStatus::FAILED)
       apply(life_.controllerEnded(s.goal_id, s.state == ControllerStatus::GOAL_REACHED, s.message));
   }
@@ -167,6 +393,7 @@ class NavigatorNode {
 
   // Carries out a transition: the robot first (a stop must not wait), then the results, then the status.
   void apply(const Transition& t) {
+    if (!t.ended.empty() && t.ended.back().goal_id == life_.goalId()) endManoeuvre();
     if (t.robot == Transition::Robot::kDrive) {
       plan_stamp_ = publishPlan(life_.plan());
     } else if (t.robot == Transition::Robot::kStop) {
@@ -234,6 +461,9 @@ class NavigatorNode {
     s.message = life_.message();
     s.goal = goal_msg_;
     s.plan_stamp = plan_stamp_;
+    s.replans = static_cast<uint32_t>(blockage_.replans());
+    s.recoveries = static_cast<uint32_t>(blockage_.recoveries());
+    s.replan_ms = replan_ms_;
     std::string reason;
     if (const std::optional<geometry_msgs::PoseStamped> pose = robotPose(reason))
       s.distance_remaining = life_.distanceRemaining(position(toPose2D(pose->pose)));
@@ -291,10 +521,24 @@ class NavigatorNode {
   double tf_timeout_ = 0.5, planner_wait_ = 10.0;
   geometry_msgs::PoseStamped goal_msg_;  // the current goal in the global frame
   ros::Time plan_stamp_, last_plan_stamp_;
-  ros::Publisher goal_plan_pub_, plan_pub_, status_pub_, action_goal_pub_;
-  ros::Subscriber simple_goal_sub_, controller_sub_, localization_sub_;
-  ros::ServiceClient make_plan_;
-  ros::Timer timer_;
+  // Obstacles the map does not have (issue 14).
+  bool obstacles_ = true;
+  BlockageCheck check_;
+  BlockageHandler blockage_;
+  double mover_radius_ = 0.5;             // m: a moving mark this close to the blockage makes it a mover's
+  double robot_radius_ = burger::kRadius;
+  OccupancyGrid costmap_;                 // /costmap with its updates
+  std::vector<Point2D> moving_;           // /costmap/moving
+  bool safety_stopped_ = false;
+  double safety_since_ = 0.0;
+  Manoeuvre manoeuvre_;
+  double manoeuvre_end_ = 0.0;            // s; 0: none going on
+  double replan_ms_ = 0.0;
+  ros::Publisher goal_plan_pub_, plan_pub_, status_pub_, action_goal_pub_, cmd_pub_;
+  ros::Subscriber simple_goal_sub_, controller_sub_, localization_sub_, costmap_sub_, update_sub_, moving_sub_,
+      safety_sub_;
+  ros::ServiceClient make_plan_, clear_obstacles_;
+  ros::Timer timer_, check_timer_;
 };
 
 }  // namespace tb3_fsr

@@ -27,6 +27,9 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
 // Length along the polyline from its point nearest to p to its end: what is left to drive.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
 
+// The polyline from its point nearest to p to its end (empty for an empty polyline).
+std::vector<Point2D> remainingPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
+
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;
 

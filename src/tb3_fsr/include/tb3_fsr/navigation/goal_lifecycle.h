@@ -10,7 +10,9 @@
 // Stopping is never a goal's state of its own: when a goal ends while the robot drives one of our plans, the
 // transition asks for a stop (an empty plan: the controller decelerates within the acceleration limits). A
 // newer goal does not stop the robot: the old plan is driven until the new one replaces it, so the robot goes
-// on toward the new goal without halting; only a newer goal that is refused or fails to plan stops it.
+// on toward the new goal without halting; only a newer goal that is refused or fails to plan stops it. While
+// DRIVING, a plan round an obstacle replaces the current one the same way (replanned), and the robot may be
+// held (hold: stopped, still DRIVING) while it waits for the way to clear or recovers (BlockageHandler).
 #pragma once
 
 #include <string>
@@ -53,6 +55,13 @@ class GoalLifecycle {
   Transition abort(const std::string& reason);
   // A cancel request for `goal_id`: PREEMPTED and stop if it is the current, active goal.
   Transition cancel(const std::string& goal_id);
+  // A new plan for the current DRIVING goal (replanned round an obstacle): it replaces the old one at once,
+  // without a stop.
+  Transition replanned(const std::vector<Pose2D>& plan, const std::string& message);
+  // The robot stops, the goal stays DRIVING (waiting for the way to clear, recovering).
+  Transition hold(const std::string& message);
+  // The current, active goal's status message changes, nothing else.
+  Transition note(const std::string& message);
   // The controller reports the end of the plan of `goal_id`: reached (SUCCEEDED) or failed (ABORTED).
   Transition controllerEnded(const std::string& goal_id, bool reached, const std::string& message);
 

@@ -75,4 +75,16 @@ double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline) {
   return left;
 }
 
+std::vector<Point2D> remainingPolyline(const Point2D& p, const std::vector<Point2D>& polyline) {
+  if (polyline.size() < 2) return polyline;
+  const Projection n = nearestPoint(p, polyline);
+  const Point2D& a = polyline[n.segment];
+  const Point2D& b = polyline[n.segment + 1];
+  const double len = distance(a, b);
+  const double u = len > 0.0 ? n.along / len : 0.0;
+  std::vector<Point2D> out{{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)}};
+  out.insert(out.end(), polyline.begin() + static_cast<std::ptrdiff_t>(n.segment) + 1, polyline.end());
+  return out;
+}
+
 }  // namespace tb3_fsr

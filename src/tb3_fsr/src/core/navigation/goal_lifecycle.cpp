@@ -64,6 +64,34 @@ Transition GoalLifecycle::planned(const std::vector<Pose2D>& plan) {
   return t;
 }
 
+Transition GoalLifecycle::replanned(const std::vector<Pose2D>& plan, const std::string& message) {
+  if (state_ != GoalState::kDriving) return {};
+  if (plan.empty()) return abort("the planner returned an empty plan");
+  Transition t;
+  plan_ = plan;
+  driving_id_ = goal_id_;
+  enter(GoalState::kDriving, message, t);
+  t.robot = Transition::Robot::kDrive;
+  return t;
+}
+
+Transition GoalLifecycle::hold(const std::string& message) {
+  Transition t;
+  if (state_ != GoalState::kDriving) return t;
+  enter(GoalState::kDriving, message, t);
+  if (!driving_id_.empty()) {
+    t.robot = Transition::Robot::kStop;
+    driving_id_.clear();
+  }
+  return t;
+}
+
+Transition GoalLifecycle::note(const std::string& message) {
+  Transition t;
+  if (active() && message != message_) enter(state_, message, t);
+  return t;
+}
+
 Transition GoalLifecycle::abort(const std::string& reason) {
   Transition t;
   if (active()) end(GoalState::kAborted, reason, true, t);

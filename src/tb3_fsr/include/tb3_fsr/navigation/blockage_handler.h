@@ -1,0 +1,105 @@
+// What the navigator does about obstacles that are not on the map (ROS-free; the node checks the path, plans,
+// drives and reports each result back):
+//
+//   DRIVING ──path blocked ahead by a still obstacle──> replan from the robot's pose; the new plan replaces the
+//      │                                                 old one while the robot keeps moving
+//      ├──blocked by a moving one──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
+//      │                                  └──blocked_wait──────────> replan round it
+//      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
+//              ──> RECOVERING: stop, clear the obstacle layer round the robot, back off (rotate in place when
+//                  the way back is blocked), let fresh scans mark what is there, replan
+//                  ──after max_recoveries without a plan──> abort "blocked at (x, y): no path around the obstacle"
+//
+// The count of recoveries starts again once the robot has made progress_reset metres of progress.
+#pragma once
+
+#include <string>
+
+#include "tb3_fsr/common/kinematics.h"
+#include "tb3_fsr/common/pose.h"
+#include "tb3_fsr/navigation/path_blockage.h"
+
+namespace tb3_fsr {
+
+struct BlockageParams {
+  double blocked_wait = 5.0;       // s a moving obstacle in the way is waited for before planning round it
+  int max_recoveries = 3;          // recoveries without a plan before the goal is aborted
+  double clear_radius = 1.0;       // m of obstacle layer forgotten round the robot in a recovery
+  double back_off_distance = 0.15; // m driven backwards in a recovery
+  double back_off_speed = 0.1;     // m/s
+  double rotate_speed = 1.0;       // rad/s of the half turn on the spot when backing off is not possible
+  double settle_time = 0.6;        // s after a manoeuvre for fresh scans (5 Hz) to mark what is there
+  double safety_stop_limit = 5.0;  // s held by the collision monitor while driving: stuck
+  double progress_reset = 1.0;     // m of progress along the plan that start the recovery count again
+};
+
+// Empty when usable, else what is wrong.
+std::string validate(const BlockageParams& params);
+
+// A motion on the spot (while the controller is stopped): drive `twist` for `duration` s.
+struct Manoeuvre {
+  Twist2D twist;
+  double duration = 0.0;
+};
+
+struct BlockageAction {
+  bool stop = false;            // hand the controller an empty plan (before anything else)
+  bool replan = false;          // plan from the robot's pose and report the result with planResult()
+  bool clear_obstacles = false; // forget the obstacle layer within clear_radius of the robot
+  bool manoeuvre = false;       // drive `motion`, then report manoeuvreDone()
+  Manoeuvre motion;
+  bool abort = false;           // end the goal ABORTED with `reason`
+  std::string reason;           // why (for the status message); empty: nothing to say
+};
+
+class BlockageHandler {
+ public:
+  enum class Phase { kDriving, kWaiting, kReplanning, kManoeuvring, kSettling, kAborted };
+
+  // Throws std::invalid_argument for parameters validate() refuses.
+  explicit BlockageHandler(const BlockageParams& params = {});
+
+  // A new goal: counts and phase start again.
+  void reset();
+
+  // Each control period while the goal is DRIVING (also while waiting or recovering): the path check, whether
+  // the obstacle at the blockage is moving, the collision monitor holding the robot and since when, the
+  // robot's pose, the distance left along the plan, and whether the robot can back off.
+  struct Situation {
+    Blockage blockage;
+    bool moving = false;            // a moving obstacle at the blockage
+    bool mover_near_path = false;   // a moving obstacle near the path ahead (blocking or not)
+    bool safety_stopped = false;
+    double safety_stopped_since = 0.0;
+    Point2D robot;
+    double remaining = 0.0;
+    bool can_back_off = false;
+  };
+  BlockageAction update(double time, const Situation& s);
+  // The result of the replan asked for: `ok` with a plan (the node hands it over), else why not.
+  BlockageAction planResult(double time, bool ok, const std::string& why, const Situation& s);
+  // The controller gave up (no progress): stuck where it stands.
+  BlockageAction stuck(double time, const std::string& why, const Situation& s);
+  // The manoeuvre asked for has been driven.
+  BlockageAction manoeuvreDone(double time);
+
+  Phase phase() const { return phase_; }
+  int replans() const { return replans_; }
+  int recoveries() const { return recoveries_; }
+  const BlockageParams& params() const { return params_; }
+
+ private:
+  BlockageAction recover(double time, const std::string& why, const Situation& s);
+  BlockageAction replan(const std::string& why);
+
+  BlockageParams params_;
+  Phase phase_ = Phase::kDriving;
+  double since_ = 0.0;            // start of the current wait or settling
+  int replans_ = 0;
+  int recoveries_ = 0;            // in all, for the goal
+  int failed_recoveries_ = 0;     // since the last progress
+  double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
+  Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)
+};
+
+}  // namespace tb3_fsr

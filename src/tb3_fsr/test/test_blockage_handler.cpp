@@ -1,0 +1,152 @@
+// The blockage handler's decisions: replan round a still obstacle, wait for a moving one (and plan round it after
+// blocked_wait), recoveries (stop, clear, back off or turn, settle, replan) up to max_recoveries and then the
+// abort with the reason, being stuck, the count starting again after progress.
+#include <gtest/gtest.h>
+
+#include "tb3_fsr/navigation/blockage_handler.h"
+
+namespace tb3_fsr {
+namespace {
+
+using Situation = BlockageHandler::Situation;
+
+Situation clear() {
+  Situation s;
+  s.robot = {0.0, 0.0};
+  s.remaining = 10.0;
+  s.can_back_off = true;
+  return s;
+}
+
+Situation blocked(bool moving = false) {
+  Situation s = clear();
+  s.blockage = {true, 1.2, {1.2, 0.05}};
+  s.moving = moving;
+  return s;
+}
+
+// Drives the recovery after a failed replan through its manoeuvre and settling up to the next replan.
+BlockageAction throughRecovery(BlockageHandler& h, double& t, const BlockageAction& start) {
+  EXPECT_TRUE(start.stop && start.clear_obstacles && start.manoeuvre) << start.reason;
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kManoeuvring);
+  t += start.motion.duration;
+  h.manoeuvreDone(t);
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kSettling);
+  EXPECT_FALSE(h.update(t + 0.3, blocked()).replan);
+  t += h.params().settle_time + 0.01;
+  const BlockageAction again = h.update(t, blocked());
+  EXPECT_TRUE(again.replan);
+  return again;
+}
+
+TEST(BlockageHandler, AStillObstacleIsPlannedRoundWithoutAStop) {
+  BlockageHandler h;
+  EXPECT_FALSE(h.update(0.0, clear()).replan);
+  const BlockageAction a = h.update(0.1, blocked());
+  EXPECT_TRUE(a.replan);
+  EXPECT_FALSE(a.stop);
+  EXPECT_NE(a.reason.find("(1.20, 0.05), 1.20 m ahead"), std::string::npos) << a.reason;
+  const BlockageAction r = h.planResult(0.1, true, "", blocked());
+  EXPECT_FALSE(r.stop || r.replan || r.abort);
+  EXPECT_EQ(h.replans(), 1);
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kDriving);
+}
+
+TEST(BlockageHandler, AMoverIsWaitedForThenPlannedRound) {
+  BlockageHandler h;
+  const BlockageAction wait = h.update(1.0, blocked(true));
+  EXPECT_TRUE(wait.stop);
+  EXPECT_FALSE(wait.replan);
+  EXPECT_NE(wait.reason.find("waiting for a moving obstacle"), std::string::npos);
+  EXPECT_FALSE(h.update(5.9, blocked(true)).replan);
+  const BlockageAction round = h.update(6.0, blocked(true));
+  EXPECT_TRUE(round.replan);
+  EXPECT_NE(round.reason.find("stayed 5.0 s"), std::string::npos) << round.reason;
+  // A mover that walks on: the old path clears, and once the mover is off the path the robot goes on.
+  BlockageHandler g;
+  g.update(1.0, blocked(true));
+  Situation near = clear();
+  near.mover_near_path = true;
+  EXPECT_FALSE(g.update(2.0, near).replan);
+  const BlockageAction go = g.update(2.5, clear());
+  EXPECT_TRUE(go.replan);
+  EXPECT_EQ(go.reason, "the way is clear again");
+}
+
+TEST(BlockageHandler, NoPathRoundRecoversThenAbortsWithTheReason) {
+  BlockageHandler h;
+  double t = 0.0;
+  ASSERT_TRUE(h.update(t, blocked()).replan);
+  BlockageAction a = h.planResult(t, false, "NO_PATH: the goal's free region is not connected", blocked());
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_NE(a.reason.find("recovery " + std::to_string(k) + " of 3"), std::string::npos) << a.reason;
+    EXPECT_NE(a.reason.find("backing off"), std::string::npos) << a.reason;
+    EXPECT_NEAR(a.motion.twist.v, -0.1, 1e-12);
+    EXPECT_NEAR(a.motion.duration, 1.5, 1e-12);
+    EXPECT_EQ(h.recoveries(), k);
+    throughRecovery(h, t, a);
+    a = h.planResult(t, false, "NO_PATH: the goal's free region is not connected", blocked());
+  }
+  EXPECT_TRUE(a.abort);
+  EXPECT_TRUE(a.stop);
+  EXPECT_EQ(a.reason.rfind("blocked at (1.20, 0.05): no path around the obstacle", 0), 0u) << a.reason;
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kAborted);
+  EXPECT_LT(t, 60.0);
+  EXPECT_FALSE(h.update(t + 1.0, blocked()).replan);
+}
+
+TEST(BlockageHandler, TurnsOnTheSpotWhenTheWayBackIsBlockedAndStuckRecoversToo) {
+  BlockageHandler h;
+  Situation s = clear();
+  s.can_back_off = false;
+  const BlockageAction a = h.stuck(3.0, "controller: no progress for 10 s at (1.00, 2.00)", s);
+  EXPECT_TRUE(a.manoeuvre);
+  EXPECT_EQ(a.motion.twist.v, 0.0);
+  EXPECT_NEAR(a.motion.twist.omega * a.motion.duration, M_PI, 1e-12);
+  EXPECT_NE(a.reason.find("turning on the spot"), std::string::npos);
+  // Held by the collision monitor for too long: stuck as well.
+  BlockageHandler g;
+  Situation held = clear();
+  held.safety_stopped = true;
+  held.safety_stopped_since = 1.0;
+  EXPECT_FALSE(g.update(5.9, held).manoeuvre);
+  const BlockageAction b = g.update(6.0, held);
+  EXPECT_TRUE(b.manoeuvre);
+  EXPECT_NE(b.reason.find("collision monitor"), std::string::npos) << b.reason;
+}
+
+TEST(BlockageHandler, ProgressStartsTheCountAgain) {
+  BlockageParams p;
+  p.max_recoveries = 1;
+  BlockageHandler h(p);
+  double t = 0.0;
+  h.update(t, blocked());
+  const BlockageAction a = h.planResult(t, false, "NO_PATH", blocked());
+  const BlockageAction again = throughRecovery(h, t, a);
+  ASSERT_TRUE(again.replan);
+  h.planResult(t, true, "", blocked());  // a way round after all
+  // 1.5 m of progress along the plan, blocked again: a fresh recovery, not the abort.
+  Situation later = blocked();
+  later.remaining = 8.5;
+  h.update(t + 1.0, clear());
+  Situation progressed = clear();
+  progressed.remaining = 8.5;
+  h.update(t + 2.0, progressed);
+  ASSERT_TRUE(h.update(t + 3.0, later).replan);
+  const BlockageAction b = h.planResult(t + 3.0, false, "NO_PATH", later);
+  EXPECT_FALSE(b.abort) << b.reason;
+  EXPECT_TRUE(b.manoeuvre);
+  EXPECT_EQ(h.recoveries(), 2);
+  h.reset();
+  EXPECT_EQ(h.recoveries(), 0);
+}
+
+TEST(BlockageHandler, BadParametersAreNamed) {
+  BlockageParams p;
+  p.back_off_speed = 0.0;
+  EXPECT_NE(validate(p).find("back_off_speed"), std::string::npos);
+  EXPECT_THROW(BlockageHandler{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tb3_fsr

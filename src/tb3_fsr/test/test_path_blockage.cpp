@@ -1,0 +1,74 @@
+// The navigator's path check against a costmap as /costmap carries it: lethal and inflated cells ahead within the
+// look-ahead, the escape from a start inside the inflation, unknown cells, the part of the plan behind the robot.
+#include <gtest/gtest.h>
+
+#include "tb3_fsr/navigation/path_blockage.h"
+#include "tb3_fsr/planning/costmap.h"
+
+namespace tb3_fsr {
+namespace {
+
+// 4 x 2 m of free cells (0.05 m) at (0, 0).
+OccupancyGrid freeGrid() { return OccupancyGrid(80, 40, 0.05, Pose2D{}, Costmap::kFreeValue); }
+
+void set(OccupancyGrid& g, double x, double y, int8_t v) { g.at(g.worldToCell(x, y)) = v; }
+
+const std::vector<Point2D> kRoute{{0.2, 1.0}, {2.0, 1.0}, {2.0, 1.8}};
+
+TEST(PathBlockage, FreePathIsNotBlocked) {
+  EXPECT_FALSE(findBlockage(freeGrid(), {0.2, 1.0}, kRoute, {}).blocked);
+}
+
+TEST(PathBlockage, FindsTheFirstBlockedPointWithinTheLookAhead) {
+  OccupancyGrid g = freeGrid();
+  set(g, 1.52, 1.0, Costmap::kInflatedValue);
+  set(g, 1.72, 1.0, Costmap::kLethalValue);
+  const Blockage b = findBlockage(g, {0.5, 1.02}, kRoute, {});
+  ASSERT_TRUE(b.blocked);
+  EXPECT_NEAR(b.at.x, 1.5, 0.026);  // within half a cell of the inflated cell's near edge
+  EXPECT_NEAR(b.distance, 1.0, 0.026);
+  BlockageCheck near;
+  near.look_ahead = 0.9;
+  EXPECT_FALSE(findBlockage(g, {0.5, 1.02}, kRoute, near).blocked);
+  // Past it (the robot beyond the blocked cells) nothing blocks any more: only what is ahead counts.
+  EXPECT_FALSE(findBlockage(g, {1.9, 1.0}, kRoute, {}).blocked);
+  // Round the corner of the route.
+  set(g, 2.0, 1.6, Costmap::kLethalValue);
+  const Blockage c = findBlockage(g, {1.9, 1.0}, kRoute, {});
+  ASSERT_TRUE(c.blocked);
+  EXPECT_NEAR(c.distance, 0.1 + 0.6, 0.026);  // x = 2.0 is the cell's left edge: the path enters it at y 1.6
+}
+
+TEST(PathBlockage, InflationAroundTheStartIsEscapedButNotLethalCells) {
+  OccupancyGrid g = freeGrid();
+  for (double x = 0.1; x <= 0.35; x += 0.05) set(g, x, 1.0, Costmap::kInflatedValue);
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked);
+  BlockageCheck strict;
+  strict.escape = 0.05;
+  EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, strict).blocked);
+  // After the first free cell, inflation blocks again, however close.
+  set(g, 0.45, 1.0, Costmap::kInflatedValue);
+  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, {});
+  ASSERT_TRUE(b.blocked);
+  EXPECT_NEAR(b.at.x, 0.425, 0.026);
+  set(g, 0.2, 1.0, Costmap::kLethalValue);
+  EXPECT_EQ(findBlockage(g, {0.2, 1.0}, kRoute, {}).distance, 0.0);
+}
+
+TEST(PathBlockage, UnknownAndOffTheMap) {
+  OccupancyGrid g = freeGrid();
+  set(g, 1.0, 1.0, OccupancyGrid::kUnknown);
+  EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked);
+  BlockageCheck allow;
+  allow.unknown_blocks = false;
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, allow).blocked);
+  const std::vector<Point2D> off{{0.2, 1.0}, {5.0, 1.0}};
+  allow.look_ahead = 5.0;
+  const Blockage b = findBlockage(freeGrid(), {0.2, 1.0}, off, allow);
+  ASSERT_TRUE(b.blocked);
+  EXPECT_NEAR(b.at.x, 4.0, 0.026);
+  EXPECT_FALSE(findBlockage(OccupancyGrid(), {0.2, 1.0}, kRoute, {}).blocked);
+}
+
+}  // namespace
+}  // namespace tb3_fsr
