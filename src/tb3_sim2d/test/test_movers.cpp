@@ -290,3 +290,17 @@ TEST(WorldFileMovers, OurObstacleWorlds) {
     EXPECT_FALSE(f->world->discCollides({f->start->x, f->start->y}, r + 0.2)) << f->name;
   }
 }
+
+TEST(SimulatorMovers, ClearanceIsToTheStaticWorldOnly) {
+  // In the room (faces at +-3 m) with a mover standing right next to the robot.
+  MoverConfig c = square(true);
+  c.start_delay = 1e6;
+  Simulator sim(room(), idealDrive(), {2.0, 0.5, 0.0}, {c});
+  EXPECT_NEAR(room()->clearance({2.0, 0.5}, 5.0), 1.0, 1e-3);
+  EXPECT_LE(room()->clearance({2.0, 0.5}, 5.0), 1.0);
+  EXPECT_NEAR(sim.clearance(), 1.0 - tb3_fsr::burger::kRadius, 1e-3);
+  EXPECT_NEAR(sim.clearance(0.5), 0.5, 1e-12);  // capped
+  ASSERT_TRUE(sim.teleport({0.0, 0.36, 0.0}));    // 0.01 m from the mover: it does not count
+  EXPECT_NEAR(sim.clearance(), 2.0, 1e-12);
+  EXPECT_EQ(room()->clearance({3.05, 0.0}, 1.0), 0.0);  // inside the wall
+}

@@ -12,7 +12,8 @@ from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
-            "/planner/status", "/controller/reference", "/controller/status", "/collision", "/navigator/status")
+            "/planner/status", "/controller/reference", "/controller/status", "/collision", "/navigator/status",
+            "/sim/contact", "/sim/clearance", "/safety/status")
 
 
 def _stamp(msg, t):
@@ -43,6 +44,9 @@ class BagRecord:
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
     ground_truth_twist: np.ndarray = None  # rows (t, v, omega): the velocity the simulated robot had
     collision: np.ndarray = None      # rows (t, 0|1)
+    contacts: list = field(default_factory=list)        # [(t, tb3_fsr/Contact)]: the simulator's, on change
+    clearance: np.ndarray = None      # rows (t, m): the simulator's least footprint clearance to the static world
+    safety_status: list = field(default_factory=list)   # [(t, SafetyStatus)]
     start_time: float = None
     end_time: float = None
 
@@ -60,7 +64,7 @@ def _apply_markers(markers, array):
 def read_bag(path):
     """Reads every analysed topic of the bag at `path`; raises IOError/ROSBagException on an unreadable file."""
     rec = BagRecord(path=path)
-    cmd, gt, coll = [], [], []
+    cmd, gt, coll, clear = [], [], [], []
     with rosbag.Bag(path) as bag:
         info = bag.get_type_and_topic_info().topics
         rec.topics = {name for name, t in info.items() if t.message_count > 0}
@@ -89,9 +93,16 @@ def read_bag(path):
                 rec.navigator_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/reference":
                 rec.reference.append((_stamp(msg, t), msg))
+            elif topic == "/sim/contact":
+                rec.contacts.append((_stamp(msg, t), msg))
+            elif topic == "/sim/clearance":
+                clear.append((t.to_sec(), msg.data))
+            elif topic == "/safety/status":
+                rec.safety_status.append((_stamp(msg, t), msg))
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
     rec.ground_truth_twist = np.array([(t, m.twist.twist.linear.x, m.twist.twist.angular.z) for t, m in gt],
                                       dtype=float).reshape(-1, 3)
     rec.collision = np.array(coll, dtype=float).reshape(-1, 2)
+    rec.clearance = np.array(clear, dtype=float).reshape(-1, 2)
     return rec

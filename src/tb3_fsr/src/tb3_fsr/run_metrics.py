@@ -3,7 +3,8 @@
 A run is the last goal of the bag's /navigator/status and the plan the navigator drove it with (matched by
 goal id and plan stamp); in a bag without the navigator, the last plan. Fields that need a topic the bag
 lacks (ground truth and /collision on a real robot, the controller's status before a controller ran, the
-navigator's result) are None, written as null."""
+navigator's result) are None, written as null. A goal replanned round obstacles the map does not have is timed
+from its first plan; lower_bound_driven_s bounds the time for the path the robot really drove (ground truth)."""
 import math
 
 import numpy as np
@@ -15,6 +16,7 @@ GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4
 IDLE = 0
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
+SAFETY_STOPPED = 2  # tb3_fsr/SafetyStatus
 RESULTS = {3: "SUCCEEDED", 4: "ABORTED", 5: "PREEMPTED"}  # tb3_fsr/NavigatorStatus end states
 
 
@@ -47,6 +49,7 @@ class Run:
             plans = [(t, p) for t, p in rec.plans if _stamp_key(p.header.stamp) in stamps and p.poses]
         else:
             plans = rec.plans[-1:] if rec.plans and rec.plans[-1][1].poses else []
+        self.plans = plans  # the goal's plans in order: the first, then its replans
         self.plan_time, self.plan = plans[-1] if plans else (None, None)
         plan_key = _stamp_key(self.plan.header.stamp) if self.plan else None
         # Statuses of this plan, matched by its stamp (the controller echoes it in plan_stamp).
@@ -59,6 +62,11 @@ class Run:
             self.arrival = self.plan_time
         else:
             self.arrival = rec.start_time
+        # A goal replanned round obstacles started with its first plan.
+        if len(plans) > 1:
+            first_key = _stamp_key(plans[0][1].header.stamp)
+            first = [t for t, s in rec.controller_status if _stamp_key(s.plan_stamp) == first_key and s.state != IDLE]
+            self.arrival = first[0] if first else plans[0][0]
         self.reached_at = next((t for t, s in self.status if s.state == GOAL_REACHED), None)
         self.failed = next((s for t, s in self.status if s.state == FAILED), None)
 
@@ -95,6 +103,54 @@ class Run:
 
 def _max_or_none(values):
     return float(np.max(values)) if len(values) else None
+
+
+def rising_edges(states):
+    """Number of False -> True changes in a sequence of booleans that starts False."""
+    count, before = 0, False
+    for now in states:
+        count += 1 if now and not before else 0
+        before = now
+    return count
+
+
+def driven_lower_bound(gt, burger, begin, end):
+    """Lower bound of the time to drive the ground-truth path between `begin` and `end` (None without two poses):
+    its length at the top speed plus its heading changes at the top turn rate (tb3_fsr/control/time_bound.h's
+    rule, on the path the robot drove rather than the one it was given)."""
+    rows = gt[(gt[:, 0] >= begin) & (gt[:, 0] <= end)] if len(gt) else gt
+    if len(rows) < 2:
+        return None
+    length = float(np.sum(np.hypot(np.diff(rows[:, 1]), np.diff(rows[:, 2]))))
+    turns = float(np.sum(np.abs([normalize_angle(d) for d in np.diff(rows[:, 3])])))
+    return length / burger.max_linear + turns / burger.max_angular
+
+
+def obstacle_metrics(rec, run, burger):
+    """Contacts by kind, replans, recoveries, the collision monitor's stops and the least clearance (issue 14);
+    None where the bag lacks the topic (a real robot has no /sim/contact)."""
+    m = {}
+    in_run = lambda t: run.arrival is None or t >= run.arrival - 1e-9
+    if rec.contacts:
+        c = [msg for _, msg in rec.contacts]
+        m["static_collisions"] = rising_edges(x.static_world for x in c)
+        m["mover_collisions"] = rising_edges(len(x.movers) > 0 for x in c)
+        # Counted apart: a mover that ran into the robot standing still.
+        m["mover_collisions_at_rest"] = rising_edges(len(x.movers) > 0 and x.robot_at_rest for x in c)
+    else:
+        m["static_collisions"] = m["mover_collisions"] = m["mover_collisions_at_rest"] = None
+    last = run.goal_status[-1][1] if run.goal_status else None
+    m["replans"] = int(last.replans) if last is not None else None
+    m["recoveries"] = int(last.recoveries) if last is not None else None
+    states = [s.state for t, s in rec.safety_status if in_run(t)]
+    m["safety_stops"] = rising_edges(s == SAFETY_STOPPED for s in states) if rec.safety_status else None
+    cl = rec.clearance
+    m["min_clearance_m"] = float(np.min(cl[:, 1])) if len(cl) else None
+    result, outcome = run.outcome()
+    end = run.goal_status[0][0] + outcome if outcome is not None else run.reached_at
+    m["lower_bound_driven_s"] = (driven_lower_bound(rec.ground_truth, burger, run.arrival, end)
+                                 if end is not None and run.arrival is not None else None)
+    return m
 
 
 def max_rates(rows):
@@ -161,6 +217,9 @@ def compute_metrics(rec, burger, wall_time_s=None):
 
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
+    m.update(obstacle_metrics(rec, run, burger))
+    if m["static_collisions"] is not None:
+        m["collisions"] = m["static_collisions"] + m["mover_collisions"]
     m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
     m["sim_duration_s"] = (rec.end_time - rec.start_time) if rec.end_time is not None else None
     return m
@@ -174,7 +233,7 @@ SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"), (
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
            ("max_wheel_speed", "wheel max", "%.4f"), ("max_linear_accel", "acc max", "%.2f"),
            ("max_angular_accel", "ang.acc max", "%.2f"), ("collisions", "coll.", "%d"),
-           ("wall_time_s", "wall s", "%.1f"))
+           ("replans", "repl.", "%d"), ("min_clearance_m", "clear m", "%.3f"), ("wall_time_s", "wall s", "%.1f"))
 
 
 def _cell(m, key, fmt):

@@ -1,7 +1,8 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
 three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
 /collision (a real robot's bag), a tracking-controller run, runs with the navigator's goal statuses (reached,
-and canceled mid-way after a preempted first goal), and unreadable input."""
+and canceled mid-way after a preempted first goal), a run among obstacles (the simulator's contacts and
+clearance, the collision monitor's stops, the navigator's replans and recoveries), and unreadable input."""
 import json
 import math
 import os
@@ -16,7 +17,7 @@ rospy = pytest.importorskip("rospy")
 from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
-from std_msgs.msg import Bool  # noqa: E402
+from std_msgs.msg import Bool, Float32  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
@@ -87,21 +88,48 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
-def nav_status(goal_id, state, t, plan_stamp=None):
-    s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state))
+def nav_status(goal_id, state, t, plan_stamp=None, replans=0, recoveries=0):
+    s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state), replans=replans, recoveries=recoveries)
     s.header.stamp = stamp(t)
     if plan_stamp is not None:
         s.plan_stamp = plan_stamp
     return s
 
 
-def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None):
+# Among obstacles: (t, static, movers, robot at rest) of /sim/contact, on change as the simulator sends it (a mover
+# runs into the robot standing still, later the robot touches a wall), and the collision monitor's states.
+CONTACTS = ((0.0, False, [], False), (2.5, False, [1], True), (2.6, False, [], False), (3.0, True, [], False),
+            (3.05, False, [], False))
+SAFETY = ((1.0, 0), (2.0, 2), (2.2, 0), (2.4, 1), (2.5, 2), (2.7, 0))
+LEAST_CLEARANCE = 0.08
+
+
+def write_obstacle_topics(bag):
+    for t, static, movers, at_rest in CONTACTS:
+        c = msg.Contact(static_world=static, movers=movers, robot_at_rest=at_rest)
+        c.kind = (msg.Contact.STATIC if static else 0) | (msg.Contact.MOVER if movers else 0)
+        c.header.stamp = stamp(t)
+        bag.write("/sim/contact", c, stamp(t))
+    for t, state in SAFETY:
+        s = msg.SafetyStatus(state=state)
+        s.header.stamp = stamp(t)
+        bag.write("/safety/status", s, stamp(t))
+    for k in range(60):
+        t = 0.1 * k
+        bag.write("/sim/clearance", Float32(data=LEAST_CLEARANCE if k == 31 else 0.5), stamp(t))
+
+
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None,
+              obstacles=False):
     """Records one synthetic run; returns the facts the analysis must recover. With `navigator`, goal "g2" (after
-    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops)."""
+    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops).
+    With `obstacles` (and `navigator`), the obstacle topics and a goal that was replanned twice and recovered once."""
     facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0)}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
         bag.write("/map", grid_msg(0.0), stamp(0.0))
+        if obstacles:
+            write_obstacle_topics(bag)
         bag.write("/costmap", grid_msg(0.5, costmap=True), stamp(0.5))
         trees = MarkerArray()
         for i, (ns, col) in enumerate((("start_tree", (0.0, 0.6, 0.0)), ("goal_tree", (0.8, 0.0, 0.8)))):
@@ -189,7 +217,8 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                 cs.header.stamp = stamp(t)
                 bag.write("/controller/status", cs, stamp(t))
                 if final and navigator:
-                    bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp), stamp(t))
+                    bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp,
+                                                              *((2, 1) if obstacles else ())), stamp(t))
                     facts["outcome"] = t
             if last is not None:
                 facts["accel"] = (max(facts["accel"][0], abs(v - last[4]) / DT),
@@ -291,7 +320,7 @@ def navigator_runs(tmp_path_factory):
     """Analysed once for the tests below: name -> (facts, metrics, stdout)."""
     runs = {}
     for name, kwargs in (("reached", {"navigator": True}), ("canceled", {"navigator": True, "cancel_at": 4.0}),
-                         ("plain", {})):
+                         ("plain", {}), ("obstacles", {"navigator": True, "obstacles": True})):
         d = tmp_path_factory.mktemp(name)
         bag = str(d / "run.bag")
         facts = write_bag(bag, **kwargs)
@@ -325,6 +354,28 @@ def test_every_key_always_present(navigator_runs):
     assert {"result", "time_to_outcome_s"} <= keys[0]
     _, plain, _ = navigator_runs["plain"]
     assert plain["result"] is None and plain["time_to_outcome_s"] is None  # no navigator in this bag
+
+
+def test_obstacle_metrics(navigator_runs):
+    facts, m, _ = navigator_runs["obstacles"]
+    assert m["result"] == "SUCCEEDED"
+    assert (m["static_collisions"], m["mover_collisions"], m["mover_collisions_at_rest"]) == (1, 1, 1)
+    assert m["collisions"] == 2  # their sum
+    assert (m["replans"], m["recoveries"]) == (2, 1)
+    assert m["safety_stops"] == 2
+    assert m["min_clearance_m"] == pytest.approx(LEAST_CLEARANCE)
+    # The bound of the path driven: the synthetic drive's straight legs and turns between plan and goal.
+    assert 0.0 < m["lower_bound_driven_s"] <= m["time_to_goal_s"]
+    assert m["lower_bound_driven_s"] == pytest.approx(2.0 / BURGER.max_linear + (math.pi / 2) / BURGER.max_angular,
+                                                      rel=0.05)
+    # Without the obstacle topics (a real robot, or a bag from before them): null, and collisions from /collision.
+    _, reached, _ = navigator_runs["reached"]
+    for key in ("static_collisions", "mover_collisions", "mover_collisions_at_rest", "safety_stops",
+                "min_clearance_m"):
+        assert reached[key] is None, key
+    assert (reached["replans"], reached["recoveries"]) == (0, 0)
+    _, plain, _ = navigator_runs["plain"]
+    assert plain["replans"] is None and plain["recoveries"] is None
 
 
 def test_bad_input_is_a_clear_error(tmp_path):

@@ -75,6 +75,9 @@ class Simulator {
   const Twist2D& twist() const { return twist_; }  // the velocity actually applied in the last step
   bool inCollision() const { return contact_.any(); }
   const Contact& contact() const { return contact_; }
+  // The footprint's edge to the nearest obstacle of the static world (movers aside), to 1 mm, at most
+  // max_distance; 0 in contact.
+  double clearance(double max_distance = 2.0) const;
   const std::vector<Mover>& movers() const { return movers_; }
   bool commandTimedOut() const;
   const Pose2D& start() const { return start_; }

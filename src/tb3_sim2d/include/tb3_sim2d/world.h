@@ -25,6 +25,10 @@ class World {
 
   // True when the open disc (centre, radius) overlaps an obstacle (touching at exactly `radius` is free).
   virtual bool discCollides(const Point2D& centre, double radius) const = 0;
+
+  // Distance from `p` to the nearest obstacle (0 inside one), to `tolerance` (from below), `max_distance`
+  // when none is nearer: bisection on discCollides, so every world has it.
+  double clearance(const Point2D& p, double max_distance, double tolerance = 1e-3) const;
 };
 
 }  // namespace tb3_sim2d

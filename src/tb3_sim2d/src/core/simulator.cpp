@@ -1,5 +1,6 @@
 #include "tb3_sim2d/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -97,6 +98,11 @@ void Simulator::updateContact(bool at_rest) {
   // Who ran into whom is decided when the contact begins.
   if (!was) contact_.robot_at_rest = at_rest;
   if (!contact_.any()) contact_.robot_at_rest = false;
+}
+
+double Simulator::clearance(double max_distance) const {
+  const double r = config_.robot.radius;
+  return std::max(0.0, world_->clearance({pose_.x, pose_.y}, r + max_distance) - r);
 }
 
 std::vector<float> Simulator::scan() { return laser_.scan(scene_, pose_); }

@@ -9,4 +9,14 @@ std::vector<double> World::castRays(const Point2D& origin, double first_angle, d
   return ranges;
 }
 
+double World::clearance(const Point2D& p, double max_distance, double tolerance) const {
+  if (!discCollides(p, max_distance)) return max_distance;
+  double lo = 0.0, hi = max_distance;  // free up to lo, an obstacle within hi
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    (discCollides(p, mid) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
 }  // namespace tb3_sim2d

@@ -6,10 +6,12 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Float32.h>
 #include <visualization_msgs/Marker.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -106,6 +108,7 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world", 1, true);
   contact_pub_ = nh.advertise<tb3_fsr::Contact>("sim/contact", 10, true);
+  clearance_pub_ = nh.advertise<std_msgs::Float32>("sim/clearance", 10);
   if (!sim_->movers().empty()) movers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/movers", 2);
 
   publishStatic();
@@ -256,6 +259,14 @@ void Sim2dNode::publishStep(bool scan_due) {
   collision_pub_.publish(collision);
   publishContact();
   if (movers_pub_ && sim_->steps() % steps_per_marker_ == 0) publishMovers();
+  // The least clearance since the last message: the metrics' min_clearance_m misses no step.
+  least_clearance_ = std::min(least_clearance_, sim_->clearance());
+  if (sim_->steps() % steps_per_marker_ == 0) {
+    std_msgs::Float32 c;
+    c.data = static_cast<float>(least_clearance_);
+    clearance_pub_.publish(c);
+    least_clearance_ = std::numeric_limits<double>::infinity();
+  }
 
   if (scan_due) {
     const LaserConfig& lc = sim_->config().laser;

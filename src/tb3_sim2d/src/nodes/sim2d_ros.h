@@ -13,6 +13,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -66,7 +67,8 @@ class Sim2dNode {
   double lockstep_timeout_ = 0.1;              // wall s per step
 
   ros::Publisher odom_pub_, truth_pub_, scan_pub_, collision_pub_, clock_pub_, marker_pub_, world_pub_, contact_pub_,
-      movers_pub_;
+      movers_pub_, clearance_pub_;
+  double least_clearance_ = std::numeric_limits<double>::infinity();
   Contact last_contact_;
   bool contact_published_ = false;
   ros::Subscriber cmd_sub_, initial_pose_sub_, lockstep_sub_;
