@@ -66,7 +66,7 @@
         args="$(arg record_limits) -O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static
               /map /costmap /costmap_updates /planner/markers /planner/status /controller/reference
               /controller/status /collision /navigator/status /move_base/result /controller/cmd_vel /safety/status
-              /sim/contact /sim/movers"/>
+              /sim/contact /sim/movers /sim/clearance"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
