@@ -26,7 +26,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_control tb3_fsr_tools tb3_fsr_ros
+  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_control tb3_fsr_localization tb3_fsr_tools
+    tb3_fsr_ros
   CATKIN_DEPENDS ${TB3_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3
 )
@@ -64,10 +65,12 @@ install(TARGETS tb3_fsr_common tb3_fsr_ros map_server
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- Areas of the package, one file each (libraries, nodes, tools and their tests), in dependency order:
-# control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both.
+# control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both; localization
+# needs only common/.
 include(cmake/planning.cmake)
 include(cmake/control.cmake)
 include(cmake/tools.cmake)
+include(cmake/localization.cmake)
 include(cmake/mapping.cmake)
 include(cmake/mission.cmake)
 

@@ -1,0 +1,54 @@
+// Signed distance from any point of the plane to the static map's surfaces, for scan-to-map matching:
+// exact Euclidean distance transforms of the occupied and the other cells (OpenCV), sampled with bilinear
+// interpolation so that the value and its gradient are continuous for Gauss-Newton.
+#pragma once
+
+#include <vector>
+
+#include "tb3_fsr/common/occupancy_grid.h"
+
+namespace tb3_fsr {
+
+struct DistanceFieldParams {
+  int occupied_threshold = 50;  // cells >= this are surfaces (unknown and free are not)
+  // Where the surface lies inside a surface cell, as a fraction of a cell from its free face: 0.5 (the
+  // centre) for maps built from scans, whose occupied cells hold the returns; 0 for a world drawn from the
+  // map itself, whose rays stop at the cell's face.
+  double surface_depth = 0.5;
+  double max_distance = 1.0;  // m, values are clamped to +-max_distance (far points are outliers anyway)
+};
+
+struct FieldSample {
+  double value = 0.0;  // m, > 0 in front of a surface, < 0 behind it
+  double dx = 0.0;     // gradient, per m
+  double dy = 0.0;
+};
+
+class DistanceField {
+ public:
+  DistanceField() = default;
+  // Throws std::invalid_argument for an empty or inconsistent grid, a rotated origin or bad parameters.
+  DistanceField(const OccupancyGrid& grid, const DistanceFieldParams& params = {});
+
+  bool empty() const { return width_ == 0; }
+  double resolution() const { return resolution_; }
+  double maxDistance() const { return max_distance_; }
+  int surfaceCells() const { return surface_cells_; }
+
+  // Bilinear interpolation between cell centres; outside the grid: max_distance and a zero gradient.
+  FieldSample sample(double x, double y) const;
+  // The value at the nearest cell centre (the correlative search's cheap lookup).
+  double nearest(double x, double y) const;
+
+ private:
+  double cellValue(int cx, int cy) const;
+
+  int width_ = 0, height_ = 0;
+  double resolution_ = 0.05;
+  double origin_x_ = 0.0, origin_y_ = 0.0;
+  double max_distance_ = 1.0;
+  int surface_cells_ = 0;
+  std::vector<float> values_;  // m, row-major like the grid
+};
+
+}  // namespace tb3_fsr
