@@ -17,7 +17,14 @@
   <arg name="goal_x" default="6.3"/>
   <arg name="goal_y" default="-6.3"/>
   <arg name="goal_yaw" default="1.5708"/>
-  <arg name="seed" default="1" doc="planner RNG seed"/>
+  <arg name="seed" default="1" doc="planner RNG seed and the simulator's noise seed"/>
+  <arg name="noise" default="false" doc="the simulator's odometry and laser noise (config/noise.yaml)"/>
+  <arg name="localizer" default="$(eval 'scan' if noise else 'none')"
+       doc="map->odom from: scan (the localizer), initialpose (map_odom_publisher), none (the simulator: exact)"/>
+  <!-- Where the robot is believed to start (the localizer's initial pose): the start unless a test says not. -->
+  <arg name="initial_x" default="$(arg start_x)"/>
+  <arg name="initial_y" default="$(arg start_y)"/>
+  <arg name="initial_yaw" default="$(arg start_yaw)"/>
   <arg name="timeout" default="600" doc="simulated seconds from the goal to an outcome"/>
   <arg name="exit_when_done" default="true" doc="end the launch once the goal is reached or failed"/>
   <arg name="send_goal" default="true" doc="false: no mission_runner (a test or RViz gives the goal)"/>
@@ -28,7 +35,10 @@
     <arg name="controller" value="$(arg controller)"/>
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="seed" value="$(arg seed)"/>
-    <arg name="localizer" value="false"/>
+    <arg name="localizer" value="$(arg localizer)"/>
+    <arg name="initial_x" value="$(arg initial_x)"/>
+    <arg name="initial_y" value="$(arg initial_y)"/>
+    <arg name="initial_yaw" value="$(arg initial_yaw)"/>
     <arg name="profile" value="sim"/>
   </include>
 
@@ -38,6 +48,10 @@
     <arg name="y" value="$(arg start_y)"/>
     <arg name="yaw" value="$(arg start_yaw)"/>
     <arg name="rate" value="$(arg rate)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="publish_map_odom" value="$(eval localizer == 'none')"/>
+    <arg name="teleport_on_initialpose" value="$(eval localizer != 'scan')"/>
   </include>
 
   <node if="$(arg send_goal)" pkg="tb3_fsr" type="mission_runner" name="mission_runner"
@@ -52,7 +66,8 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         args="-O $(arg bag) /odom /cmd_vel /plan /base_pose_ground_truth /scan /tf /tf_static /map /costmap
-              /planner/markers /planner/status /controller/reference /controller/status /collision"/>
+              /planner/markers /planner/status /controller/reference /controller/status /collision
+              /localization/pose /localization/status"/>
 
   <node if="$(arg rviz)" pkg="tb3_fsr" type="mission_markers" name="mission_markers"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

@@ -2,14 +2,19 @@
   <!-- Map server, planner and one controller: everything but the robot. On a real TurtleBot3 start its own
        bringup (it publishes /scan, /odom, odom->base_footprint and listens on /cmd_vel), then
          roslaunch launch/navigation.launch map_file:=/abs/path/map.yaml controller:=iofl rviz:=true
-       give the start with RViz's "2D Pose Estimate" (map->odom comes from map_odom_publisher) and the goal
-       with "2D Nav Goal". demo.launch includes this file with the simulator in place of the robot. -->
+       give the start with RViz's "2D Pose Estimate" and the goal with "2D Nav Goal". map->odom has exactly one
+       publisher, chosen by `localizer`: scan (the localizer matches /scan against the map, seeded by initial_*
+       and every /initialpose), initialpose (map_odom_publisher: /initialpose plus odometry, no correction),
+       none (another node owns it, e.g. the simulator). demo.launch includes this file with the simulator in
+       place of the robot. -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
   <arg name="profile" default="real_robot" doc="controller tolerances: real_robot | sim"/>
-  <arg name="localizer" default="true" doc="publish map->odom from /initialpose (false when a simulator does)"/>
-  <arg name="initial_x" default="0.0" doc="map->odom before the first /initialpose"/>
+  <arg name="localizer" default="scan" doc="who publishes map->odom: scan | initialpose | none"/>
+  <!-- An unknown localizer stops the launch with a KeyError naming it. -->
+  <arg name="localizer_node" value="$(eval {'scan': 'localizer', 'initialpose': 'map_odom_publisher', 'none': ''}[localizer])"/>
+  <arg name="initial_x" default="0.0" doc="the robot's pose in the map before the first /initialpose"/>
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
   <arg name="rviz" default="false"/>
@@ -28,7 +33,13 @@
     <arg name="output" value="log"/>
   </include>
 
-  <node if="$(arg localizer)" pkg="tb3_fsr" type="map_odom_publisher" name="map_odom_publisher">
+  <node if="$(eval localizer_node == 'localizer')" pkg="tb3_fsr" type="localizer" name="localizer" required="true">
+    <rosparam command="load" file="$(find tb3_fsr)/config/localizer.yaml"/>
+    <rosparam param="initial_pose" subst_value="true">[$(arg initial_x), $(arg initial_y), $(arg initial_yaw)]</rosparam>
+  </node>
+
+  <node if="$(eval localizer_node == 'map_odom_publisher')" pkg="tb3_fsr" type="map_odom_publisher"
+        name="map_odom_publisher">
     <param name="initial_x" value="$(arg initial_x)"/>
     <param name="initial_y" value="$(arg initial_y)"/>
     <param name="initial_yaw" value="$(arg initial_yaw)"/>

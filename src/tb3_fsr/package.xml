@@ -26,13 +26,14 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
   <depend>ompl</depend>
 
   <exec_depend>rospy</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

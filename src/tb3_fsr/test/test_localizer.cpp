@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "localization_test_util.h"
 #include "tb3_fsr/localization/localizer.h"
 
@@ -225,6 +227,56 @@ TEST(Localizer, RejectsBadParametersAndInput) {
   EXPECT_THROW(l.seed(Pose2D{std::nan(""), 0.0, 0.0}, Pose2D{}, 0.0), std::invalid_argument);
   l.seed(Pose2D{}, Pose2D{}, 0.0);
   EXPECT_THROW(l.update(0.2, Pose2D{0.0, std::nan(""), 0.0}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tb3_fsr
+
+namespace tb3_fsr {
+namespace {
+
+// localize_bag runs the core's defaults; the node reads config/localizer.yaml: both must be the same numbers.
+TEST(Localizer, DefaultsMatchTheNodesYaml) {
+  const YAML::Node y = YAML::LoadFile(std::string(TB3_FSR_CONFIG_DIR) + "/localizer.yaml");
+  const LocalizerParams p;
+  EXPECT_EQ(y["field"]["occupied_threshold"].as<int>(), p.field.occupied_threshold);
+  EXPECT_DOUBLE_EQ(y["field"]["surface_depth"].as<double>(), p.field.surface_depth);
+  EXPECT_DOUBLE_EQ(y["field"]["max_distance"].as<double>(), p.field.max_distance);
+  EXPECT_EQ(y["matcher"]["max_iterations"].as<int>(), p.matcher.max_iterations);
+  EXPECT_DOUBLE_EQ(y["matcher"]["sigma"].as<double>(), p.matcher.sigma);
+  EXPECT_DOUBLE_EQ(y["matcher"]["robust_scale"].as<double>(), p.matcher.robust_scale);
+  EXPECT_DOUBLE_EQ(y["matcher"]["inlier_distance"].as<double>(), p.matcher.inlier_distance);
+  EXPECT_DOUBLE_EQ(y["matcher"]["heading_length"].as<double>(), p.matcher.heading_length);
+  EXPECT_DOUBLE_EQ(y["matcher"]["tolerance"].as<double>(), p.matcher.tolerance);
+  EXPECT_DOUBLE_EQ(y["odometry"]["alpha1"].as<double>(), p.odometry.alpha1);
+  EXPECT_DOUBLE_EQ(y["odometry"]["alpha2"].as<double>(), p.odometry.alpha2);
+  EXPECT_DOUBLE_EQ(y["odometry"]["alpha3"].as<double>(), p.odometry.alpha3);
+  EXPECT_DOUBLE_EQ(y["odometry"]["alpha4"].as<double>(), p.odometry.alpha4);
+  EXPECT_DOUBLE_EQ(y["min_stddev_xy"].as<double>(), p.min_stddev_xy);
+  EXPECT_DOUBLE_EQ(y["min_stddev_yaw"].as<double>(), p.min_stddev_yaw);
+  EXPECT_DOUBLE_EQ(y["initial_stddev_xy"].as<double>(), p.initial_stddev_xy);
+  EXPECT_DOUBLE_EQ(y["initial_stddev_yaw"].as<double>(), p.initial_stddev_yaw);
+  EXPECT_EQ(y["min_returns"].as<int>(), p.min_returns);
+  EXPECT_DOUBLE_EQ(y["min_quality"].as<double>(), p.min_quality);
+  EXPECT_DOUBLE_EQ(y["min_constraint"].as<double>(), p.min_constraint);
+  EXPECT_DOUBLE_EQ(y["lost_timeout"].as<double>(), p.lost_timeout);
+  EXPECT_DOUBLE_EQ(y["search"]["linear"].as<double>(), p.search.linear);
+  EXPECT_DOUBLE_EQ(y["search"]["angular"].as<double>(), p.search.angular);
+  EXPECT_EQ(y["search"]["points"].as<int>(), p.search_points);
+  EXPECT_DOUBLE_EQ(y["search"]["truncation"].as<double>(), p.search_truncation);
+}
+
+TEST(Localizer, ValidateNamesTheBadParameter) {
+  LocalizerParams p;
+  EXPECT_EQ(validate(p), "");
+  p.search_points = 1;
+  EXPECT_NE(validate(p).find("search_points"), std::string::npos);
+  p = {};
+  p.matcher.robust_scale = 0.0;
+  EXPECT_NE(validate(p).find("robust_scale"), std::string::npos);
+  p = {};
+  p.field.surface_depth = 2.0;
+  EXPECT_NE(validate(p).find("surface_depth"), std::string::npos);
 }
 
 }  // namespace

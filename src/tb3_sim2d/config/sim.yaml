@@ -6,6 +6,7 @@ real_time_factor: 1.0    # simulated seconds per wall second (needs use_sim_time
 cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
 contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle
 publish_map_odom: true   # false when a localiser or scan matcher publishes map -> odom
+teleport_on_initialpose: true  # false while a localizer runs: /initialpose is its estimate, not a teleport
 marker_rate: 10.0        # Hz, footprint marker for RViz
 
 map_frame: map

@@ -10,6 +10,7 @@
   <arg name="noise" default="false"/>          <!-- laser and odometry noise from config/noise.yaml -->
   <arg name="seed" default="1"/>
   <arg name="publish_map_odom" default="true"/>
+  <arg name="teleport_on_initialpose" default="true"/>  <!-- false while a localizer owns /initialpose -->
   <arg name="required" default="true"/>
 
   <node pkg="tb3_sim2d" type="sim2d" name="sim2d" output="screen" required="$(arg required)">
@@ -19,6 +20,7 @@
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="publish_map_odom" value="$(arg publish_map_odom)"/>
+    <param name="teleport_on_initialpose" value="$(arg teleport_on_initialpose)"/>
     <param name="laser/seed" value="$(arg seed)"/>
     <param name="odom_noise/seed" value="$(arg seed)"/>
     <param if="$(eval arg('x') != '')" name="start_x" value="$(arg x)"/>

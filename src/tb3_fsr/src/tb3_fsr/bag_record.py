@@ -12,7 +12,8 @@ from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
-            "/planner/status", "/controller/reference", "/controller/status", "/collision")
+            "/planner/status", "/controller/reference", "/controller/status", "/collision", "/localization/pose",
+            "/localization/status")
 
 
 def _stamp(msg, t):
@@ -21,7 +22,7 @@ def _stamp(msg, t):
 
 
 def _pose_rows(samples):
-    """[(t, Odometry)] -> array of rows (t, x, y, theta)."""
+    """[(t, Odometry or PoseWithCovarianceStamped)] -> array of rows (t, x, y, theta)."""
     rows = [(t, m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m.pose.pose.orientation))
             for t, m in samples]
     return np.array(rows, dtype=float).reshape(-1, 4)
@@ -41,6 +42,8 @@ class BagRecord:
     cmd_vel: np.ndarray = None        # rows (t, v, omega)
     ground_truth: np.ndarray = None   # rows (t, x, y, theta) in map
     collision: np.ndarray = None      # rows (t, 0|1)
+    localization: np.ndarray = None   # rows (t, x, y, theta) of /localization/pose in map
+    localization_status: list = field(default_factory=list)  # [(t, LocalizationStatus)]
     start_time: float = None
     end_time: float = None
 
@@ -58,7 +61,7 @@ def _apply_markers(markers, array):
 def read_bag(path):
     """Reads every analysed topic of the bag at `path`; raises IOError/ROSBagException on an unreadable file."""
     rec = BagRecord(path=path)
-    cmd, gt, coll = [], [], []
+    cmd, gt, coll, loc = [], [], [], []
     with rosbag.Bag(path) as bag:
         info = bag.get_type_and_topic_info().topics
         rec.topics = {name for name, t in info.items() if t.message_count > 0}
@@ -85,7 +88,12 @@ def read_bag(path):
                 rec.controller_status.append((_stamp(msg, t), msg))
             elif topic == "/controller/reference":
                 rec.reference.append((_stamp(msg, t), msg))
+            elif topic == "/localization/pose":
+                loc.append((_stamp(msg, t), msg))
+            elif topic == "/localization/status":
+                rec.localization_status.append((_stamp(msg, t), msg))
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
     rec.collision = np.array(coll, dtype=float).reshape(-1, 2)
+    rec.localization = _pose_rows(loc)
     return rec

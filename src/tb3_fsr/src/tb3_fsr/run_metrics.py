@@ -1,7 +1,8 @@
 """The numbers of one mission run (metrics.json): which plan was driven, how well and how fast.
 
 A run is the last plan in the bag. Fields that need a topic the bag lacks (ground truth and /collision on a
-real robot, the controller's status before a controller ran) are None, written as null."""
+real robot, the controller's status before a controller ran, /localization/pose without a localizer) are None,
+written as null."""
 import math
 
 import numpy as np
@@ -13,6 +14,7 @@ GOAL_REACHED = 3   # tb3_fsr/ControllerStatus
 FAILED = 4
 IDLE = 0
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
+LOST = 2           # tb3_fsr/LocalizationStatus
 
 
 def _stamp_key(stamp):
@@ -73,6 +75,27 @@ def _max_or_none(values):
     return float(np.max(values)) if len(values) else None
 
 
+def localization_errors(rec):
+    """(position errors m, heading errors rad) of every /localization/pose against the ground truth at its stamp
+    (interpolated between the truth's samples), or None without both."""
+    loc, gt = rec.localization, rec.ground_truth
+    if not len(loc) or len(gt) < 2:
+        return None
+    inside = (loc[:, 0] >= gt[0, 0]) & (loc[:, 0] <= gt[-1, 0])
+    if not np.any(inside):
+        return None
+    t = loc[inside, 0]
+    x, y = np.interp(t, gt[:, 0], gt[:, 1]), np.interp(t, gt[:, 0], gt[:, 2])
+    theta = np.interp(t, gt[:, 0], np.unwrap(gt[:, 3]))
+    position = np.hypot(loc[inside, 1] - x, loc[inside, 2] - y)
+    heading = np.abs(np.angle(np.exp(1j * (loc[inside, 3] - theta))))
+    return position, heading
+
+
+def _rms(values):
+    return float(np.sqrt(np.mean(np.square(values))))
+
+
 def compute_metrics(rec, burger, wall_time_s=None):
     """Flat dict of the run's metrics (see module docstring)."""
     run = Run(rec)
@@ -113,6 +136,16 @@ def compute_metrics(rec, burger, wall_time_s=None):
         np.all(np.abs(v) <= burger.max_linear + 1e-9) and np.all(np.abs(w) <= burger.max_angular + 1e-9)
         and np.all(burger.wheel_rim_speed(v, w) <= burger.max_wheel_rim + 1e-9)) if len(v) else None
 
+    errors = localization_errors(rec)
+    m["localization_rms_m"] = _rms(errors[0]) if errors else None
+    m["localization_max_m"] = float(np.max(errors[0])) if errors else None
+    m["localization_rms_rad"] = _rms(errors[1]) if errors else None
+    m["localization_max_rad"] = float(np.max(errors[1])) if errors else None
+    cpu = [s.cpu_ms for _, s in rec.localization_status]
+    m["localization_cpu_ms"] = float(np.median(cpu)) if cpu else None  # median per scan
+    m["localization_lost"] = sum(1 for _, s in rec.localization_status if s.state == LOST) \
+        if rec.localization_status else None  # scans reported LOST
+
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
     m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
@@ -127,6 +160,7 @@ SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"),
            ("final_position_error_m", "err mm", None), ("final_heading_error_rad", "err deg", None),
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
            ("max_wheel_speed", "wheel max", "%.4f"), ("collisions", "coll.", "%d"),
+           ("localization_rms_m", "loc rms mm", None), ("localization_max_m", "loc max mm", None),
            ("wall_time_s", "wall s", "%.1f"))
 
 
@@ -134,7 +168,7 @@ def _cell(m, key, fmt):
     value = m.get(key)
     if value is None:
         return "-"
-    if key == "final_position_error_m":
+    if key in ("final_position_error_m", "localization_rms_m", "localization_max_m"):
         return "%.2f" % (1000.0 * value)
     if key == "final_heading_error_rad":
         return "%.3f" % math.degrees(value)

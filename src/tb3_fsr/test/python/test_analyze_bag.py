@@ -85,8 +85,9 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
-def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
-    """Records one synthetic run; returns the facts the analysis must recover."""
+def write_bag(path, controller="posture", ground_truth=True, collision_at=None, localization=False):
+    """Records one synthetic run; returns the facts the analysis must recover. With `localization`, a
+    /localization/pose on every scan, alternately 1 and 2 cm beside the truth and 0.01 rad off, and its status."""
     facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
@@ -132,6 +133,19 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None):
                     bag.write("/collision", Bool(data=hit), stamp(t))
             if k % 20 == 0:
                 bag.write("/scan", LaserScan(ranges=[1.0] * 360), stamp(t))
+                if localization:
+                    from geometry_msgs.msg import PoseWithCovarianceStamped
+                    side = 0.01 if (k // 20) % 2 == 0 else 0.02
+                    lp = PoseWithCovarianceStamped()
+                    lp.header.stamp, lp.header.frame_id = stamp(t), "map"
+                    lp.pose.pose.position.x = x - side * math.sin(th)
+                    lp.pose.pose.position.y = y + side * math.cos(th)
+                    lp.pose.pose.orientation = quat(th + 0.01)
+                    bag.write("/localization/pose", lp, stamp(t))
+                    ls = msg.LocalizationStatus(state=msg.LocalizationStatus.LOST if k == 0 else
+                                                msg.LocalizationStatus.OK, cpu_ms=2.0 if (k // 20) % 3 == 0 else 0.5)
+                    ls.header = lp.header
+                    bag.write("/localization/status", ls, stamp(t))
             ref = msg.ControllerReference(controller=controller)
             ref.header.stamp, ref.header.frame_id = stamp(t), "map"
             ref.pose, ref.desired = pose2d(x, y, th), pose2d(gx, gy, gth)
@@ -213,6 +227,29 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
+    for key in LOCALIZATION_KEYS:  # no localizer in this run
+        assert key in m and m[key] is None, key
+
+
+LOCALIZATION_KEYS = ("localization_rms_m", "localization_max_m", "localization_rms_rad", "localization_max_rad",
+                     "localization_cpu_ms", "localization_lost")
+
+
+def test_localized_run_scores_the_estimate_against_the_truth(tmp_path):
+    bag = str(tmp_path / "localized.bag")
+    write_bag(bag, localization=True)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    assert "loc rms mm" in r.stdout
+    m = load(out)
+    # Half the scans 1 cm off, half 2 cm (up to one odd scan): rms sqrt((1 + 4) / 2) cm.
+    assert m["localization_rms_m"] == pytest.approx(math.sqrt(2.5) * 0.01, rel=0.02)
+    assert m["localization_max_m"] == pytest.approx(0.02, abs=1e-9)
+    assert m["localization_rms_rad"] == pytest.approx(0.01, abs=1e-9)
+    assert m["localization_max_rad"] == pytest.approx(0.01, abs=1e-9)
+    assert m["localization_cpu_ms"] == pytest.approx(0.5)  # the median: two scans in three take 0.5 ms
+    assert m["localization_lost"] == 1
 
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):

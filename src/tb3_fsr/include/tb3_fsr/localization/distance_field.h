@@ -3,6 +3,7 @@
 // interpolation so that the value and its gradient are continuous for Gauss-Newton.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "tb3_fsr/common/occupancy_grid.h"
@@ -17,6 +18,9 @@ struct DistanceFieldParams {
   double surface_depth = 0.5;
   double max_distance = 1.0;  // m, values are clamped to +-max_distance (far points are outliers anyway)
 };
+
+// An empty string when the parameters are valid, else what is wrong.
+std::string validate(const DistanceFieldParams& params);
 
 struct FieldSample {
   double value = 0.0;  // m, > 0 in front of a surface, < 0 behind it

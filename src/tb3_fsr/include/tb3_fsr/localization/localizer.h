@@ -52,8 +52,8 @@ struct LocalizerParams {
   double search_truncation = 0.1; // m, distance at which a return stops counting in the search
 };
 
-// Validates the parameters; throws std::invalid_argument naming the bad one.
-void validate(const LocalizerParams& params);
+// An empty string when the parameters (field and matcher included) are valid, else what is wrong.
+std::string validate(const LocalizerParams& params);
 
 struct LocalizerUpdate {
   LocalizationState state = LocalizationState::kLost;

@@ -5,6 +5,7 @@
 // axis) where odometry puts them.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,11 +38,12 @@ struct MatchResult {
   bool converged = false;
 };
 
-// Validates the parameters; throws std::invalid_argument naming the bad one.
-void validate(const ScanMatcherParams& params);
+// An empty string when the parameters are valid, else what is wrong.
+std::string validate(const ScanMatcherParams& params);
 
 // Refines `guess` (map frame) for `points` (robot frame). prior_mean and prior_information (x, y, theta;
-// zero: no prior) describe what the pose is known to be without the scan.
+// zero: no prior) describe what the pose is known to be without the scan. Throws std::invalid_argument for
+// invalid parameters, no map or non-finite input.
 MatchResult matchScan(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& guess,
                       const Pose2D& prior_mean, const Eigen::Matrix3d& prior_information,
                       const ScanMatcherParams& params);

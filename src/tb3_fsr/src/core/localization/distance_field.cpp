@@ -9,6 +9,13 @@
 
 namespace tb3_fsr {
 
+std::string validate(const DistanceFieldParams& p) {
+  if (!(p.surface_depth >= 0.0 && p.surface_depth <= 1.0))
+    return "surface_depth must be in [0, 1] (got " + std::to_string(p.surface_depth) + ")";
+  if (!(p.max_distance > 0.0) || !std::isfinite(p.max_distance)) return "max_distance must be positive";
+  return {};
+}
+
 DistanceField::DistanceField(const OccupancyGrid& grid, const DistanceFieldParams& params) {
   if (grid.empty() || grid.data.size() != static_cast<size_t>(grid.width) * grid.height)
     throw std::invalid_argument("distance field: the map is empty or its size does not match its data");
@@ -16,11 +23,8 @@ DistanceField::DistanceField(const OccupancyGrid& grid, const DistanceFieldParam
     throw std::invalid_argument("distance field: the map resolution must be positive");
   if (!std::isfinite(grid.origin.x) || !std::isfinite(grid.origin.y) || std::abs(grid.origin.theta) > 1e-9)
     throw std::invalid_argument("distance field: the map origin must be finite and not rotated");
-  if (!(params.surface_depth >= 0.0 && params.surface_depth <= 1.0))
-    throw std::invalid_argument("distance field: surface_depth must be in [0, 1] (got " +
-                                std::to_string(params.surface_depth) + ")");
-  if (!(params.max_distance > 0.0) || !std::isfinite(params.max_distance))
-    throw std::invalid_argument("distance field: max_distance must be positive");
+  const std::string error = validate(params);
+  if (!error.empty()) throw std::invalid_argument("distance field: " + error);
 
   width_ = grid.width;
   height_ = grid.height;

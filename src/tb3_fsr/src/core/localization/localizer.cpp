@@ -11,18 +11,6 @@ namespace tb3_fsr {
 
 namespace {
 
-void requireNonNegative(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("localizer: ") + name + " must be a finite number >= 0 (got " +
-                                std::to_string(value) + ")");
-}
-
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("localizer: ") + name + " must be positive (got " +
-                                std::to_string(value) + ")");
-}
-
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   char text[160];
   std::snprintf(text, sizeof text, fmt, a, b, c);
@@ -40,26 +28,33 @@ const char* toString(LocalizationState state) {
   return "?";
 }
 
-void validate(const LocalizerParams& p) {
-  validate(p.matcher);
-  for (double a : {p.odometry.alpha1, p.odometry.alpha2, p.odometry.alpha3, p.odometry.alpha4})
-    requireNonNegative(a, "odometry alphas");
-  requireNonNegative(p.min_stddev_xy, "min_stddev_xy");
-  requireNonNegative(p.min_stddev_yaw, "min_stddev_yaw");
-  requirePositive(p.initial_stddev_xy, "initial_stddev_xy");
-  requirePositive(p.initial_stddev_yaw, "initial_stddev_yaw");
-  if (p.min_returns < 3) throw std::invalid_argument("localizer: min_returns must be >= 3");
-  if (!(p.min_quality > 0.0 && p.min_quality <= 1.0))
-    throw std::invalid_argument("localizer: min_quality must be in (0, 1]");
-  requireNonNegative(p.min_constraint, "min_constraint");
-  requirePositive(p.lost_timeout, "lost_timeout");
-  requireNonNegative(p.search.linear, "search linear window");
-  requireNonNegative(p.search.angular, "search angular window");
-  if (p.search_points < 3) throw std::invalid_argument("localizer: search_points must be >= 3");
-  requirePositive(p.search_truncation, "search_truncation");
+std::string validate(const LocalizerParams& p) {
+  for (const std::string& error : {validate(p.field), validate(p.matcher)})
+    if (!error.empty()) return error;
+  const auto nonNegative = [](double x) { return x >= 0.0 && std::isfinite(x); };
+  const auto positive = [](double x) { return x > 0.0 && std::isfinite(x); };
+  const OdometryNoise& a = p.odometry;
+  if (!nonNegative(a.alpha1) || !nonNegative(a.alpha2) || !nonNegative(a.alpha3) || !nonNegative(a.alpha4))
+    return "odometry alphas must be finite and >= 0";
+  if (!nonNegative(p.min_stddev_xy) || !nonNegative(p.min_stddev_yaw))
+    return "min_stddev_xy and min_stddev_yaw must be finite and >= 0";
+  if (!positive(p.initial_stddev_xy) || !positive(p.initial_stddev_yaw))
+    return "initial_stddev_xy and initial_stddev_yaw must be positive";
+  if (p.min_returns < 3) return "min_returns must be >= 3";
+  if (!(p.min_quality > 0.0 && p.min_quality <= 1.0)) return "min_quality must be in (0, 1]";
+  if (!nonNegative(p.min_constraint)) return "min_constraint must be finite and >= 0";
+  if (!positive(p.lost_timeout)) return "lost_timeout must be positive";
+  if (!nonNegative(p.search.linear) || !nonNegative(p.search.angular))
+    return "the search window must be finite and >= 0";
+  if (p.search_points < 3) return "search_points must be >= 3";
+  if (!positive(p.search_truncation)) return "search_truncation must be positive";
+  return {};
 }
 
-Localizer::Localizer(const LocalizerParams& params) : params_(params) { validate(params_); }
+Localizer::Localizer(const LocalizerParams& params) : params_(params) {
+  const std::string error = validate(params_);
+  if (!error.empty()) throw std::invalid_argument("localizer: " + error);
+}
 
 void Localizer::setMap(const OccupancyGrid& grid) { field_ = DistanceField(grid, params_.field); }
 

@@ -11,11 +11,7 @@ namespace tb3_fsr {
 
 namespace {
 
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string("scan matcher: ") + name + " must be positive (got " +
-                                std::to_string(value) + ")");
-}
+bool positive(double value) { return value > 0.0 && std::isfinite(value); }
 
 // Half the cost (Cauchy-weighted scan term plus prior) at `pose`; with H and g also the Gauss-Newton
 // normal equations of the scan term alone (iteratively reweighted) and the inlier count.
@@ -53,19 +49,21 @@ Eigen::Vector3d priorError(const Pose2D& pose, const Pose2D& mean) {
 
 }  // namespace
 
-void validate(const ScanMatcherParams& p) {
-  if (p.max_iterations < 1) throw std::invalid_argument("scan matcher: max_iterations must be >= 1");
-  requirePositive(p.sigma, "sigma");
-  requirePositive(p.robust_scale, "robust_scale");
-  requirePositive(p.inlier_distance, "inlier_distance");
-  requirePositive(p.heading_length, "heading_length");
-  requirePositive(p.tolerance, "tolerance");
+std::string validate(const ScanMatcherParams& p) {
+  if (p.max_iterations < 1) return "max_iterations must be >= 1";
+  if (!positive(p.sigma)) return "sigma must be positive";
+  if (!positive(p.robust_scale)) return "robust_scale must be positive";
+  if (!positive(p.inlier_distance)) return "inlier_distance must be positive";
+  if (!positive(p.heading_length)) return "heading_length must be positive";
+  if (!positive(p.tolerance)) return "tolerance must be positive";
+  return {};
 }
 
 MatchResult matchScan(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& guess,
                       const Pose2D& prior_mean, const Eigen::Matrix3d& prior_information,
                       const ScanMatcherParams& params) {
-  validate(params);
+  const std::string error = validate(params);
+  if (!error.empty()) throw std::invalid_argument("scan matcher: " + error);
   if (field.empty()) throw std::invalid_argument("scan matcher: no map");
   if (!isFinite(guess) || !isFinite(prior_mean) || !prior_information.allFinite())
     throw std::invalid_argument("scan matcher: the guess and the prior must be finite");

@@ -1,0 +1,277 @@
+// The localizer node: the ROS side of tb3_fsr::Localizer (core: localization/). Matches every /scan against
+// the static /map, with odometry (tf odom -> base_footprint at the scan's stamp: /odom's pose) predicting
+// between scans; publishes map -> odom post-dated by ~transform_tolerance (as amcl does, so that tf can
+// compose it with odometry until the next scan), /localization/pose and /localization/status. Seeded by
+// ~initial_pose [x, y, yaw] at the first scan, and again by every /initialpose (RViz's "2D Pose Estimate").
+#include <time.h>
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <message_filters/subscriber.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "tb3_fsr/LocalizationStatus.h"
+#include "tb3_fsr/localization/localizer.h"
+#include "tb3_fsr/ros/conversions.h"
+#include "tb3_fsr/ros/params.h"
+
+namespace tb3_fsr {
+
+namespace {
+
+LocalizerParams loadLocalizerParams(const ros::NodeHandle& pnh) {
+  LocalizerParams p;
+  p.field.occupied_threshold = positiveIntParam(pnh, "field/occupied_threshold", p.field.occupied_threshold);
+  p.field.surface_depth = nonNegativeParam(pnh, "field/surface_depth", p.field.surface_depth);
+  p.field.max_distance = positiveParam(pnh, "field/max_distance", p.field.max_distance);
+  ScanMatcherParams& m = p.matcher;
+  m.max_iterations = positiveIntParam(pnh, "matcher/max_iterations", m.max_iterations);
+  m.sigma = positiveParam(pnh, "matcher/sigma", m.sigma);
+  m.robust_scale = positiveParam(pnh, "matcher/robust_scale", m.robust_scale);
+  m.inlier_distance = positiveParam(pnh, "matcher/inlier_distance", m.inlier_distance);
+  m.heading_length = positiveParam(pnh, "matcher/heading_length", m.heading_length);
+  m.tolerance = positiveParam(pnh, "matcher/tolerance", m.tolerance);
+  OdometryNoise& o = p.odometry;
+  o.alpha1 = nonNegativeParam(pnh, "odometry/alpha1", o.alpha1);
+  o.alpha2 = nonNegativeParam(pnh, "odometry/alpha2", o.alpha2);
+  o.alpha3 = nonNegativeParam(pnh, "odometry/alpha3", o.alpha3);
+  o.alpha4 = nonNegativeParam(pnh, "odometry/alpha4", o.alpha4);
+  p.min_stddev_xy = nonNegativeParam(pnh, "min_stddev_xy", p.min_stddev_xy);
+  p.min_stddev_yaw = nonNegativeParam(pnh, "min_stddev_yaw", p.min_stddev_yaw);
+  p.initial_stddev_xy = positiveParam(pnh, "initial_stddev_xy", p.initial_stddev_xy);
+  p.initial_stddev_yaw = positiveParam(pnh, "initial_stddev_yaw", p.initial_stddev_yaw);
+  p.min_returns = positiveIntParam(pnh, "min_returns", p.min_returns);
+  p.min_quality = positiveParam(pnh, "min_quality", p.min_quality);
+  p.min_constraint = nonNegativeParam(pnh, "min_constraint", p.min_constraint);
+  p.lost_timeout = positiveParam(pnh, "lost_timeout", p.lost_timeout);
+  p.search.linear = nonNegativeParam(pnh, "search/linear", p.search.linear);
+  p.search.angular = nonNegativeParam(pnh, "search/angular", p.search.angular);
+  p.search_points = positiveIntParam(pnh, "search/points", p.search_points);
+  p.search_truncation = positiveParam(pnh, "search/truncation", p.search_truncation);
+  requireValid(pnh, validate(p));
+  return p;
+}
+
+// ~initial_pose as [x, y, yaw] (map frame), or nothing when it is not set.
+std::optional<Pose2D> loadInitialPose(const ros::NodeHandle& pnh) {
+  if (!pnh.hasParam("initial_pose")) return std::nullopt;
+  std::vector<double> v;
+  if (!pnh.getParam("initial_pose", v) || v.size() != 3 || !isFinite(Pose2D{v[0], v[1], v[2]}))
+    throw ParamError(pnh.resolveName("initial_pose") + " must be a list of three finite numbers [x, y, yaw]");
+  return Pose2D{v[0], v[1], v[2]};
+}
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+}  // namespace
+
+class LocalizerNode {
+ public:
+  LocalizerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : localizer_(loadLocalizerParams(pnh)),
+        tf_listener_(tf_buffer_),
+        scan_sub_(nh, "scan", 5),
+        scan_filter_(scan_sub_, tf_buffer_, "", 5, nh) {
+    map_frame_ = stringParam(pnh, "map_frame", "map");
+    odom_frame_ = stringParam(pnh, "odom_frame", "odom");
+    base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
+    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.1));
+    max_beams_ = positiveIntParam(pnh, "max_beams", 360);
+    initial_pose_ = loadInitialPose(pnh);
+
+    pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 10);
+    status_pub_ = nh.advertise<LocalizationStatus>("localization/status", 10, true);
+    map_sub_ = nh.subscribe("map", 1, &LocalizerNode::onMap, this);
+    initial_pose_sub_ = nh.subscribe("initialpose", 2, &LocalizerNode::onInitialPose, this);
+    // A scan waits until odometry reaches its stamp.
+    scan_filter_.setTargetFrame(odom_frame_);
+    scan_filter_.registerCallback(&LocalizerNode::onScan, this);
+    if (initial_pose_)
+      ROS_INFO("localizer: initial pose (%.3f, %.3f, %.1f deg) in %s", initial_pose_->x, initial_pose_->y,
+               initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
+    else
+      ROS_INFO("localizer: no ~initial_pose: waiting for /initialpose");
+  }
+
+  ~LocalizerNode() {
+    if (cpu_ms_.empty()) return;
+    std::vector<double> sorted = cpu_ms_;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    ROS_INFO("localizer: %zu scans, median %.2f ms CPU each", cpu_ms_.size(), sorted[sorted.size() / 2]);
+  }
+
+ private:
+  void onMap(const nav_msgs::OccupancyGrid& msg) {
+    if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
+      ROS_ERROR("localizer: /map in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
+                map_frame_.c_str());
+      return;
+    }
+    try {
+      localizer_.setMap(fromMsg(msg));
+    } catch (const std::exception& e) {
+      ROS_ERROR("localizer: /map rejected (%s); %s", e.what(),
+                localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
+      return;
+    }
+    ROS_INFO("localizer: map %ux%u at %.3f m, %d occupied cells", msg.info.width, msg.info.height,
+             msg.info.resolution, localizer_.field().surfaceCells());
+  }
+
+  // base_footprint in odom at `stamp`, or nothing.
+  std::optional<Pose2D> odomAt(const ros::Time& stamp) {
+    try {
+      return toPose2D(tf_buffer_.lookupTransform(odom_frame_, base_frame_, stamp).transform);
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "localizer: no %s -> %s at %.3f: %s", odom_frame_.c_str(), base_frame_.c_str(),
+                        stamp.toSec(), e.what());
+      return std::nullopt;
+    }
+  }
+
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
+    if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
+      ROS_ERROR("localizer: /initialpose in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
+                map_frame_.c_str());
+      return;
+    }
+    const Pose2D pose = toPose2D(msg.pose.pose);
+    if (!isFinite(pose)) {
+      ROS_ERROR("localizer: /initialpose is not finite: ignored");
+      return;
+    }
+    // Odometry where the estimate was given; the latest when that is not (yet or any more) in the buffer.
+    std::optional<Pose2D> odom = odomAt(msg.header.stamp);
+    if (!odom) odom = odomAt(ros::Time(0));
+    if (!odom) {
+      ROS_ERROR("localizer: /initialpose ignored: no odometry yet");
+      return;
+    }
+    localizer_.seed(pose, *odom, msg.header.stamp.isZero() ? ros::Time::now().toSec() : msg.header.stamp.toSec());
+    ROS_INFO("localizer: reseeded at (%.3f, %.3f, %.1f deg) from /initialpose", pose.x, pose.y,
+             pose.theta * 180.0 / M_PI);
+  }
+
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    const double cpu_start = threadCpuMs();
+    const ros::Time stamp = msg->header.stamp;
+    const std::optional<Pose2D> odom = odomAt(stamp);
+    if (!odom) return;
+    Pose2D mount;
+    try {
+      mount = toPose2D(tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id, stamp).transform);
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5.0, "localizer: no %s -> %s: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
+                        e.what());
+      return;
+    }
+    if (!localizer_.seeded() && initial_pose_) localizer_.seed(*initial_pose_, *odom, stamp.toSec());
+
+    RangeScan scan;
+    scan.angle_min = msg->angle_min;
+    scan.angle_increment = msg->angle_increment;
+    scan.range_min = msg->range_min;
+    scan.range_max = msg->range_max;
+    scan.ranges = msg->ranges;
+    LocalizerUpdate u;
+    try {
+      u = localizer_.update(stamp.toSec(), *odom, scanPoints(scan, mount, max_beams_).points);
+    } catch (const std::invalid_argument& e) {
+      ROS_ERROR_THROTTLE(5.0, "localizer: scan ignored: %s", e.what());
+      return;
+    }
+    if (localizer_.seeded() && localizer_.hasMap()) publishEstimate(stamp);
+    const double cpu = threadCpuMs() - cpu_start;
+    cpu_ms_.push_back(cpu);
+    publishStatus(stamp, u, cpu);
+  }
+
+  void publishEstimate(const ros::Time& stamp) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp + transform_tolerance_;
+    t.header.frame_id = map_frame_;
+    t.child_frame_id = odom_frame_;
+    const Pose2D map_odom = localizer_.mapToOdom();
+    t.transform.translation.x = map_odom.x;
+    t.transform.translation.y = map_odom.y;
+    t.transform.rotation = quaternionFromYaw(map_odom.theta);
+    tf_broadcaster_.sendTransform(t);
+
+    geometry_msgs::PoseWithCovarianceStamped pose;
+    pose.header.stamp = stamp;
+    pose.header.frame_id = map_frame_;
+    pose.pose.pose = toPoseMsg(localizer_.pose());
+    // (x, y, theta) into the 6x6 row-major (x, y, z, roll, pitch, yaw) covariance.
+    const int index[3] = {0, 1, 5};
+    const Eigen::Matrix3d& c = localizer_.covariance();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) pose.pose.covariance[6 * index[i] + index[j]] = c(i, j);
+    pose_pub_.publish(pose);
+  }
+
+  void publishStatus(const ros::Time& stamp, const LocalizerUpdate& u, double cpu_ms) {
+    LocalizationStatus s;
+    s.header.stamp = stamp;
+    s.header.frame_id = map_frame_;
+    s.state = static_cast<uint8_t>(u.state);
+    s.match_quality = static_cast<float>(u.quality);
+    s.returns = static_cast<uint32_t>(u.returns);
+    s.constraint = static_cast<float>(u.constraint);
+    s.time_since_match = static_cast<float>(u.time_since_match);
+    s.searched = u.searched;
+    s.cpu_ms = static_cast<float>(cpu_ms);
+    s.message = u.message;
+    if (u.state != last_state_)
+      ROS_INFO("localizer: %s: %s", toString(u.state), u.message.c_str());
+    last_state_ = u.state;
+    status_pub_.publish(s);
+  }
+
+  Localizer localizer_;
+  std::string map_frame_, odom_frame_, base_frame_;
+  ros::Duration transform_tolerance_;
+  int max_beams_ = 360;
+  std::optional<Pose2D> initial_pose_;
+  std::vector<double> cpu_ms_;
+  std::optional<LocalizationState> last_state_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
+  ros::Subscriber map_sub_, initial_pose_sub_;
+  ros::Publisher pose_pub_, status_pub_;
+};
+
+}  // namespace tb3_fsr
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "localizer");
+  ros::NodeHandle nh, pnh("~");
+  ros::Time::waitForValid();
+  try {
+    tb3_fsr::LocalizerNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {  // ParamError, or an invalid core parameter
+    ROS_FATAL("localizer: %s", e.what());
+    return 1;
+  }
+  return 0;
+}
