@@ -21,6 +21,8 @@
   <arg name="noise" default="false" doc="the simulator's odometry and laser noise (config/noise.yaml)"/>
   <arg name="localizer" default="$(eval 'scan' if noise else 'none')"
        doc="map->odom from: scan (the localizer), initialpose (map_odom_publisher), none (the simulator: exact)"/>
+  <!-- A bitmap world drawn from the map itself stops the rays at the occupied cells' faces: tell the localizer. -->
+  <arg name="map_surface_depth" default="$(eval 0.0 if world == map_file else 0.5)"/>
   <!-- Where the robot is believed to start (the localizer's initial pose): the start unless a test says not. -->
   <arg name="initial_x" default="$(arg start_x)"/>
   <arg name="initial_y" default="$(arg start_y)"/>
@@ -36,6 +38,7 @@
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="localizer" value="$(arg localizer)"/>
+    <arg name="map_surface_depth" value="$(arg map_surface_depth)"/>
     <arg name="initial_x" value="$(arg initial_x)"/>
     <arg name="initial_y" value="$(arg initial_y)"/>
     <arg name="initial_yaw" value="$(arg initial_yaw)"/>

@@ -14,6 +14,8 @@
   <arg name="localizer" default="scan" doc="who publishes map->odom: scan | initialpose | none"/>
   <!-- An unknown localizer stops the launch with a KeyError naming it. -->
   <arg name="localizer_node" value="$(eval {'scan': 'localizer', 'initialpose': 'map_odom_publisher', 'none': ''}[localizer])"/>
+  <arg name="map_surface_depth" default="0.5"
+       doc="where surfaces lie in the map's occupied cells, in cells: 0.5 for maps built from scans (a real robot's), 0 for a map that is the simulated world itself"/>
   <arg name="initial_x" default="0.0" doc="the robot's pose in the map before the first /initialpose"/>
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
@@ -36,6 +38,7 @@
   <node if="$(eval localizer_node == 'localizer')" pkg="tb3_fsr" type="localizer" name="localizer" required="true">
     <rosparam command="load" file="$(find tb3_fsr)/config/localizer.yaml"/>
     <rosparam param="initial_pose" subst_value="true">[$(arg initial_x), $(arg initial_y), $(arg initial_yaw)]</rosparam>
+    <param name="field/surface_depth" value="$(arg map_surface_depth)"/>
   </node>
 
   <node if="$(eval localizer_node == 'map_odom_publisher')" pkg="tb3_fsr" type="map_odom_publisher"

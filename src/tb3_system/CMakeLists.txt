@@ -22,4 +22,7 @@ if(CATKIN_ENABLE_TESTING)
   # Missions through the demo's launch file: simulator, map server, planner, controller.
   add_rostest(test/mission_posture.test)
   add_rostest(test/mission_iofl.test)
+  # The localizer: a mission with the simulator's noise on, convergence from wrong initial poses.
+  add_rostest(test/mission_localized.test)
+  add_rostest(test/localization.test)
 endif()

@@ -13,7 +13,7 @@ target_include_directories(tb3_fsr_localization PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_localization tb3_fsr_common opencv_core opencv_imgproc)
 
 # --- The node: scans, odometry from tf, the map, initial poses in; map -> odom, pose and status out.
-add_executable(localizer src/nodes/localizer_node.cpp)
+add_executable(localizer src/nodes/localizer_node.cpp src/nodes/localizer_params.cpp)
 target_link_libraries(localizer tb3_fsr_localization tb3_fsr_ros)
 add_dependencies(localizer ${PROJECT_NAME}_generate_messages_cpp)
 

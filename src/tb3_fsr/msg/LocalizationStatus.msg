@@ -9,6 +9,7 @@ float32 match_quality      # fraction of the returns used that lie on the map's 
 uint32 returns             # usable returns of the scan
 float32 constraint         # returns' worth of constraint in the weakest direction (near 0 in a corridor)
 float32 time_since_match   # s since the last accepted match
+time seeded                # when the estimate last started from an initial pose (~initial_pose, /initialpose)
 bool searched              # a correlative search ran before the match (initial pose, recovery)
 float32 cpu_ms             # CPU time of this update
 string message

@@ -2,7 +2,9 @@
 """rostest node, end to end on the bookstore: with the demo's launch running, it sends the goal on
 /move_base_simple/goal once the planner has the map, and the controller under test drives there. Asserts the
 planner and controller outcomes, a plan that turns, the final ground-truth error (<= ~final_position_tolerance,
-<= ~final_heading_tolerance_deg), no contact, and every /cmd_vel within the Burger's limits (burger.yaml)."""
+<= ~final_heading_tolerance_deg), no contact, and every /cmd_vel within the Burger's limits (burger.yaml).
+With ~localizer (demo.launch noise:=true) also the localizer's side: it reported on every scan, never LOST, and
+its last /localization/pose lies within the same tolerances of the truth."""
 import math
 import time
 import unittest
@@ -14,7 +16,9 @@ from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from std_msgs.msg import Bool
 
 from tb3_fsr.burger import load_burger
-from tb3_fsr.msg import ControllerStatus, PlannerStatus
+from geometry_msgs.msg import PoseWithCovarianceStamped
+
+from tb3_fsr.msg import ControllerStatus, LocalizationStatus, PlannerStatus
 from tb3_fsr.orientation import quaternion_from_yaw, yaw_of
 from tb3_fsr.planar import normalize_angle
 
@@ -32,6 +36,19 @@ class MissionTest(unittest.TestCase):
         rospy.Subscriber("/controller/status", ControllerStatus, self.on_controller, queue_size=100)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, self.on_pose, queue_size=10)
         self.goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+        self.localizer = rospy.get_param("~localizer", False)
+        self.localization, self.lost, self.estimate = 0, 0, None
+        if self.localizer:
+            rospy.Subscriber("/localization/status", LocalizationStatus, self.on_localization, queue_size=100)
+            rospy.Subscriber("/localization/pose", PoseWithCovarianceStamped, self.on_estimate, queue_size=10)
+
+    def on_localization(self, s):
+        self.localization += 1
+        self.lost += 1 if s.state == LocalizationStatus.LOST else 0
+
+    def on_estimate(self, m):
+        p = m.pose.pose
+        self.estimate = (p.position.x, p.position.y, yaw_of(p.orientation))
 
     def on_collision(self, m):
         self.contacts += 1 if m.data else 0
@@ -75,9 +92,19 @@ class MissionTest(unittest.TestCase):
         self.assertIsNotNone(self.pose, "no /base_pose_ground_truth")
         err = math.hypot(self.pose[0] - self.goal[0], self.pose[1] - self.goal[1])
         herr = abs(normalize_angle(self.pose[2] - self.goal[2]))
+        rospy.loginfo("test_mission: final error against the truth %.4f m, %.3f deg", err, math.degrees(herr))
         self.assertLessEqual(err, rospy.get_param("~final_position_tolerance", 0.005))
         self.assertLessEqual(herr, math.radians(rospy.get_param("~final_heading_tolerance_deg", 1.0)))
         self.assertEqual(self.contacts, 0, "the robot touched an obstacle")
+        if self.localizer:
+            # 5 Hz scans over a drive of tens of seconds; none LOST; the estimate where the robot is.
+            self.assertGreater(self.localization, 50)
+            self.assertEqual(self.lost, 0, "the localizer reported LOST")
+            self.assertIsNotNone(self.estimate, "no /localization/pose")
+            self.assertLessEqual(math.hypot(self.estimate[0] - self.pose[0], self.estimate[1] - self.pose[1]),
+                                 rospy.get_param("~final_position_tolerance", 0.005))
+            self.assertLessEqual(abs(normalize_angle(self.estimate[2] - self.pose[2])),
+                                 math.radians(rospy.get_param("~final_heading_tolerance_deg", 1.0)))
         self.assertGreater(len(self.commands), 100)
         b = self.burger
         for v, w in self.commands:

@@ -22,6 +22,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "localizer_params.h"
 #include "tb3_fsr/LocalizationStatus.h"
 #include "tb3_fsr/localization/localizer.h"
 #include "tb3_fsr/ros/conversions.h"
@@ -31,47 +32,7 @@ namespace tb3_fsr {
 
 namespace {
 
-LocalizerParams loadLocalizerParams(const ros::NodeHandle& pnh) {
-  LocalizerParams p;
-  p.field.occupied_threshold = positiveIntParam(pnh, "field/occupied_threshold", p.field.occupied_threshold);
-  p.field.surface_depth = nonNegativeParam(pnh, "field/surface_depth", p.field.surface_depth);
-  p.field.max_distance = positiveParam(pnh, "field/max_distance", p.field.max_distance);
-  ScanMatcherParams& m = p.matcher;
-  m.max_iterations = positiveIntParam(pnh, "matcher/max_iterations", m.max_iterations);
-  m.sigma = positiveParam(pnh, "matcher/sigma", m.sigma);
-  m.robust_scale = positiveParam(pnh, "matcher/robust_scale", m.robust_scale);
-  m.inlier_distance = positiveParam(pnh, "matcher/inlier_distance", m.inlier_distance);
-  m.heading_length = positiveParam(pnh, "matcher/heading_length", m.heading_length);
-  m.tolerance = positiveParam(pnh, "matcher/tolerance", m.tolerance);
-  OdometryNoise& o = p.odometry;
-  o.alpha1 = nonNegativeParam(pnh, "odometry/alpha1", o.alpha1);
-  o.alpha2 = nonNegativeParam(pnh, "odometry/alpha2", o.alpha2);
-  o.alpha3 = nonNegativeParam(pnh, "odometry/alpha3", o.alpha3);
-  o.alpha4 = nonNegativeParam(pnh, "odometry/alpha4", o.alpha4);
-  p.min_stddev_xy = nonNegativeParam(pnh, "min_stddev_xy", p.min_stddev_xy);
-  p.min_stddev_yaw = nonNegativeParam(pnh, "min_stddev_yaw", p.min_stddev_yaw);
-  p.initial_stddev_xy = positiveParam(pnh, "initial_stddev_xy", p.initial_stddev_xy);
-  p.initial_stddev_yaw = positiveParam(pnh, "initial_stddev_yaw", p.initial_stddev_yaw);
-  p.min_returns = positiveIntParam(pnh, "min_returns", p.min_returns);
-  p.min_quality = positiveParam(pnh, "min_quality", p.min_quality);
-  p.min_constraint = nonNegativeParam(pnh, "min_constraint", p.min_constraint);
-  p.lost_timeout = positiveParam(pnh, "lost_timeout", p.lost_timeout);
-  p.search.linear = nonNegativeParam(pnh, "search/linear", p.search.linear);
-  p.search.angular = nonNegativeParam(pnh, "search/angular", p.search.angular);
-  p.search_points = positiveIntParam(pnh, "search/points", p.search_points);
-  p.search_truncation = positiveParam(pnh, "search/truncation", p.search_truncation);
-  requireValid(pnh, validate(p));
-  return p;
-}
-
-// ~initial_pose as [x, y, yaw] (map frame), or nothing when it is not set.
-std::optional<Pose2D> loadInitialPose(const ros::NodeHandle& pnh) {
-  if (!pnh.hasParam("initial_pose")) return std::nullopt;
-  std::vector<double> v;
-  if (!pnh.getParam("initial_pose", v) || v.size() != 3 || !isFinite(Pose2D{v[0], v[1], v[2]}))
-    throw ParamError(pnh.resolveName("initial_pose") + " must be a list of three finite numbers [x, y, yaw]");
-  return Pose2D{v[0], v[1], v[2]};
-}
+constexpr char kLog[] = "localizer";
 
 double threadCpuMs() {
   timespec t{};
@@ -103,34 +64,34 @@ class LocalizerNode {
     scan_filter_.setTargetFrame(odom_frame_);
     scan_filter_.registerCallback(&LocalizerNode::onScan, this);
     if (initial_pose_)
-      ROS_INFO("localizer: initial pose (%.3f, %.3f, %.1f deg) in %s", initial_pose_->x, initial_pose_->y,
+      ROS_INFO_NAMED(kLog, "initial pose (%.3f, %.3f, %.1f deg) in %s", initial_pose_->x, initial_pose_->y,
                initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
     else
-      ROS_INFO("localizer: no ~initial_pose: waiting for /initialpose");
+      ROS_INFO_NAMED(kLog, "no ~initial_pose: waiting for /initialpose");
   }
 
   ~LocalizerNode() {
     if (cpu_ms_.empty()) return;
     std::vector<double> sorted = cpu_ms_;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    ROS_INFO("localizer: %zu scans, median %.2f ms CPU each", cpu_ms_.size(), sorted[sorted.size() / 2]);
+    ROS_INFO_NAMED(kLog, "%zu scans, median %.2f ms CPU each", cpu_ms_.size(), sorted[sorted.size() / 2]);
   }
 
  private:
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
-      ROS_ERROR("localizer: /map in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
+      ROS_ERROR_NAMED(kLog, "/map in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
                 map_frame_.c_str());
       return;
     }
     try {
       localizer_.setMap(fromMsg(msg));
     } catch (const std::exception& e) {
-      ROS_ERROR("localizer: /map rejected (%s); %s", e.what(),
+      ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", e.what(),
                 localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
       return;
     }
-    ROS_INFO("localizer: map %ux%u at %.3f m, %d occupied cells", msg.info.width, msg.info.height,
+    ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d occupied cells", msg.info.width, msg.info.height,
              msg.info.resolution, localizer_.field().surfaceCells());
   }
 
@@ -139,7 +100,7 @@ class LocalizerNode {
     try {
       return toPose2D(tf_buffer_.lookupTransform(odom_frame_, base_frame_, stamp).transform);
     } catch (const tf2::TransformException& e) {
-      ROS_WARN_THROTTLE(5.0, "localizer: no %s -> %s at %.3f: %s", odom_frame_.c_str(), base_frame_.c_str(),
+      ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s at %.3f: %s", odom_frame_.c_str(), base_frame_.c_str(),
                         stamp.toSec(), e.what());
       return std::nullopt;
     }
@@ -147,24 +108,25 @@ class LocalizerNode {
 
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
-      ROS_ERROR("localizer: /initialpose in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
+      ROS_ERROR_NAMED(kLog, "/initialpose in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
                 map_frame_.c_str());
       return;
     }
     const Pose2D pose = toPose2D(msg.pose.pose);
     if (!isFinite(pose)) {
-      ROS_ERROR("localizer: /initialpose is not finite: ignored");
+      ROS_ERROR_NAMED(kLog, "/initialpose is not finite: ignored");
       return;
     }
     // Odometry where the estimate was given; the latest when that is not (yet or any more) in the buffer.
     std::optional<Pose2D> odom = odomAt(msg.header.stamp);
     if (!odom) odom = odomAt(ros::Time(0));
     if (!odom) {
-      ROS_ERROR("localizer: /initialpose ignored: no odometry yet");
+      ROS_ERROR_NAMED(kLog, "/initialpose ignored: no odometry yet");
       return;
     }
-    localizer_.seed(pose, *odom, msg.header.stamp.isZero() ? ros::Time::now().toSec() : msg.header.stamp.toSec());
-    ROS_INFO("localizer: reseeded at (%.3f, %.3f, %.1f deg) from /initialpose", pose.x, pose.y,
+    seeded_ = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
+    localizer_.seed(pose, *odom, seeded_.toSec());
+    ROS_INFO_NAMED(kLog, "reseeded at (%.3f, %.3f, %.1f deg) from /initialpose", pose.x, pose.y,
              pose.theta * 180.0 / M_PI);
   }
 
@@ -177,11 +139,14 @@ class LocalizerNode {
     try {
       mount = toPose2D(tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id, stamp).transform);
     } catch (const tf2::TransformException& e) {
-      ROS_WARN_THROTTLE(5.0, "localizer: no %s -> %s: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
+      ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
                         e.what());
       return;
     }
-    if (!localizer_.seeded() && initial_pose_) localizer_.seed(*initial_pose_, *odom, stamp.toSec());
+    if (!localizer_.seeded() && initial_pose_) {
+      seeded_ = stamp;
+      localizer_.seed(*initial_pose_, *odom, stamp.toSec());
+    }
 
     RangeScan scan;
     scan.angle_min = msg->angle_min;
@@ -193,7 +158,7 @@ class LocalizerNode {
     try {
       u = localizer_.update(stamp.toSec(), *odom, scanPoints(scan, mount, max_beams_).points);
     } catch (const std::invalid_argument& e) {
-      ROS_ERROR_THROTTLE(5.0, "localizer: scan ignored: %s", e.what());
+      ROS_ERROR_THROTTLE_NAMED(5.0, kLog, "scan ignored: %s", e.what());
       return;
     }
     if (localizer_.seeded() && localizer_.hasMap()) publishEstimate(stamp);
@@ -234,11 +199,12 @@ class LocalizerNode {
     s.returns = static_cast<uint32_t>(u.returns);
     s.constraint = static_cast<float>(u.constraint);
     s.time_since_match = static_cast<float>(u.time_since_match);
+    s.seeded = seeded_;
     s.searched = u.searched;
     s.cpu_ms = static_cast<float>(cpu_ms);
     s.message = u.message;
     if (u.state != last_state_)
-      ROS_INFO("localizer: %s: %s", toString(u.state), u.message.c_str());
+      ROS_INFO_NAMED(kLog, "%s: %s", toString(u.state), u.message.c_str());
     last_state_ = u.state;
     status_pub_.publish(s);
   }
@@ -248,6 +214,7 @@ class LocalizerNode {
   ros::Duration transform_tolerance_;
   int max_beams_ = 360;
   std::optional<Pose2D> initial_pose_;
+  ros::Time seeded_;
   std::vector<double> cpu_ms_;
   std::optional<LocalizationState> last_state_;
 
@@ -269,8 +236,8 @@ int main(int argc, char** argv) {
   try {
     tb3_fsr::LocalizerNode node(nh, pnh);
     ros::spin();
-  } catch (const std::exception& e) {  // ParamError, or an invalid core parameter
-    ROS_FATAL("localizer: %s", e.what());
+  } catch (const tb3_fsr::ParamError& e) {
+    ROS_FATAL_NAMED(tb3_fsr::kLog, "invalid parameter: %s", e.what());
     return 1;
   }
   return 0;

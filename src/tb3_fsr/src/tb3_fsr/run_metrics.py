@@ -76,8 +76,8 @@ def _max_or_none(values):
 
 
 def localization_errors(rec):
-    """(position errors m, heading errors rad) of every /localization/pose against the ground truth at its stamp
-    (interpolated between the truth's samples), or None without both."""
+    """(stamps s, position errors m, heading errors rad) of every /localization/pose against the ground truth at
+    its stamp (interpolated between the truth's samples), or None without both."""
     loc, gt = rec.localization, rec.ground_truth
     if not len(loc) or len(gt) < 2:
         return None
@@ -89,7 +89,20 @@ def localization_errors(rec):
     theta = np.interp(t, gt[:, 0], np.unwrap(gt[:, 3]))
     position = np.hypot(loc[inside, 1] - x, loc[inside, 2] - y)
     heading = np.abs(np.angle(np.exp(1j * (loc[inside, 3] - theta))))
-    return position, heading
+    return t, position, heading
+
+
+def convergence_time(errors, position_tol=0.02, heading_tol=math.radians(1.0), hold=1.0):
+    """Seconds from the first estimate to the first one from which the errors (localization_errors) stay within
+    the tolerances for `hold` seconds (or to the end); None when that never happens."""
+    t, position, heading = errors
+    ok = (position <= position_tol) & (heading <= heading_tol)
+    for i in np.nonzero(ok)[0]:
+        bad = np.nonzero(~ok[i:])[0]
+        end = t[i + bad[0] - 1] if len(bad) else t[-1]
+        if len(bad) == 0 or end - t[i] >= hold:
+            return float(t[i] - t[0])
+    return None
 
 
 def _rms(values):
@@ -137,10 +150,12 @@ def compute_metrics(rec, burger, wall_time_s=None):
         and np.all(burger.wheel_rim_speed(v, w) <= burger.max_wheel_rim + 1e-9)) if len(v) else None
 
     errors = localization_errors(rec)
-    m["localization_rms_m"] = _rms(errors[0]) if errors else None
-    m["localization_max_m"] = float(np.max(errors[0])) if errors else None
-    m["localization_rms_rad"] = _rms(errors[1]) if errors else None
-    m["localization_max_rad"] = float(np.max(errors[1])) if errors else None
+    m["localization_rms_m"] = _rms(errors[1]) if errors else None
+    m["localization_max_m"] = float(np.max(errors[1])) if errors else None
+    m["localization_rms_rad"] = _rms(errors[2]) if errors else None
+    m["localization_max_rad"] = float(np.max(errors[2])) if errors else None
+    # From the first estimate to within 2 cm and 1 degree for a second (an initial pose that was off).
+    m["localization_converged_s"] = convergence_time(errors) if errors else None
     cpu = [s.cpu_ms for _, s in rec.localization_status]
     m["localization_cpu_ms"] = float(np.median(cpu)) if cpu else None  # median per scan
     m["localization_lost"] = sum(1 for _, s in rec.localization_status if s.state == LOST) \

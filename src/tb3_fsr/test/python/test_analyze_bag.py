@@ -87,7 +87,7 @@ def drive(controller):
 
 def write_bag(path, controller="posture", ground_truth=True, collision_at=None, localization=False):
     """Records one synthetic run; returns the facts the analysis must recover. With `localization`, a
-    /localization/pose on every scan, alternately 1 and 2 cm beside the truth and 0.01 rad off, and its status."""
+    /localization/pose on every scan, alternately 1 and 1.5 cm beside the truth and 0.01 rad off, and its status."""
     facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
@@ -135,7 +135,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                 bag.write("/scan", LaserScan(ranges=[1.0] * 360), stamp(t))
                 if localization:
                     from geometry_msgs.msg import PoseWithCovarianceStamped
-                    side = 0.01 if (k // 20) % 2 == 0 else 0.02
+                    side = 0.01 if (k // 20) % 2 == 0 else 0.015
                     lp = PoseWithCovarianceStamped()
                     lp.header.stamp, lp.header.frame_id = stamp(t), "map"
                     lp.pose.pose.position.x = x - side * math.sin(th)
@@ -232,7 +232,7 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
 
 
 LOCALIZATION_KEYS = ("localization_rms_m", "localization_max_m", "localization_rms_rad", "localization_max_rad",
-                     "localization_cpu_ms", "localization_lost")
+                     "localization_converged_s", "localization_cpu_ms", "localization_lost")
 
 
 def test_localized_run_scores_the_estimate_against_the_truth(tmp_path):
@@ -243,13 +243,25 @@ def test_localized_run_scores_the_estimate_against_the_truth(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "loc rms mm" in r.stdout
     m = load(out)
-    # Half the scans 1 cm off, half 2 cm (up to one odd scan): rms sqrt((1 + 4) / 2) cm.
-    assert m["localization_rms_m"] == pytest.approx(math.sqrt(2.5) * 0.01, rel=0.02)
-    assert m["localization_max_m"] == pytest.approx(0.02, abs=1e-9)
+    # Half the scans 1 cm off, half 1.5 cm (up to one odd scan): rms sqrt((1 + 2.25) / 2) cm.
+    assert m["localization_rms_m"] == pytest.approx(math.sqrt(1.625) * 0.01, rel=0.02)
+    assert m["localization_max_m"] == pytest.approx(0.015, abs=1e-9)
     assert m["localization_rms_rad"] == pytest.approx(0.01, abs=1e-9)
     assert m["localization_max_rad"] == pytest.approx(0.01, abs=1e-9)
     assert m["localization_cpu_ms"] == pytest.approx(0.5)  # the median: two scans in three take 0.5 ms
     assert m["localization_lost"] == 1
+    assert m["localization_converged_s"] == 0.0  # within 2 cm from the start
+
+
+def test_convergence_time_needs_the_error_to_stay_small():
+    from tb3_fsr.run_metrics import convergence_time
+    t = np.arange(0.0, 5.0, 0.2)
+    position = np.where(t < 1.0, 0.3, 0.01)
+    position[(t > 1.9) & (t < 2.1)] = 0.05   # one bad scan at 2.0 s: the hold restarts after it
+    heading = np.full_like(t, 0.001)
+    assert convergence_time((t, position, heading)) == pytest.approx(2.2)
+    assert convergence_time((t, position, np.full_like(t, 0.1))) is None  # heading never within 1 degree
+    assert convergence_time((t, np.full_like(t, 0.01), heading)) == 0.0
 
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):

@@ -87,10 +87,10 @@ Sim2dNode::Sim2dNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (publish_clock_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   cmd_sub_ = nh.subscribe("cmd_vel", 10, &Sim2dNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   // A localizer takes /initialpose as an estimate of the pose: then it must not move the robot.
-  if (param(pnh, "teleport_on_initialpose", true))
+  if (tb3_fsr::boolParam(pnh, "teleport_on_initialpose", true))
     initial_pose_sub_ = nh.subscribe("initialpose", 2, &Sim2dNode::onInitialPose, this);
   else
-    ROS_INFO("sim2d: teleport_on_initialpose is false: /initialpose does not move the robot");
+    ROS_INFO_NAMED(kLog, "teleport_on_initialpose is false: /initialpose does not move the robot");
   reset_srv_ = nh.advertiseService("sim/reset", &Sim2dNode::onReset, this);
 
   world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world", 1, true);
