@@ -91,7 +91,7 @@ class LocalizerNode {
                 localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
       return;
     }
-    ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d occupied cells", msg.info.width, msg.info.height,
+    ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d surface cells", msg.info.width, msg.info.height,
              msg.info.resolution, localizer_.field().surfaceCells());
   }
 

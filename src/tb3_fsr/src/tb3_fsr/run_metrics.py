@@ -75,13 +75,19 @@ def _max_or_none(values):
     return float(np.max(values)) if len(values) else None
 
 
+MAX_TRUTH_GAP = 0.05  # s: a recorder that fell behind dropped samples; no error is made up across the gap
+
+
 def localization_errors(rec):
     """(stamps s, position errors m, heading errors rad) of every /localization/pose against the ground truth at
-    its stamp (interpolated between the truth's samples), or None without both."""
+    its stamp, interpolated between the two truth samples around it when they are at most MAX_TRUTH_GAP apart
+    (other estimates are left out), or None without any."""
     loc, gt = rec.localization, rec.ground_truth
     if not len(loc) or len(gt) < 2:
         return None
-    inside = (loc[:, 0] >= gt[0, 0]) & (loc[:, 0] <= gt[-1, 0])
+    after = np.clip(np.searchsorted(gt[:, 0], loc[:, 0]), 1, len(gt) - 1)
+    inside = (loc[:, 0] >= gt[0, 0]) & (loc[:, 0] <= gt[-1, 0]) & \
+        (gt[after, 0] - gt[after - 1, 0] <= MAX_TRUTH_GAP)
     if not np.any(inside):
         return None
     t = loc[inside, 0]

@@ -3,7 +3,8 @@
 // data through either method: the scan matcher the localizer node runs, or amcl's particle filter.
 //   localize_bag BAG MAP.yaml [--method matcher|particle_filter] [--surface-depth D] [--offset DX DY DYAW]
 //                [--initial X Y YAW] [--particles N] [--seed N] [--csv FILE]
-// The estimate starts at --initial, else at the first ground-truth pose moved by --offset (map frame).
+// The estimate starts at --initial, else at the first ground-truth pose moved by --offset (map frame). Scans
+// without odometry (or truth) at their stamp, where the recorder dropped messages, are skipped (not scored).
 // Prints one line:
 //   localize_bag: METHOD: N scans, rms P m, max P m, rms H rad, max H rad, final P m H rad, converged S s,
 //   cpu C ms median, states OK/DEGRADED/LOST
@@ -51,7 +52,10 @@ struct Stamped {
   Pose2D pose;
 };
 
-// The pose at t, interpolated between the samples around it (nothing outside them).
+// A recorder that fell behind dropped samples: no pose is made up across a longer gap.
+constexpr double kMaxGap = 0.05;  // s
+
+// The pose at t, interpolated between the samples around it (nothing outside them or across a gap).
 std::optional<Pose2D> at(const std::vector<Stamped>& samples, double t) {
   const auto after = std::lower_bound(samples.begin(), samples.end(), t,
                                       [](const Stamped& s, double v) { return s.t < v; });
@@ -59,6 +63,7 @@ std::optional<Pose2D> at(const std::vector<Stamped>& samples, double t) {
   if (after->t == t) return after->pose;
   if (after == samples.begin()) return std::nullopt;
   const Stamped& a = *(after - 1);
+  if (after->t - a.t > kMaxGap) return std::nullopt;
   const double f = (t - a.t) / (after->t - a.t);
   const Pose2D& p = a.pose;
   const Pose2D& q = after->pose;

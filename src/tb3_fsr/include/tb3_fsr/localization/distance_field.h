@@ -11,7 +11,11 @@
 namespace tb3_fsr {
 
 struct DistanceFieldParams {
-  int occupied_threshold = 50;  // cells >= this are surfaces (unknown and free are not)
+  int occupied_threshold = 50;  // cells >= this are obstacles
+  // Unknown cells count as obstacles too, so that the surface is the edge of the known free space: in a map
+  // built from scans that is where the laser stopped (a shelf face seen at a grazing angle is a few occupied
+  // cells in a row of unknown ones), and a bitmap world's rays stop at unknown cells.
+  bool unknown_is_obstacle = true;
   // Where the surface lies inside a surface cell, as a fraction of a cell from its free face: 0.5 (the
   // centre) for maps built from scans, whose occupied cells hold the returns; 0 for a world drawn from the
   // map itself, whose rays stop at the cell's face.
@@ -37,7 +41,7 @@ class DistanceField {
   bool empty() const { return width_ == 0; }
   double resolution() const { return resolution_; }
   double maxDistance() const { return max_distance_; }
-  int surfaceCells() const { return surface_cells_; }
+  int surfaceCells() const { return surface_cells_; }  // obstacle cells that touch a non-obstacle cell
 
   // Bilinear interpolation between cell centres; outside the grid: max_distance and a zero gradient.
   FieldSample sample(double x, double y) const;

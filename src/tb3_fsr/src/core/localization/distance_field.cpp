@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -36,14 +37,13 @@ DistanceField::DistanceField(const OccupancyGrid& grid, const DistanceFieldParam
   // Row y of the grid is row y of the images: the transforms do not care which way is up.
   cv::Mat outside(height_, width_, CV_8U), inside(height_, width_, CV_8U);
   const size_t n = grid.data.size();
-  surface_cells_ = 0;
   for (size_t i = 0; i < n; ++i) {
-    const bool occupied = grid.data[i] >= params.occupied_threshold;
-    surface_cells_ += occupied ? 1 : 0;
-    outside.data[i] = occupied ? 0 : 255;
-    inside.data[i] = occupied ? 255 : 0;
+    const int8_t v = grid.data[i];
+    const bool obstacle = v >= params.occupied_threshold || (v < 0 && params.unknown_is_obstacle);
+    outside.data[i] = obstacle ? 0 : 255;
+    inside.data[i] = obstacle ? 255 : 0;
   }
-  // Cell-centre distances (in cells) to the nearest occupied cell, and from occupied cells to the nearest
+  // Cell-centre distances (in cells) to the nearest obstacle cell, and from obstacle cells to the nearest
   // other one: the surface lies half a cell from a centre at the face, surface_depth further in.
   cv::Mat to_surface, to_free;
   cv::distanceTransform(outside, to_surface, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
@@ -51,7 +51,9 @@ DistanceField::DistanceField(const OccupancyGrid& grid, const DistanceFieldParam
   const float* out = to_surface.ptr<float>(0);
   const float* in = to_free.ptr<float>(0);
   values_.resize(n);
+  surface_cells_ = 0;
   for (size_t i = 0; i < n; ++i) {
+    surface_cells_ += inside.data[i] && in[i] <= 1.0f ? 1 : 0;
     const double cells = (inside.data[i] ? -(in[i] - 0.5) : (out[i] - 0.5)) + params.surface_depth;
     values_[i] = static_cast<float>(std::clamp(cells * resolution_, -max_distance_, max_distance_));
   }
