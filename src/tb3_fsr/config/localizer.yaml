@@ -8,7 +8,8 @@ transform_tolerance: 0.1  # s, map -> odom is stamped this far past its scan (am
 max_beams: 360            # returns matched per scan (evenly thinned); the LDS-01 has 360
 
 field:                    # signed distance field of the static map
-  occupied_threshold: 50  # cells >= this (0..100) are surfaces
+  occupied_threshold: 50  # cells >= this (0..100) are obstacles
+  unknown_is_obstacle: true  # the surface is the edge of the known free space (where the laser stopped)
   surface_depth: 0.5      # surface inside its cells, fraction of a cell: 0.5 for maps built from scans
   max_distance: 1.0       # m, distances are clamped here
 matcher:                  # Levenberg-Marquardt scan-to-map optimiser

@@ -51,6 +51,24 @@ TEST(DistanceField, RenderedMapsHaveTheSurfaceAtTheCellFaces) {
   EXPECT_GT(field.sample(-0.04, 0.0).dx, 0.0);                // still pointing out of the obstacle
 }
 
+TEST(DistanceField, UnknownSpaceBeyondTheFreeSpaceIsObstacle) {
+  // A shelf the mapper saw at a grazing angle: unknown cells with a single occupied one, at x >= 0.275.
+  OccupancyGrid g(21, 21, 0.05, Pose2D{-0.525, -0.525, 0.0}, OccupancyGrid::kFree);
+  for (int y = 0; y < 21; ++y)
+    for (int x = 16; x < 21; ++x) g.at({x, y}) = OccupancyGrid::kUnknown;
+  g.at({16, 2}) = OccupancyGrid::kOccupied;
+  const DistanceField field(g);
+  // Along the whole face, not only next to the occupied cell: the nearest obstacle is the unknown column.
+  EXPECT_NEAR(field.sample(0.2, 0.3).value, 0.1, 1e-6);
+  EXPECT_NEAR(field.sample(0.2, -0.4).value, 0.1, 1e-6);
+  EXPECT_EQ(field.surfaceCells(), 21);  // the face column; the cells behind it touch no free cell
+  DistanceFieldParams occupied_only;
+  occupied_only.unknown_is_obstacle = false;
+  const DistanceField sparse(g, occupied_only);
+  EXPECT_NEAR(sparse.sample(0.2, 0.3).value, std::hypot(0.1, 0.7), 1e-6);
+  EXPECT_EQ(sparse.surfaceCells(), 1);
+}
+
 TEST(DistanceField, ValuesAreClampedAndOutsideIsFar) {
   DistanceFieldParams params;
   params.max_distance = 0.2;

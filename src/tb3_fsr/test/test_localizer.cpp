@@ -240,6 +240,7 @@ TEST(Localizer, DefaultsMatchTheNodesYaml) {
   const YAML::Node y = YAML::LoadFile(std::string(TB3_FSR_CONFIG_DIR) + "/localizer.yaml");
   const LocalizerParams p;
   EXPECT_EQ(y["field"]["occupied_threshold"].as<int>(), p.field.occupied_threshold);
+  EXPECT_EQ(y["field"]["unknown_is_obstacle"].as<bool>(), p.field.unknown_is_obstacle);
   EXPECT_DOUBLE_EQ(y["field"]["surface_depth"].as<double>(), p.field.surface_depth);
   EXPECT_DOUBLE_EQ(y["field"]["max_distance"].as<double>(), p.field.max_distance);
   EXPECT_EQ(y["matcher"]["max_iterations"].as<int>(), p.matcher.max_iterations);

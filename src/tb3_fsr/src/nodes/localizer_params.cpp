@@ -9,6 +9,7 @@ namespace tb3_fsr {
 LocalizerParams loadLocalizerParams(const ros::NodeHandle& pnh) {
   LocalizerParams p;
   p.field.occupied_threshold = positiveIntParam(pnh, "field/occupied_threshold", p.field.occupied_threshold);
+  p.field.unknown_is_obstacle = boolParam(pnh, "field/unknown_is_obstacle", p.field.unknown_is_obstacle);
   p.field.surface_depth = nonNegativeParam(pnh, "field/surface_depth", p.field.surface_depth);
   p.field.max_distance = positiveParam(pnh, "field/max_distance", p.field.max_distance);
   ScanMatcherParams& m = p.matcher;
