@@ -1,12 +1,13 @@
 <launch>
-  <!-- Map server, planner and one controller: everything but the robot. On a real TurtleBot3 start its own
+  <!-- Map server, planner, navigator and one controller: everything but the robot. On a real TurtleBot3 start its own
        bringup (it publishes /scan, /odom, odom->base_footprint and listens on /cmd_vel), then
          roslaunch launch/navigation.launch map_file:=/abs/path/map.yaml controller:=iofl rviz:=true
-       give the start with RViz's "2D Pose Estimate" and the goal with "2D Nav Goal". map->odom has exactly one
-       publisher, chosen by `localizer`: scan (the localizer matches /scan against the map, seeded by initial_*
-       and every /initialpose), initialpose (map_odom_publisher: /initialpose plus odometry, no correction),
-       none (another node owns it, e.g. the simulator). demo.launch includes this file with the simulator in
-       place of the robot. -->
+       give the start with RViz's "2D Pose Estimate" and the goal with "2D Nav Goal" (/move_base_simple/goal), or
+       send goals to the move_base action (actionlib). map->odom has exactly one publisher, chosen by
+       `localizer`: scan (the localizer matches /scan against the map, seeded by initial_* and every
+       /initialpose), initialpose (map_odom_publisher: /initialpose plus odometry, no correction), none (another
+       node owns it, e.g. the simulator). demo.launch includes this file with the simulator in place of the
+       robot. -->
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
@@ -28,11 +29,15 @@
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
+  <!-- The move_base action: owns each goal, plans it with the planner, hands the plan to the controller. -->
+  <include file="$(find tb3_fsr)/launch/navigator.launch"/>
+
   <!-- An unknown controller name stops the launch with a KeyError naming it. -->
   <include file="$(find tb3_fsr)/launch/controller.launch">
     <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
     <arg name="profile" value="$(arg profile)"/>
     <arg name="output" value="log"/>
+    <arg name="navigator" value="true"/>
   </include>
 
   <node if="$(eval localizer_node == 'localizer')" pkg="tb3_fsr" type="localizer" name="localizer" required="true">

@@ -22,6 +22,8 @@ if(CATKIN_ENABLE_TESTING)
   # Missions through the demo's launch file: simulator, map server, planner, controller.
   add_rostest(test/mission_posture.test)
   add_rostest(test/mission_iofl.test)
+  # The move_base action: the README's example, refusals, cancel, preemption, localization lost, RViz goals.
+  add_rostest(test/navigator.test)
   # The localizer: a mission with the simulator's noise on, convergence from wrong initial poses.
   add_rostest(test/mission_localized.test)
   add_rostest(test/localization.test)

@@ -1,4 +1,5 @@
-# State of the localizer after each scan (published on /localization/status).
+# State of the localizer after each scan (published on /localization/status). The navigator aborts its goal
+# with "localization lost" on LOST (which already means no accepted match for lost_timeout).
 uint8 OK=0        # the scan matched the map and constrains every direction
 uint8 DEGRADED=1  # the scan did not match, or left a direction to odometry (a corridor, too few returns)
 uint8 LOST=2      # no accepted match for lost_timeout, no initial pose or no map: do not trust the pose

@@ -8,6 +8,11 @@
 
 namespace tb3_fsr {
 
+// The /plan rule: the plan through the route's sparse vertices. Pose 0 is the start with start_yaw, every
+// intermediate pose carries the yaw of the segment arriving at it (the robot arrives heading that way and
+// turns on the spot towards the next), the last the goal yaw; yaws normalised to (-pi, pi]. Empty for no vertex.
+std::vector<Pose2D> planPoses(const std::vector<Point2D>& vertices, double start_yaw, double goal_yaw);
+
 // The poses a controller drives to: every pose but the start (pose 0), or the only pose of a one-pose plan.
 std::vector<Pose2D> planTargets(const std::vector<Pose2D>& plan);
 
@@ -18,6 +23,9 @@ double polylineLength(const std::vector<Point2D>& polyline);
 
 // Distance from p to the nearest point of the polyline (to the point itself for a single vertex).
 double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
+
+// Length along the polyline from its point nearest to p to its end: what is left to drive.
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
 
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;
