@@ -27,4 +27,5 @@ if(CATKIN_ENABLE_TESTING)
   # The localizer: a mission with the simulator's noise on, convergence from wrong initial poses.
   add_rostest(test/mission_localized.test)
   add_rostest(test/localization.test)
+  add_rostest(test/localization_lost.test)
 endif()
