@@ -52,7 +52,7 @@ class LocalizerNode {
     map_frame_ = stringParam(pnh, "map_frame", "map");
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
     base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
-    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.1));
+    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.3));
     max_beams_ = positiveIntParam(pnh, "max_beams", 360);
     initial_pose_ = loadInitialPose(pnh);
 

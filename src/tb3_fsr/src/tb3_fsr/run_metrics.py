@@ -188,8 +188,10 @@ def compute_metrics(rec, burger, wall_time_s=None):
     m["localization_converged_s"] = convergence_time(errors) if errors else None
     cpu = [s.cpu_ms for _, s in rec.localization_status]
     m["localization_cpu_ms"] = float(np.median(cpu)) if cpu else None  # median per scan
-    m["localization_lost"] = sum(1 for _, s in rec.localization_status if s.state == LOST) \
-        if rec.localization_status else None  # scans reported LOST
+    # Scans reported LOST once the localizer had matched (before the map and the first scan it is LOST too).
+    states = [s.state for _, s in rec.localization_status]
+    first = next((i for i, state in enumerate(states) if state != LOST), len(states))
+    m["localization_lost"] = sum(1 for state in states[first:] if state == LOST) if states else None
 
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None

@@ -175,7 +175,8 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                     lp.pose.pose.position.y = y + side * math.cos(th)
                     lp.pose.pose.orientation = quat(th + 0.01)
                     bag.write("/localization/pose", lp, stamp(t))
-                    ls = msg.LocalizationStatus(state=msg.LocalizationStatus.LOST if k == 0 else
+                    # LOST on the first scan (no map yet: not counted) and on the fifth.
+                    ls = msg.LocalizationStatus(state=msg.LocalizationStatus.LOST if k in (0, 80) else
                                                 msg.LocalizationStatus.OK, cpu_ms=2.0 if (k // 20) % 3 == 0 else 0.5)
                     ls.header = lp.header
                     bag.write("/localization/status", ls, stamp(t))
