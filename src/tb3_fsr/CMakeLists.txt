@@ -26,8 +26,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_obstacles tb3_fsr_control tb3_fsr_navigation tb3_fsr_tools
-            tb3_fsr_ros
+  LIBRARIES tb3_fsr_common tb3_fsr_planning tb3_fsr_ompl tb3_fsr_obstacles tb3_fsr_control tb3_fsr_navigation
+    tb3_fsr_localization tb3_fsr_tools tb3_fsr_ros
   CATKIN_DEPENDS ${TB3_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3
 )
@@ -66,12 +66,13 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- Areas of the package, one file each (libraries, nodes, tools and their tests), in dependency order:
 # control's benchmark drives routes that planning makes; tools/ (benchmark helpers) needs both; obstacles
-# marks planning's costmap; navigation hands planning's plans to control.
+# marks planning's costmap; navigation hands planning's plans to control; localization needs only common/.
 include(cmake/planning.cmake)
 include(cmake/obstacles.cmake)
 include(cmake/control.cmake)
 include(cmake/navigation.cmake)
 include(cmake/tools.cmake)
+include(cmake/localization.cmake)
 include(cmake/mapping.cmake)
 include(cmake/mission.cmake)
 

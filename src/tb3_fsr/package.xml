@@ -30,13 +30,14 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>move_base_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
   <depend>ompl</depend>
 
   <exec_depend>rospy</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>topic_tools</depend>
   <exec_depend>python3-numpy</exec_depend>

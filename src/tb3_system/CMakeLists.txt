@@ -33,4 +33,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/obstacle_doorway.test)
   # The move_base action: the README's example, refusals, cancel, preemption, localization lost, RViz goals.
   add_rostest(test/navigator.test)
+  # The localizer: a mission with the simulator's noise on, convergence from wrong initial poses.
+  add_rostest(test/mission_localized.test)
+  add_rostest(test/localization.test)
+  add_rostest(test/localization_lost.test)
 endif()

@@ -14,6 +14,7 @@
   <arg name="seed" default="1"/>               <!-- laser and odometry noise, movers' random phases -->
   <arg name="random_movers" default="false"/>  <!-- each mover starts at a seeded random point of its route -->
   <arg name="publish_map_odom" default="true"/>
+  <arg name="teleport_on_initialpose" default="true"/>  <!-- false while a localizer owns /initialpose -->
   <arg name="required" default="true"/>
 
   <node pkg="tb3_sim2d" type="sim2d" name="sim2d" output="screen" required="$(arg required)">
@@ -24,6 +25,7 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <rosparam param="lockstep_nodes" subst_value="true">$(arg lockstep_nodes)</rosparam>
     <param name="publish_map_odom" value="$(arg publish_map_odom)"/>
+    <param name="teleport_on_initialpose" value="$(arg teleport_on_initialpose)"/>
     <param name="laser/seed" value="$(arg seed)"/>
     <param name="odom_noise/seed" value="$(arg seed)"/>
     <param name="movers/seed" value="$(arg seed)"/>

@@ -3,8 +3,9 @@
 A run is the last goal of the bag's /navigator/status and the plan the navigator drove it with (matched by
 goal id and plan stamp); in a bag without the navigator, the last plan. Fields that need a topic the bag
 lacks (ground truth and /collision on a real robot, the controller's status before a controller ran, the
-navigator's result) are None, written as null. A goal replanned round obstacles the map does not have is timed
-from its first plan; lower_bound_driven_s bounds the time for the path the robot really drove (ground truth)."""
+navigator's result, /localization/pose without a localizer) are None, written as null. A goal replanned round
+obstacles the map does not have is timed from its first plan; lower_bound_driven_s bounds the time for the path
+the robot really drove (ground truth)."""
 import math
 
 import numpy as np
@@ -18,6 +19,7 @@ IDLE = 0
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
 SAFETY_STOPPED = 2  # tb3_fsr/SafetyStatus
 RESULTS = {3: "SUCCEEDED", 4: "ABORTED", 5: "PREEMPTED"}  # tb3_fsr/NavigatorStatus end states
+LOST = 2           # tb3_fsr/LocalizationStatus
 
 
 def _stamp_key(stamp):
@@ -165,6 +167,44 @@ def max_rates(rows):
         return None, None
     rates = np.abs(np.diff(rows[:, 1:], axis=0))[keep] / dt[keep, None]
     return float(rates[:, 0].max()), float(rates[:, 1].max())
+MAX_TRUTH_GAP = 0.05  # s: a recorder that fell behind dropped samples; no error is made up across the gap
+
+
+def localization_errors(rec):
+    """(stamps s, position errors m, heading errors rad) of every /localization/pose against the ground truth at
+    its stamp, interpolated between the two truth samples around it when they are at most MAX_TRUTH_GAP apart
+    (other estimates are left out), or None without any."""
+    loc, gt = rec.localization, rec.ground_truth
+    if not len(loc) or len(gt) < 2:
+        return None
+    after = np.clip(np.searchsorted(gt[:, 0], loc[:, 0]), 1, len(gt) - 1)
+    inside = (loc[:, 0] >= gt[0, 0]) & (loc[:, 0] <= gt[-1, 0]) & \
+        (gt[after, 0] - gt[after - 1, 0] <= MAX_TRUTH_GAP)
+    if not np.any(inside):
+        return None
+    t = loc[inside, 0]
+    x, y = np.interp(t, gt[:, 0], gt[:, 1]), np.interp(t, gt[:, 0], gt[:, 2])
+    theta = np.interp(t, gt[:, 0], np.unwrap(gt[:, 3]))
+    position = np.hypot(loc[inside, 1] - x, loc[inside, 2] - y)
+    heading = np.abs(np.angle(np.exp(1j * (loc[inside, 3] - theta))))
+    return t, position, heading
+
+
+def convergence_time(errors, position_tol=0.02, heading_tol=math.radians(1.0), hold=1.0):
+    """Seconds from the first estimate to the first one from which the errors (localization_errors) stay within
+    the tolerances for `hold` seconds (or to the end); None when that never happens."""
+    t, position, heading = errors
+    ok = (position <= position_tol) & (heading <= heading_tol)
+    for i in np.nonzero(ok)[0]:
+        bad = np.nonzero(~ok[i:])[0]
+        end = t[i + bad[0] - 1] if len(bad) else t[-1]
+        if len(bad) == 0 or end - t[i] >= hold:
+            return float(t[i] - t[0])
+    return None
+
+
+def _rms(values):
+    return float(np.sqrt(np.mean(np.square(values))))
 
 
 def compute_metrics(rec, burger, wall_time_s=None):
@@ -214,6 +254,19 @@ def compute_metrics(rec, burger, wall_time_s=None):
     cmd = np.array([(t, r.command.linear.x, r.command.angular.z) for t, r in rec.reference],
                    dtype=float).reshape(-1, 3)
     m["max_linear_accel_cmd"], m["max_angular_accel_cmd"] = max_rates(cmd)
+    errors = localization_errors(rec)
+    m["localization_rms_m"] = _rms(errors[1]) if errors else None
+    m["localization_max_m"] = float(np.max(errors[1])) if errors else None
+    m["localization_rms_rad"] = _rms(errors[2]) if errors else None
+    m["localization_max_rad"] = float(np.max(errors[2])) if errors else None
+    # From the first estimate to within 2 cm and 1 degree for a second (an initial pose that was off).
+    m["localization_converged_s"] = convergence_time(errors) if errors else None
+    cpu = [s.cpu_ms for _, s in rec.localization_status]
+    m["localization_cpu_ms"] = float(np.median(cpu)) if cpu else None  # median per scan
+    # Scans reported LOST once the localizer had matched (before the map and the first scan it is LOST too).
+    states = [s.state for _, s in rec.localization_status]
+    first = next((i for i, state in enumerate(states) if state != LOST), len(states))
+    m["localization_lost"] = sum(1 for state in states[first:] if state == LOST) if states else None
 
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
@@ -233,14 +286,16 @@ SUMMARY = (("controller", "controller", "%s"), ("goal_reached", "goal", "%s"), (
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
            ("max_wheel_speed", "wheel max", "%.4f"), ("max_linear_accel", "acc max", "%.2f"),
            ("max_angular_accel", "ang.acc max", "%.2f"), ("collisions", "coll.", "%d"),
-           ("replans", "repl.", "%d"), ("min_clearance_m", "clear m", "%.3f"), ("wall_time_s", "wall s", "%.1f"))
+           ("replans", "repl.", "%d"), ("min_clearance_m", "clear m", "%.3f"),
+           ("localization_rms_m", "loc rms mm", None), ("localization_max_m", "loc max mm", None),
+           ("wall_time_s", "wall s", "%.1f"))
 
 
 def _cell(m, key, fmt):
     value = m.get(key)
     if value is None:
         return "-"
-    if key == "final_position_error_m":
+    if key in ("final_position_error_m", "localization_rms_m", "localization_max_m"):
         return "%.2f" % (1000.0 * value)
     if key == "final_heading_error_rad":
         return "%.3f" % math.degrees(value)
