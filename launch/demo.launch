@@ -23,6 +23,7 @@
   <arg name="goal_yaw" default="1.5708"/>
   <arg name="seed" default="1" doc="planner RNG seed and the simulator's noise seed"/>
   <arg name="noise" default="false" doc="the simulator's odometry and laser noise (config/noise.yaml)"/>
+  <arg name="random_movers" default="false" doc="the world's movers start at seeded random points of their routes"/>
   <arg name="localizer" default="$(eval 'scan' if noise else 'none')"
        doc="map->odom from: scan (the localizer), initialpose (map_odom_publisher), none (the simulator: exact)"/>
   <!-- A bitmap world drawn from the map itself stops the rays at the occupied cells' faces: tell the localizer. -->
@@ -63,6 +64,7 @@
     <arg name="lockstep_nodes" value="$(eval (['/collision_monitor'] + (['/recorder'] if record else [])) if lockstep else [])"/>
     <arg name="noise" value="$(arg noise)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="random_movers" value="$(arg random_movers)"/>
     <arg name="publish_map_odom" value="$(eval localizer == 'none')"/>
     <arg name="teleport_on_initialpose" value="$(eval localizer != 'scan')"/>
   </include>

@@ -31,5 +31,6 @@ obstacles:
   moving_persistence: 1.0      # s: the same for a moving obstacle's marks (its wake clears)
   moving_window: 1.0           # s: a return on a cell seen free this recently is a moving obstacle
   moving_clearance: 0.15       # m: cells within this of a return are not seen free (range noise, pose error)
+  moving_evidence: 3           # returns on cells seen free that make a blob of marks a moving obstacle
   static_margin: 0.15          # m: returns this close to a mapped obstacle are that obstacle (pose, map error)
   tf_wait: 0.5                 # s a scan waits for its map -> laser transform, then it is dropped

@@ -35,10 +35,31 @@ double rayDisc(const Point2D& o, double dx, double dy, const Disc& d) {
   return -b - std::sqrt(disc);
 }
 
-// 360 beams from `sensor`, against the room's wall faces (x, y = +-2.95) and the discs: the LDS-01's
+struct Box {  // axis-aligned
+  Point2D lo, hi;
+};
+
+double rayBox(const Point2D& o, double dx, double dy, const Box& b) {
+  double t0 = 0.0, t1 = kInf;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double p = axis == 0 ? o.x : o.y, d = axis == 0 ? dx : dy;
+    const double lo = axis == 0 ? b.lo.x : b.lo.y, hi = axis == 0 ? b.hi.x : b.hi.y;
+    if (std::abs(d) < 1e-12) {
+      if (p < lo || p > hi) return kInf;
+      continue;
+    }
+    double a = (lo - p) / d, c = (hi - p) / d;
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t0 : kInf;
+}
+
+// 360 beams from `sensor`, against the room's wall faces (x, y = +-2.95), the discs and the boxes: the LDS-01's
 // 0.12..3.5 m with REP 117 infinities, Gaussian noise of `noise` m.
 PlacedScan scan(double time, const Pose2D& sensor, const std::vector<Disc>& discs, double noise = 0.0,
-                std::mt19937* rng = nullptr) {
+                std::mt19937* rng = nullptr, const std::vector<Box>& boxes = {}) {
   PlacedScan s;
   s.time = time;
   s.sensor = sensor;
@@ -55,6 +76,7 @@ PlacedScan scan(double time, const Pose2D& sensor, const std::vector<Disc>& disc
     if (dy > 1e-12) r = std::min(r, (face - sensor.y) / dy);
     if (dy < -1e-12) r = std::min(r, (-face - sensor.y) / dy);
     for (const Disc& d : discs) r = std::min(r, rayDisc(position(sensor), dx, dy, d));
+    for (const Box& b : boxes) r = std::min(r, rayBox(position(sensor), dx, dy, b));
     if (r > s.range_max) r = kInf;
     else if (r < s.range_min) r = -kInf;
     else if (noise > 0.0) r = std::clamp(r + n(*rng), s.range_min, s.range_max);
@@ -124,6 +146,24 @@ TEST(ObstacleLayer, StillObstacleStaysStillUnderNoiseWhileTheRobotDrivesAtIt) {
     ASSERT_TRUE(layer.movingCells().empty()) << "scan " << k;
   }
   EXPECT_GT(markedNear(layer, box.centre, box.radius + 0.1), 8u);
+}
+
+TEST(ObstacleLayer, ABoxSeenFromAllSidesUnderPoseJitterStaysStill) {
+  // Round a 0.4 m box at 1.2 m, its faces coming into view one after the other, the pose the layer is given
+  // off by up to 2 cm and 0.5 degrees (a localizer's corrections) and 1 cm of range noise.
+  ObstacleLayer layer(room(), {});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> off(-0.02, 0.02), turn(-0.009, 0.009);
+  const Box box{{0.3, -0.2}, {0.7, 0.2}};
+  for (int k = 0; k <= 120; ++k) {
+    const double a = 2.0 * M_PI * k / 120.0;
+    const Pose2D truth{0.5 + 1.2 * std::cos(a), 1.2 * std::sin(a), a + M_PI / 2};
+    PlacedScan s = scan(0.2 * k, truth, {}, 0.01, &rng, {box});
+    s.sensor = {truth.x + off(rng), truth.y + off(rng), truth.theta + turn(rng)};
+    layer.addScan(s);
+    ASSERT_TRUE(layer.movingCells().empty()) << "scan " << k;
+  }
+  EXPECT_GT(markedNear(layer, {0.5, 0.0}, 0.4), 20u);
 }
 
 TEST(ObstacleLayer, AMoverIsMovingAndItsWakeClears) {

@@ -41,6 +41,7 @@ ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh) {
   p.moving_persistence = positiveParam(pnh, "obstacles/moving_persistence", p.moving_persistence);
   p.moving_window = nonNegativeParam(pnh, "obstacles/moving_window", p.moving_window);
   p.moving_clearance = nonNegativeParam(pnh, "obstacles/moving_clearance", p.moving_clearance);
+  p.moving_evidence = positiveIntParam(pnh, "obstacles/moving_evidence", p.moving_evidence);
   p.static_margin = nonNegativeParam(pnh, "obstacles/static_margin", p.static_margin);
   requireValid(pnh, validate(p));
   return p;

@@ -1,7 +1,7 @@
 // The obstacle layer (as costmap_2d's): laser returns mark the cells of obstacles the map does not have,
 // beams clear the cells they cross (ray tracing), and the marks form, with the static map, the grid the
-// planner's combined costmap is inflated from. A return on a cell that a beam crossed shortly before is a
-// moving obstacle; so are the recent marks joined to it. Marks nobody sees again are forgotten
+// planner's combined costmap is inflated from. Returns on cells that beams crossed shortly before are evidence of
+// motion: a blob of marks with enough of it is a moving obstacle. Marks nobody sees again are forgotten
 // after a persistence, shorter for moving obstacles, so that a mover's wake clears even where no beam reaches.
 #pragma once
 
@@ -23,6 +23,7 @@ struct ObstacleLayerParams {
   double moving_persistence = 1.0;  // s: the same for the marks of moving obstacles (their wake)
   double moving_window = 1.0;       // s: a return on a cell seen free this recently is a moving obstacle
   double moving_clearance = 0.15;   // m: cells within this of a return are not seen free (range noise, pose error)
+  int moving_evidence = 3;          // returns on cells seen free that make a blob a moving obstacle
   double static_margin = 0.10;      // m: returns this close to a mapped obstacle are that obstacle (pose error)
 };
 
@@ -83,6 +84,8 @@ class ObstacleLayer {
   std::vector<double> marked_at_;
   std::vector<double> crossed_at_;  // last time a beam saw the cell free
   std::vector<uint32_t> guard_;        // the scan that has a return next to the cell: no clearing there
+  std::vector<uint32_t> blob_scan_;    // the scan whose blob search reached the cell
+  std::vector<uint32_t> evident_;      // the scan whose return on the cell was evidence of motion
   std::vector<uint32_t> near_return_;  // the scan that has a return within moving_clearance: not seen free
   std::vector<uint32_t> touched_;      // the update that last changed the cell
   std::vector<uint8_t> was_marked_;    // the cell's mark before that update

@@ -88,7 +88,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
       if (time - since_ >= params_.blocked_wait)
         return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
-                      at(s.blockage.at));
+                      at(blocked_at_));
       return {};
     case Phase::kSettling:
       if (time - since_ >= params_.settle_time)

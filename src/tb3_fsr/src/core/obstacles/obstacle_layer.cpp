@@ -24,6 +24,7 @@ std::string validate(const ObstacleLayerParams& p) {
     return "moving_persistence must be finite and > 0";
   if (!nonNegativeFinite(p.moving_window)) return "moving_window must be finite and >= 0";
   if (!nonNegativeFinite(p.moving_clearance)) return "moving_clearance must be finite and >= 0";
+  if (p.moving_evidence < 1) return "moving_evidence must be >= 1";
   if (!nonNegativeFinite(p.static_margin)) return "static_margin must be finite and >= 0";
   return {};
 }
@@ -45,6 +46,8 @@ ObstacleLayer::ObstacleLayer(const Costmap& static_costmap, const ObstacleLayerP
   marked_at_.assign(n, kNever);
   crossed_at_.assign(n, kNever);
   guard_.assign(n, 0);
+  blob_scan_.assign(n, 0);
+  evident_.assign(n, 0);
   near_return_.assign(n, 0);
   touched_.assign(n, 0);
   was_marked_.assign(n, 0);
@@ -89,8 +92,13 @@ GridWindow ObstacleLayer::addScan(const PlacedScan& scan) {
     return combined_.worldToCell(origin.x + range * c, origin.y + range * s);
   };
   // Where each beam ends and what it hit (the mapped obstacles' returns too: they guard their neighbours).
-  std::vector<Cell> ends;
+  struct Beam {
+    Cell end;
+    double c, s;
+  };
+  std::vector<Beam> beams;
   std::vector<int> returns, hits;
+  std::vector<uint8_t> deep_free;  // per hit: the cell two cells beyond the return was seen free lately
   for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
     const double r = scan.ranges[b];
     if (std::isnan(r)) continue;
@@ -99,57 +107,82 @@ GridWindow ObstacleLayer::addScan(const PlacedScan& scan) {
     const bool no_return = r > scan.range_max;  // +inf: nothing within range
     const bool too_close = r < scan.range_min;  // -inf: an obstacle at range_min; nothing to clear
     const double at = too_close ? scan.range_min : r;
-    if (!too_close) ends.push_back(cellAt(no_return ? params_.raytrace_range : std::min(at, params_.raytrace_range), c, s));
+    if (!too_close)
+      beams.push_back({cellAt(no_return ? params_.raytrace_range : std::min(at, params_.raytrace_range), c, s), c, s});
     if (no_return) continue;
     const Cell cell = cellAt(at, c, s);
     if (!combined_.contains(cell)) continue;
     const int i = combined_.index(cell);
     returns.push_back(i);
-    if (at <= params_.obstacle_range && !near_static_[i]) hits.push_back(i);
+    if (at <= params_.obstacle_range && !near_static_[i]) {
+      hits.push_back(i);
+      const Cell deep = cellAt(at + 2.0 * combined_.resolution, c, s);
+      deep_free.push_back(combined_.contains(deep) &&
+                          scan.time - crossed_at_[combined_.index(deep)] <= params_.moving_window);
+    }
   }
   // Beams clear what they cross, except right next to a return (a beam grazing an obstacle's face crosses its
-  // cells), and see free only what lies beyond moving_clearance of every return (range noise, pose error).
+  // cells). They see free only the cells they cross near the centre (a beam through a cell's corner says nothing
+  // of a face in the cell) and beyond moving_clearance of every return (range noise, pose error).
   const int guard_cells = static_cast<int>(std::ceil(params_.moving_clearance / combined_.resolution));
   for (int i : returns) {
     stampAround(i, 1, guard_);
     stampAround(i, guard_cells, near_return_);
   }
+  const double res = combined_.resolution;
   std::vector<int> seen_free;
-  for (const Cell& end : ends) {
-    cv::LineIterator it(cv::Size(combined_.width, combined_.height), cv::Point(from.x, from.y), cv::Point(end.x, end.y), 8);
+  for (const Beam& beam : beams) {
+    cv::LineIterator it(cv::Size(combined_.width, combined_.height), cv::Point(from.x, from.y),
+                        cv::Point(beam.end.x, beam.end.y), 8);
     for (int k = 0; k + 1 < it.count; ++k, ++it) {  // the end cell holds the return
       const int i = combined_.index({it.pos().x, it.pos().y});
       if (guard_[i] == scans_) continue;
       setMark(i, kNone);
-      if (near_return_[i] != scans_) seen_free.push_back(i);
+      if (near_return_[i] == scans_) continue;
+      const Point2D centre = combined_.cellToWorld({it.pos().x, it.pos().y});
+      const double off = std::abs(beam.c * (centre.y - origin.y) - beam.s * (centre.x - origin.x));
+      if (off <= 0.25 * res) seen_free.push_back(i);
     }
   }
-  // A return on a cell seen free by an earlier scan not long ago is a moving obstacle; a mark that is moving
-  // stays so while it is seen.
-  for (int i : hits) {
-    const bool moving = state_[i] == kMoving || scan.time - crossed_at_[i] <= params_.moving_window;
+  // A return on a cell seen free by an earlier scan not long ago, the space behind it too, is evidence of motion
+  // (a face first seen under pose error has its inside never seen); a blob of recent marks with at least
+  // moving_evidence such returns (or already moving) is a moving obstacle as a whole, its first sighting too. A
+  // mark that is moving stays so while it is seen.
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    const int i = hits[k];
+    if (deep_free[k] && scan.time - crossed_at_[i] <= params_.moving_window) evident_[i] = scans_;
     marked_at_[i] = scan.time;
-    setMark(i, moving ? kMoving : kStill);
+    if (state_[i] == kNone) setMark(i, kStill);
   }
-  for (int i : seen_free) crossed_at_[i] = scan.time;
-  // A blob of recent marks with a moving cell is a moving obstacle as a whole (its first sighting too).
-  std::vector<int> queue;
-  for (int i : hits)
-    if (state_[i] == kMoving) queue.push_back(i);
   const int w = combined_.width, h = combined_.height;
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const int x = queue[q] % w, y = queue[q] / w;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        const int j = ny * w + nx;
-        if (state_[j] != kStill || scan.time - marked_at_[j] > params_.moving_persistence) continue;
-        setMark(j, kMoving);
-        queue.push_back(j);
+  std::vector<int> blob;
+  for (int start : hits) {
+    if (blob_scan_[start] == scans_) continue;
+    blob.assign(1, start);
+    blob_scan_[start] = scans_;
+    int evidence = 0;
+    bool moving = false;
+    for (std::size_t q = 0; q < blob.size(); ++q) {
+      const int i = blob[q];
+      moving = moving || state_[i] == kMoving;
+      evidence += evident_[i] == scans_ ? 1 : 0;
+      const int x = i % w, y = i / w;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int j = ny * w + nx;
+          if (state_[j] == kNone || blob_scan_[j] == scans_ || scan.time - marked_at_[j] > params_.moving_persistence)
+            continue;
+          blob_scan_[j] = scans_;
+          blob.push_back(j);
+        }
       }
     }
+    if (moving || evidence >= params_.moving_evidence)
+      for (int i : blob) setMark(i, kMoving);
   }
+  for (int i : seen_free) crossed_at_[i] = scan.time;
   forget(scan.time);
   return commit();
 }
