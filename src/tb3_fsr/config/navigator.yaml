@@ -14,6 +14,7 @@ obstacles:
   unknown_blocks: true         # as the planner's allow_unknown: false
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
+  mover_waits: 3               # waits again when there is no way round it yet, then a recovery
   max_recoveries: 3            # recoveries without a plan before the goal aborts "blocked at (x, y): ..."
   clear_radius: 1.0            # m of the obstacle layer forgotten round the robot in a recovery
   back_off_distance: 0.15      # m driven backwards in a recovery (a half turn on the spot when that is blocked)

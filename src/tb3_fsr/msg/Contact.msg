@@ -9,4 +9,5 @@ Header header
 uint8 kind           # NONE, STATIC, MOVER or BOTH
 bool static_world
 int32[] movers       # indices of the movers in contact (the world file's movers list, base files first)
-bool robot_at_rest   # the robot stood still when the contact began: whatever touches it ran into it
+bool robot_at_rest   # the robot's footprint stood still when the contact began (turning on the spot at most):
+                     # whatever touches it ran into it

@@ -62,6 +62,16 @@ TEST(BlockageHandler, AMoverIsWaitedForThenPlannedRound) {
   const BlockageAction round = h.update(6.0, blocked(true));
   EXPECT_TRUE(round.replan);
   EXPECT_NE(round.reason.find("stayed 5.0 s"), std::string::npos) << round.reason;
+  // No way round it (it stands in a passage): waiting again, mover_waits times, then a recovery.
+  for (int k = 1; k <= 3; ++k) {
+    const BlockageAction again = h.planResult(6.0 + 5.0 * (k - 1), false, "NO_PATH", blocked(true));
+    EXPECT_FALSE(again.stop || again.manoeuvre) << again.reason;
+    EXPECT_NE(again.reason.find("waiting again (" + std::to_string(k) + " of 3)"), std::string::npos) << again.reason;
+    EXPECT_EQ(h.phase(), BlockageHandler::Phase::kWaiting);
+    ASSERT_TRUE(h.update(6.0 + 5.0 * k, blocked(true)).replan);
+  }
+  EXPECT_TRUE(h.planResult(21.0, false, "NO_PATH", blocked(true)).manoeuvre);
+  EXPECT_EQ(h.recoveries(), 1);
   // A mover that walks on: the old path clears, and once the mover is off the path the robot goes on.
   BlockageHandler g;
   g.update(1.0, blocked(true));

@@ -76,6 +76,7 @@ std::string goalOrientationError(const geometry_msgs::Quaternion& q) {
 BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
   BlockageParams p;
   p.blocked_wait = nonNegativeParam(pnh, "obstacles/blocked_wait", p.blocked_wait);
+  p.mover_waits = positiveIntParam(pnh, "obstacles/mover_waits", p.mover_waits);
   p.max_recoveries = positiveIntParam(pnh, "obstacles/max_recoveries", p.max_recoveries);
   p.clear_radius = nonNegativeParam(pnh, "obstacles/clear_radius", p.clear_radius);
   p.back_off_distance = nonNegativeParam(pnh, "obstacles/back_off_distance", p.back_off_distance);

@@ -33,7 +33,7 @@ struct SimulatorConfig {
 struct Contact {
   bool static_world = false;   // the world's fixed obstacles
   std::vector<int> movers;     // indices of the movers touching it
-  bool robot_at_rest = false;  // the robot did not move in the step: whatever touches it ran into it
+  bool robot_at_rest = false;  // the footprint stood still (turning on the spot at most): whatever touches it ran into it
   bool any() const { return static_world || !movers.empty(); }
 };
 
@@ -86,7 +86,7 @@ class Simulator {
   const Scene& scene() const { return scene_; }  // the world with the movers where they stand now
 
  private:
-  // Contacts after the robot moved (or was placed); `at_rest`: it did not move.
+  // Contacts after the robot moved (or was placed); `at_rest`: its footprint did not move.
   void updateContact(bool at_rest);
 
   std::shared_ptr<const World> world_;

@@ -83,7 +83,7 @@ bool Simulator::step() {
   // Blocked: the robot stands at contact; the twist that moved it this step is the one it kept.
   twist_ = motion.blocked ? Twist2D{} : applied;
   odometry_.update(before, pose_);
-  updateContact(applied.v == 0.0 && applied.omega == 0.0);
+  updateContact(applied.v == 0.0);  // turning on the spot moves no part of the disc
   ++steps_;
   return steps_ % steps_per_scan_ == 0;
 }

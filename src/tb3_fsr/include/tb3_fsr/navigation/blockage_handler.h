@@ -4,7 +4,8 @@
 //   DRIVING ──path blocked ahead by a still obstacle──> replan from the robot's pose; the new plan replaces the
 //      │                                                 old one while the robot keeps moving
 //      ├──blocked by a moving one──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
-//      │                                  └──blocked_wait──────────> replan round it
+//      │                                  └──blocked_wait──────────> replan round it (no way round yet: wait
+//      │                                                              again, up to mover_waits times)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
 //              ──> RECOVERING: stop, clear the obstacle layer round the robot, back off (rotate in place when
 //                  the way back is blocked), let fresh scans mark what is there, replan
@@ -23,6 +24,7 @@ namespace tb3_fsr {
 
 struct BlockageParams {
   double blocked_wait = 5.0;       // s a moving obstacle in the way is waited for before planning round it
+  int mover_waits = 3;             // waits for a moving obstacle without a way round it before recovering
   int max_recoveries = 3;          // recoveries without a plan before the goal is aborted
   double clear_radius = 1.0;       // m of obstacle layer forgotten round the robot in a recovery
   double back_off_distance = 0.15; // m driven backwards in a recovery
@@ -90,12 +92,14 @@ class BlockageHandler {
 
  private:
   BlockageAction recover(double time, const std::string& why, const Situation& s);
-  BlockageAction replan(const std::string& why);
+  BlockageAction replan(const std::string& why, bool mover = false);
 
   BlockageParams params_;
   Phase phase_ = Phase::kDriving;
   double since_ = 0.0;            // start of the current wait or settling
   int replans_ = 0;
+  int waits_ = 0;                 // waits for the current moving obstacle
+  bool mover_ = false;            // the replan asked for is one round a moving obstacle
   int recoveries_ = 0;            // in all, for the goal
   int failed_recoveries_ = 0;     // since the last progress
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting

@@ -27,6 +27,7 @@ std::string seconds(double s) {
 std::string validate(const BlockageParams& p) {
   if (!(std::isfinite(p.blocked_wait) && p.blocked_wait >= 0.0)) return "blocked_wait must be finite and >= 0";
   if (p.max_recoveries < 0) return "max_recoveries must be >= 0";
+  if (p.mover_waits < 0) return "mover_waits must be >= 0";
   if (!(std::isfinite(p.clear_radius) && p.clear_radius >= 0.0)) return "clear_radius must be finite and >= 0";
   if (!(std::isfinite(p.back_off_distance) && p.back_off_distance >= 0.0))
     return "back_off_distance must be finite and >= 0";
@@ -44,12 +45,14 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
-  replans_ = recoveries_ = failed_recoveries_ = 0;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = 0;
+  mover_ = false;
   progress_mark_ = -1.0;
 }
 
-BlockageAction BlockageHandler::replan(const std::string& why) {
+BlockageAction BlockageHandler::replan(const std::string& why, bool mover) {
   phase_ = Phase::kReplanning;
+  mover_ = mover;
   BlockageAction a;
   a.replan = true;
   a.reason = why;
@@ -68,6 +71,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         if (s.moving) {
           phase_ = Phase::kWaiting;
           since_ = time;
+          waits_ = 0;
           BlockageAction a;
           a.stop = true;
           a.reason = "waiting for a moving obstacle at " + at(s.blockage.at);
@@ -88,7 +92,8 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
       if (time - since_ >= params_.blocked_wait)
         return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
-                      at(blocked_at_));
+                          at(blocked_at_),
+                      true);
       return {};
     case Phase::kSettling:
       if (time - since_ >= params_.settle_time)
@@ -105,6 +110,16 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
 
 BlockageAction BlockageHandler::planResult(double time, bool ok, const std::string& why, const Situation& s) {
   if (phase_ != Phase::kReplanning) return {};
+  if (!ok && mover_ && waits_ < params_.mover_waits) {
+    // No way round the mover (it may stand in a passage, or next to the robot): it moves on, wait again.
+    ++waits_;
+    phase_ = Phase::kWaiting;
+    since_ = time;
+    BlockageAction a;
+    a.reason = "no way round the moving obstacle yet (" + why + "): waiting again (" + std::to_string(waits_) +
+               " of " + std::to_string(params_.mover_waits) + ")";
+    return a;
+  }
   if (!ok) return recover(time, why, s);
   ++replans_;
   phase_ = Phase::kDriving;
