@@ -10,7 +10,7 @@ obstacles:
   enabled: true                # false: no path checks, no recoveries (the goal's plan is driven as it is)
   check_rate: 10.0             # Hz: the remaining plan against /costmap (+ /costmap_updates)
   look_ahead: 2.0              # m of the remaining plan checked
-  escape: 0.25                 # m: inflated cells this close to the robot do not block (plans may start there)
+  escape: 0.4                  # m: inflated cells this close to the robot do not block (plans may start there)
   unknown_blocks: true         # as the planner's allow_unknown: false
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
@@ -19,7 +19,9 @@ obstacles:
   clear_radius: 1.0            # m of the obstacle layer forgotten round the robot in a recovery
   back_off_distance: 0.15      # m driven backwards in a recovery (a half turn on the spot when that is blocked)
   back_off_speed: 0.1          # m/s
+  step_aside: 0.4              # m sideways off a mover's line when one ran into the robot (a turn, then a drive)
   rotate_speed: 1.0            # rad/s
   settle_time: 0.6             # s for fresh scans to mark what is there before replanning
   safety_stop_limit: 5.0       # s held by the collision monitor while driving counts as stuck
   progress_reset: 1.0          # m of progress that start the recovery count again
+  replan_interval: 1.0         # s: a still obstacle ahead is replanned round at most this often

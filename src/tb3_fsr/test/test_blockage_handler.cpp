@@ -29,7 +29,7 @@ Situation blocked(bool moving = false) {
 BlockageAction throughRecovery(BlockageHandler& h, double& t, const BlockageAction& start) {
   EXPECT_TRUE(start.stop && start.clear_obstacles && start.manoeuvre) << start.reason;
   EXPECT_EQ(h.phase(), BlockageHandler::Phase::kManoeuvring);
-  t += start.motion.duration;
+  t += start.motion.duration + start.motion.then_duration;
   h.manoeuvreDone(t);
   EXPECT_EQ(h.phase(), BlockageHandler::Phase::kSettling);
   EXPECT_FALSE(h.update(t + 0.3, blocked()).replan);
@@ -50,6 +50,9 @@ TEST(BlockageHandler, AStillObstacleIsPlannedRoundWithoutAStop) {
   EXPECT_FALSE(r.stop || r.replan || r.abort);
   EXPECT_EQ(h.replans(), 1);
   EXPECT_EQ(h.phase(), BlockageHandler::Phase::kDriving);
+  // Blocked again at once: not replanned in a loop, only after replan_interval.
+  EXPECT_FALSE(h.update(0.5, blocked()).replan);
+  EXPECT_TRUE(h.update(1.2, blocked()).replan);
 }
 
 TEST(BlockageHandler, AMoverIsWaitedForThenPlannedRound) {
@@ -123,6 +126,26 @@ TEST(BlockageHandler, TurnsOnTheSpotWhenTheWayBackIsBlockedAndStuckRecoversToo) 
   const BlockageAction b = g.update(6.0, held);
   EXPECT_TRUE(b.manoeuvre);
   EXPECT_NE(b.reason.find("collision monitor"), std::string::npos) << b.reason;
+}
+
+TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
+  // A mover against the robot's left (+y): waiting would never end (it stands while the robot is in its way).
+  BlockageHandler h;
+  Situation s = blocked(true);
+  s.mover_near_robot = true;
+  s.mover_at = {0.0, 0.35};
+  s.heading = 0.0;
+  s.left_free = false;
+  s.right_free = true;
+  h.update(0.0, s);
+  ASSERT_TRUE(h.update(5.0, s).replan);
+  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
+  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  EXPECT_NE(a.reason.find("stepping aside"), std::string::npos) << a.reason;
+  // Away from the mover is -y; its free side (right of that line) is -x, behind the robot: no turn, 0.4 m
+  // backwards.
+  EXPECT_NEAR(a.motion.duration, 0.0, 1e-9);
+  EXPECT_NEAR(a.motion.then.v * a.motion.then_duration, -0.4, 1e-9);
 }
 
 TEST(BlockageHandler, ProgressStartsTheCountAgain) {

@@ -81,10 +81,12 @@ BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
   p.clear_radius = nonNegativeParam(pnh, "obstacles/clear_radius", p.clear_radius);
   p.back_off_distance = nonNegativeParam(pnh, "obstacles/back_off_distance", p.back_off_distance);
   p.back_off_speed = positiveParam(pnh, "obstacles/back_off_speed", p.back_off_speed);
+  p.step_aside = nonNegativeParam(pnh, "obstacles/step_aside", p.step_aside);
   p.rotate_speed = positiveParam(pnh, "obstacles/rotate_speed", p.rotate_speed);
   p.settle_time = nonNegativeParam(pnh, "obstacles/settle_time", p.settle_time);
   p.safety_stop_limit = positiveParam(pnh, "obstacles/safety_stop_limit", p.safety_stop_limit);
   p.progress_reset = positiveParam(pnh, "obstacles/progress_reset", p.progress_reset);
+  p.replan_interval = nonNegativeParam(pnh, "obstacles/replan_interval", p.replan_interval);
   requireValid(pnh, validate(p));
   return p;
 }
@@ -276,21 +278,44 @@ class NavigatorNode {
     s.remaining = life_.distanceRemaining(s.robot);
     // Backing off: the footprint where it would end must meet no obstacle cell of the costmap.
     const double back = blockage_.params().back_off_distance;
-    const Point2D end{robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)};
-    s.can_back_off = !costmap_.empty();
-    for (int k = 0; k <= 16 && s.can_back_off; ++k) {
-      const double r = k == 16 ? 0.0 : robot_radius_, a = k * M_PI / 8.0;
-      const Cell c = costmap_.worldToCell(end.x + r * std::cos(a), end.y + r * std::sin(a));
-      s.can_back_off = costmap_.contains(c) && costmap_.at(c) >= 0 && costmap_.at(c) != Costmap::kLethalValue;
+    s.can_back_off = footprintFree({robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)});
+    // A mover right next to the robot (it ran into it): the sides off its line.
+    int near = 0;
+    for (const Point2D& m : moving_) {
+      if (distance(m, s.robot) > robot_radius_ + 0.35) continue;
+      s.mover_at.x += m.x, s.mover_at.y += m.y;
+      ++near;
+    }
+    s.heading = robot.theta;
+    if (near > 0) {
+      s.mover_near_robot = true;
+      s.mover_at = {s.mover_at.x / near, s.mover_at.y / near};
+      const double away = std::atan2(s.robot.y - s.mover_at.y, s.robot.x - s.mover_at.x);
+      const double d = blockage_.params().step_aside;
+      for (int side : {1, -1}) {
+        const double a = away + side * M_PI / 2;
+        (side > 0 ? s.left_free : s.right_free) = footprintFree({s.robot.x + d * std::cos(a), s.robot.y + d * std::sin(a)});
+      }
     }
     return s;
+  }
+
+  // The footprint at p meets no obstacle cell (nor unknown, nor off the map) of the costmap.
+  bool footprintFree(const Point2D& p) const {
+    if (costmap_.empty()) return false;
+    for (int k = 0; k <= 16; ++k) {
+      const double r = k == 16 ? 0.0 : robot_radius_, a = k * M_PI / 8.0;
+      const Cell c = costmap_.worldToCell(p.x + r * std::cos(a), p.y + r * std::sin(a));
+      if (!costmap_.contains(c) || costmap_.at(c) < 0 || costmap_.at(c) == Costmap::kLethalValue) return false;
+    }
+    return true;
   }
 
   void onCheck(const ros::TimerEvent&) {
     const double now = ros::Time::now().toSec();
     if (manoeuvre_end_ > 0.0) {
       if (now < manoeuvre_end_) {
-        publishTwist(manoeuvre_.twist);
+        publishTwist(now < manoeuvre_end_ - manoeuvre_.then_duration ? manoeuvre_.twist : manoeuvre_.then);
         return;
       }
       publishTwist({});
@@ -325,14 +350,15 @@ class NavigatorNode {
     }
     if (a.manoeuvre) {
       manoeuvre_ = a.motion;
-      manoeuvre_end_ = now + a.motion.duration;
+      manoeuvre_end_ = now + a.motion.duration + a.motion.then_duration;
       publishTwist(manoeuvre_.twist);
     }
     if (a.replan) {
       std::vector<Pose2D> poses;
       std::string why;
       const ros::WallTime start = ros::WallTime::now();
-      const bool ok = requestPlan(life_.goalId(), poses, why);
+      bool obstacles_block = false;
+      const bool ok = requestPlan(life_.goalId(), poses, why, &obstacles_block);
       replan_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
       if (ok && life_.state() == GoalState::kPlanning) {
         apply(life_.planned(poses));
@@ -341,7 +367,7 @@ class NavigatorNode {
       } else {
         ROS_WARN_NAMED(kLog, "goal %s: no plan (%s)", life_.goalId().c_str(), why.c_str());
       }
-      act(blockage_.planResult(now, ok, why, s), s);
+      act(blockage_.planResult(now, ok, why, s, why.rfind("START_OCCUPIED", 0) == 0), s);
       return;
     }
   }

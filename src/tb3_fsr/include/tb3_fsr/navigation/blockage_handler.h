@@ -8,7 +8,8 @@
 //      │                                                              again, up to mover_waits times)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
 //              ──> RECOVERING: stop, clear the obstacle layer round the robot, back off (rotate in place when
-//                  the way back is blocked), let fresh scans mark what is there, replan
+//                  the way back is blocked; step aside, off its line, from a mover next to the robot), let fresh
+//                  scans mark what is there, replan
 //                  ──after max_recoveries without a plan──> abort "blocked at (x, y): no path around the obstacle"
 //
 // The count of recoveries starts again once the robot has made progress_reset metres of progress.
@@ -29,19 +30,24 @@ struct BlockageParams {
   double clear_radius = 1.0;       // m of obstacle layer forgotten round the robot in a recovery
   double back_off_distance = 0.15; // m driven backwards in a recovery
   double back_off_speed = 0.1;     // m/s
+  double step_aside = 0.4;         // m sideways, off the line of a mover next to the robot
   double rotate_speed = 1.0;       // rad/s of the half turn on the spot when backing off is not possible
   double settle_time = 0.6;        // s after a manoeuvre for fresh scans (5 Hz) to mark what is there
   double safety_stop_limit = 5.0;  // s held by the collision monitor while driving: stuck
   double progress_reset = 1.0;     // m of progress along the plan that start the recovery count again
+  double replan_interval = 1.0;    // s: a still obstacle ahead is replanned round at most this often
 };
 
 // Empty when usable, else what is wrong.
 std::string validate(const BlockageParams& params);
 
-// A motion on the spot (while the controller is stopped): drive `twist` for `duration` s.
+// A motion on the spot (while the controller is stopped): drive `twist` for `duration` s, then `then` for
+// `then_duration` s.
 struct Manoeuvre {
   Twist2D twist;
   double duration = 0.0;
+  Twist2D then;
+  double then_duration = 0.0;
 };
 
 struct BlockageAction {
@@ -76,10 +82,17 @@ class BlockageHandler {
     Point2D robot;
     double remaining = 0.0;
     bool can_back_off = false;
+    bool mover_near_robot = false;  // moving marks right next to the robot: a mover that ran into it
+    Point2D mover_at;               // their centre
+    double heading = 0.0;           // the robot's yaw
+    bool left_free = false;         // step_aside to the left (right) of the line from the mover is free
+    bool right_free = false;
   };
   BlockageAction update(double time, const Situation& s);
-  // The result of the replan asked for: `ok` with a plan (the node hands it over), else why not.
-  BlockageAction planResult(double time, bool ok, const std::string& why, const Situation& s);
+  // The result of the replan asked for: `ok` with a plan (the node hands it over), else why not and whether the
+  // start itself was occupied.
+  BlockageAction planResult(double time, bool ok, const std::string& why, const Situation& s,
+                            bool start_occupied = false);
   // The controller gave up (no progress): stuck where it stands.
   BlockageAction stuck(double time, const std::string& why, const Situation& s);
   // The manoeuvre asked for has been driven.
@@ -97,6 +110,7 @@ class BlockageHandler {
   BlockageParams params_;
   Phase phase_ = Phase::kDriving;
   double since_ = 0.0;            // start of the current wait or settling
+  double last_replan_ = -1e9;     // when the latest replan round a still obstacle was asked for
   int replans_ = 0;
   int waits_ = 0;                 // waits for the current moving obstacle
   bool mover_ = false;            // the replan asked for is one round a moving obstacle

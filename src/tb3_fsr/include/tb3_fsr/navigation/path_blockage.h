@@ -17,7 +17,7 @@ struct Blockage {
 
 struct BlockageCheck {
   double look_ahead = 2.0;    // m of the remaining path checked
-  double escape = 0.25;       // m: inflated cells this close to the robot pass (a plan may start in the inflation)
+  double escape = 0.4;        // m: inflated cells this close to the robot pass (a plan may start in the inflation)
   bool unknown_blocks = true; // unknown cells block (the planner's allow_unknown false)
 };
 

@@ -32,10 +32,12 @@ std::string validate(const BlockageParams& p) {
   if (!(std::isfinite(p.back_off_distance) && p.back_off_distance >= 0.0))
     return "back_off_distance must be finite and >= 0";
   if (!positive(p.back_off_speed)) return "back_off_speed must be finite and > 0";
+  if (!(std::isfinite(p.step_aside) && p.step_aside >= 0.0)) return "step_aside must be finite and >= 0";
   if (!positive(p.rotate_speed)) return "rotate_speed must be finite and > 0";
   if (!(std::isfinite(p.settle_time) && p.settle_time >= 0.0)) return "settle_time must be finite and >= 0";
   if (!positive(p.safety_stop_limit)) return "safety_stop_limit must be finite and > 0";
   if (!positive(p.progress_reset)) return "progress_reset must be finite and > 0";
+  if (!(std::isfinite(p.replan_interval) && p.replan_interval >= 0.0)) return "replan_interval must be finite and >= 0";
   return {};
 }
 
@@ -46,6 +48,7 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
   replans_ = recoveries_ = failed_recoveries_ = waits_ = 0;
+  last_replan_ = -1e9;
   mover_ = false;
   progress_mark_ = -1.0;
 }
@@ -77,6 +80,10 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
           a.reason = "waiting for a moving obstacle at " + at(s.blockage.at);
           return a;
         }
+        // A fresh plan that is blocked at once (the robot deep in an inflation) is not replanned in a loop: the
+        // collision monitor keeps it safe meanwhile.
+        if (time - last_replan_ < params_.replan_interval) return {};
+        last_replan_ = time;
         char ahead[32];
         std::snprintf(ahead, sizeof ahead, ", %.2f m ahead", s.blockage.distance);
         return replan("replanning round an obstacle at " + at(s.blockage.at) + ahead);
@@ -108,9 +115,11 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
   return {};
 }
 
-BlockageAction BlockageHandler::planResult(double time, bool ok, const std::string& why, const Situation& s) {
+BlockageAction BlockageHandler::planResult(double time, bool ok, const std::string& why, const Situation& s,
+                                           bool start_occupied) {
   if (phase_ != Phase::kReplanning) return {};
-  if (!ok && mover_ && waits_ < params_.mover_waits) {
+  // A mover against the robot does not walk on while the robot stands in its way: step aside at once.
+  if (!ok && mover_ && waits_ < params_.mover_waits && !(start_occupied && s.mover_near_robot)) {
     // No way round the mover (it may stand in a passage, or next to the robot): it moves on, wait again.
     ++waits_;
     phase_ = Phase::kWaiting;
@@ -147,15 +156,31 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   progress_mark_ = s.remaining;
   a.clear_obstacles = true;
   a.manoeuvre = true;
-  const bool back = s.can_back_off && params_.back_off_distance > 0.0;
-  if (back) {
+  const bool aside = s.mover_near_robot && (s.left_free || s.right_free) && params_.step_aside > 0.0;
+  const bool back = !aside && s.can_back_off && params_.back_off_distance > 0.0;
+  std::string how = "turning on the spot";
+  if (aside) {
+    // Perpendicular to the line from the mover, to the free side; backwards when that needs less turning.
+    const double away = std::atan2(s.robot.y - s.mover_at.y, s.robot.x - s.mover_at.x);
+    const double side = away + (s.left_free ? M_PI / 2 : -M_PI / 2);
+    double turn = normalizeAngle(side - s.heading);
+    double v = params_.back_off_speed;
+    if (std::abs(turn) > M_PI / 2) {
+      turn = normalizeAngle(turn + M_PI);
+      v = -v;
+    }
+    a.motion = {{0.0, std::copysign(params_.rotate_speed, turn)}, std::abs(turn) / params_.rotate_speed, {v, 0.0},
+                params_.step_aside / params_.back_off_speed};
+    how = "stepping aside from a mover";
+  } else if (back) {
     a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed};
+    how = "backing off";
   } else {
     a.motion = {{0.0, params_.rotate_speed}, M_PI / params_.rotate_speed};
   }
   phase_ = Phase::kManoeuvring;
   a.reason = "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries) +
-             " (" + why + "): clearing the obstacle layer, " + (back ? "backing off" : "turning on the spot");
+             " (" + why + "): clearing the obstacle layer, " + how;
   return a;
 }
 
