@@ -34,9 +34,11 @@ TEST(CollisionMonitor, FreeTravelStraight) {
   EXPECT_TRUE(std::isinf(CollisionMonitor::freeTravel({{1.0, 0.2}}, 1, 0.0, kR)));
   EXPECT_TRUE(std::isinf(CollisionMonitor::freeTravel({{-1.0, 0.0}}, 1, 0.0, kR)));   // behind
   EXPECT_NEAR(CollisionMonitor::freeTravel({{-1.0, 0.0}}, -1, 0.0, kR), 1.0 - kR, 1e-12);  // reversing into it
-  // Touching: ahead stops at once, behind is left behind.
+  // Touching: ahead stops at once, beside or behind is left there.
   EXPECT_EQ(CollisionMonitor::freeTravel({{0.08, 0.0}}, 1, 0.0, kR), 0.0);
+  EXPECT_EQ(CollisionMonitor::freeTravel({{0.05, 0.06}}, 1, 0.0, kR), 0.0);  // 50 degrees off the way ahead
   EXPECT_TRUE(std::isinf(CollisionMonitor::freeTravel({{-0.08, 0.0}}, 1, 0.0, kR)));
+  EXPECT_TRUE(std::isinf(CollisionMonitor::freeTravel({{0.01, 0.1}}, 1, 0.0, kR)));  // beside
 }
 
 TEST(CollisionMonitor, FreeTravelOnArcsMatchesSampling) {

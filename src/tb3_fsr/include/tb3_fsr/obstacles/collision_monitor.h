@@ -65,7 +65,8 @@ class CollisionMonitor {
   // Travel (m, along the path) of the centre of a disc of `radius` from the origin of the robot frame along
   // the arc of a command with linear velocity sign `direction` (+1 forward, -1 backward) and curvature
   // `curvature` (rad/m, omega / |v|) until it first touches one of `points` (robot frame); +inf when none is
-  // met. A point inside the disc counts at 0 when it lies in the half ahead, else it is left behind.
+  // met. A point inside the disc counts at 0 when it lies within 60 degrees of the way ahead, else it is left
+  // beside or behind.
   static double freeTravel(const std::vector<Point2D>& points, int direction, double curvature, double radius);
   // The largest speed from which braking at `decel` after `reaction_time` stops within `distance - margin`.
   double speedLimit(double distance, double decel) const;

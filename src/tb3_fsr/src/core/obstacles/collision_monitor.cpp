@@ -86,8 +86,10 @@ double CollisionMonitor::freeTravel(const std::vector<Point2D>& points, int dire
   for (const Point2D& q : points) {
     const Point2D p{flip * q.x, flip * q.y * mirror};
     if (p.x * p.x + p.y * p.y < radius * radius) {
-      if (p.x > 0.0) return 0.0;  // touching, and driving into it
-      continue;                   // touching behind: driving away
+      // Touching: driving into it when it lies within 60 degrees of the way ahead; beside or behind, the robot
+      // slides along it or drives away (stepping aside from a person who walked into it).
+      if (p.x > 0.5 * std::hypot(p.x, p.y)) return 0.0;
+      continue;
     }
     best = std::min(best, k < kStraight ? lineTravel(p, radius) : arcTravel(p, k, radius));
   }
