@@ -16,6 +16,9 @@ if(CATKIN_ENABLE_TESTING)
   # Simulator + controller on a fixed path.
   add_rostest(test/controller_sim.test ARGS controller:=posture_regulation)
   add_rostest(test/controller_sim.test ARGS controller:=io_linearization)
+  # Faults: a plan through a wall ends in FAILED "no progress" (issue 11 item 6).
+  add_rostest(test/no_progress.test ARGS controller:=posture_regulation)
+  add_rostest(test/no_progress.test ARGS controller:=io_linearization)
   # The planner's obstacle layer marks a box the map does not have and clears it on request.
   add_rostest(test/obstacle_layer.test)
   # The collision monitor stops a full-speed command short of a laser return.
@@ -23,9 +26,12 @@ if(CATKIN_ENABLE_TESTING)
   # Mapping runs in a small world, exact and noisy odometry.
   add_rostest(test/mapping_small_world.test)
   add_rostest(test/mapping_small_world_noisy.test)
-  # Missions through the demo's launch file: simulator, map server, planner, controller.
+  # Missions through the demo's launch file: simulator, map server, planner, controller; at rate 10 (free) and 50
+  # (lockstep).
   add_rostest(test/mission_posture.test)
+  add_rostest(test/mission_posture.test ARGS rate:=50 lockstep:=true)
   add_rostest(test/mission_iofl.test)
+  add_rostest(test/mission_iofl.test ARGS rate:=50 lockstep:=true)
   # Obstacles that are not on the map (issue 14): a box on the way (replanned round), a person crossing (waited
   # for), the blocked doorway (recoveries, then ABORTED with the reason).
   add_rostest(test/obstacle_box.test)

@@ -9,12 +9,16 @@
 // Safety: no /odom for odom_timeout of wall time (at least 5 odometry periods) while driving -> one zero
 // command and FAILED "no odometry for N s" (a wall-clock timer: with use_sim_time ROS timers stop with the
 // simulator's /clock); no global_frame -> odom transform -> zero commands and a warning; NaN anywhere -> zero
-// command and an error; /cmd_vel never carries a NaN.
+// command and an error; /cmd_vel never carries a NaN. A plan in another frame, of more than max_plan_poses
+// poses, or with a pose that poseFromMsg refuses (position not finite, quaternion that is no rotation) ends in
+// FAILED with the reason and stops the robot.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -38,6 +42,8 @@ class ControllerNode {
   // A plan for goal `goal_id` (empty: a bare /plan).
   void onPlan(const nav_msgs::Path& msg, const std::string& goal_id);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  // The plan's poses: empty when it may run, else why not.
+  std::string planFromMsg(const nav_msgs::Path& msg, std::vector<Pose2D>& plan) const;
   void onStatusTimer(const ros::TimerEvent& event);
   void onWatchdog(const ros::WallTimerEvent& event);
   // The control pose of an /odom message: latest global_frame -> odom composed with its pose. False with a
@@ -55,6 +61,7 @@ class ControllerNode {
   std::unique_ptr<PathController> controller_;
   std::string global_frame_, base_frame_;
   double odom_timeout_ = 0.5;  // wall s, at least
+  std::size_t max_plan_poses_ = 0;
   ros::Duration status_period_;
 
   tf2_ros::Buffer tf_buffer_;
@@ -64,7 +71,7 @@ class ControllerNode {
   ros::Timer status_timer_;
   ros::WallTimer watchdog_;
 
-  std::optional<nav_msgs::Path> pending_plan_;  // waits for the next /odom
+  std::optional<std::vector<Pose2D>> pending_plan_;  // checked, waits for the next /odom
   ros::Time plan_stamp_;
   ros::Time time_origin_;  // stamp at which the current plan started
   std::string goal_id_;

@@ -23,6 +23,7 @@ class Scene : public World {
   std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
                                double max_range) const override;
   bool discCollides(const Point2D& centre, double radius) const override;
+  Bounds bounds() const override;
 
  private:
   // The first mover hit by the unit ray (dx, dy) within max_range, +inf if none.

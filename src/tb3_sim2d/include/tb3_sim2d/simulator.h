@@ -42,6 +42,10 @@ std::string validate(const SimulatorConfig& config);
 
 enum class CommandStatus { kAccepted, kLimited, kRejected };
 
+// The outcome of a teleport: done, or why nothing changed.
+enum class TeleportStatus { kDone, kNotFinite, kOutsideWorld, kCollides };
+const char* toString(TeleportStatus status);
+
 class Simulator {
  public:
   // Throws std::invalid_argument for a bad configuration or mover, or a start pose that is not finite or
@@ -61,9 +65,9 @@ class Simulator {
   std::vector<float> scan();
 
   // Moves the robot to `pose` (map frame) keeping odometry continuous: map -> odom changes so that
-  // map -> odom -> base_footprint is the new pose. False (and nothing changes) when it would collide with the
-  // world or a mover.
-  bool teleport(const Pose2D& pose);
+  // map -> odom -> base_footprint is the new pose. Nothing changes for a pose that is not finite, lies outside
+  // the world's bounds (out of the building) or collides with the world or a mover.
+  TeleportStatus teleport(const Pose2D& pose);
   // Back to the start pose, stopped, without a command; the movers back where they started.
   void reset();
 
@@ -86,6 +90,8 @@ class Simulator {
   const Scene& scene() const { return scene_; }  // the world with the movers where they stand now
 
  private:
+  // Puts the robot at a checked pose, stopped, odometry continuous, its contacts new.
+  void place(const Pose2D& pose);
   // Contacts after the robot moved (or was placed); `at_rest`: its footprint did not move.
   void updateContact(bool at_rest);
 

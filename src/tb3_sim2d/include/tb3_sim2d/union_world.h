@@ -19,6 +19,7 @@ class UnionWorld : public World {
   std::vector<double> castRays(const Point2D& origin, double first_angle, double increment, int count,
                                double max_range) const override;
   bool discCollides(const Point2D& centre, double radius) const override;
+  Bounds bounds() const override;
 
  private:
   std::vector<std::shared_ptr<const World>> parts_;

@@ -2,6 +2,7 @@
 // laser and disc collision for the robot's footprint.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "tb3_fsr/common/pose.h"
@@ -9,6 +10,13 @@
 namespace tb3_sim2d {
 
 using tb3_fsr::Point2D;
+
+// An axis-aligned box, closed; the default holds the whole plane.
+struct Bounds {
+  Point2D min{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Point2D max{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  bool contains(const Point2D& p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+};
 
 class World {
  public:
@@ -29,6 +37,10 @@ class World {
   // Distance from `p` to the nearest obstacle (0 inside one), to `tolerance` (from below), `max_distance`
   // when none is nearer: bisection on discCollides, so every world has it.
   double clearance(const Point2D& p, double max_distance, double tolerance = 1e-3) const;
+
+  // The box that holds the world (every obstacle; a bitmap's grid): beyond it lies no building, only the
+  // empty plane, and no pose there is meant to be simulated.
+  virtual Bounds bounds() const = 0;
 };
 
 }  // namespace tb3_sim2d

@@ -48,4 +48,6 @@ bool Scene::discCollides(const Point2D& centre, double radius) const {
   return static_world_->discCollides(centre, radius) || !moversTouching(centre, radius).empty();
 }
 
+Bounds Scene::bounds() const { return static_world_->bounds(); }  // the movers walk inside the building
+
 }  // namespace tb3_sim2d

@@ -107,19 +107,35 @@ double Simulator::clearance(double max_distance) const {
 
 std::vector<float> Simulator::scan() { return laser_.scan(scene_, pose_); }
 
-bool Simulator::teleport(const Pose2D& pose) {
-  if (!tb3_fsr::isFinite(pose) || scene_.discCollides({pose.x, pose.y}, config_.robot.radius)) return false;
+const char* toString(TeleportStatus status) {
+  switch (status) {
+    case TeleportStatus::kDone: return "done";
+    case TeleportStatus::kNotFinite: return "not finite";
+    case TeleportStatus::kOutsideWorld: return "outside the world";
+    case TeleportStatus::kCollides: return "in collision";
+  }
+  return "unknown";
+}
+
+TeleportStatus Simulator::teleport(const Pose2D& pose) {
+  if (!tb3_fsr::isFinite(pose)) return TeleportStatus::kNotFinite;
+  if (!world_->bounds().contains({pose.x, pose.y})) return TeleportStatus::kOutsideWorld;
+  if (scene_.discCollides({pose.x, pose.y}, config_.robot.radius)) return TeleportStatus::kCollides;
+  place(pose);
+  return TeleportStatus::kDone;
+}
+
+void Simulator::place(const Pose2D& pose) {
   pose_ = {pose.x, pose.y, tb3_fsr::normalizeAngle(pose.theta)};
   map_to_odom_ = tb3_fsr::compose(pose_, tb3_fsr::inverse(odometry_.pose()));
   twist_ = {};
   contact_ = {};
   updateContact(true);
-  return true;
 }
 
 void Simulator::reset() {
   for (std::size_t i = 0; i < movers_.size(); ++i) movers_[i] = Mover(movers_[i].config(), mover_phases_[i]);
-  teleport(start_);  // the start pose was checked free of the world and of the movers' starts
+  place(start_);  // the start pose was checked free of the world and of the movers' starts
   command_ = {};
   command_time_.reset();
 }

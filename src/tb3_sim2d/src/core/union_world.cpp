@@ -31,4 +31,14 @@ bool UnionWorld::discCollides(const Point2D& centre, double radius) const {
   return std::any_of(parts_.begin(), parts_.end(), [&](const auto& p) { return p->discCollides(centre, radius); });
 }
 
+Bounds UnionWorld::bounds() const {
+  Bounds b = parts_.front()->bounds();
+  for (std::size_t i = 1; i < parts_.size(); ++i) {
+    const Bounds p = parts_[i]->bounds();
+    b.min = {std::min(b.min.x, p.min.x), std::min(b.min.y, p.min.y)};
+    b.max = {std::max(b.max.x, p.max.x), std::max(b.max.y, p.max.y)};
+  }
+  return b;
+}
+
 }  // namespace tb3_sim2d

@@ -166,7 +166,7 @@ std::string resolve(const std::string& relative_to_file, const std::string& path
 }
 
 // A world file and the files that named it (base chains), to refuse a file that includes itself.
-WorldFile load(const std::string& path, std::vector<std::string> chain) {
+WorldFile load(const std::string& path, std::vector<std::string> chain, std::size_t max_map_cells) {
   if (!std::ifstream(path).good()) throw WorldLoadError(path, "", "cannot open the world file");
   char canonical[4096];
   const std::string id = realpath(path.c_str(), canonical) ? canonical : path;
@@ -186,7 +186,7 @@ WorldFile load(const std::string& path, std::vector<std::string> chain) {
   if (root["image"]) {
     out.bitmap = true;
     try {
-      out.world = std::make_shared<BitmapWorld>(tb3_fsr::loadMap(path));
+      out.world = std::make_shared<BitmapWorld>(tb3_fsr::loadMap(path, max_map_cells));
     } catch (const std::invalid_argument& e) {
       throw WorldLoadError(path, "origin", e.what());
     }
@@ -194,12 +194,12 @@ WorldFile load(const std::string& path, std::vector<std::string> chain) {
   } else {
     reader.onlyKeys(root, "", {"name", "start", "wall_thickness", "walls", "rectangles", "polygons", "circles",
                                "movers", "bitmap", "base"});
-    if (root["base"]) out = load(resolve(path, reader.text(root["base"], "base")), chain);
+    if (root["base"]) out = load(resolve(path, reader.text(root["base"], "base")), chain, max_map_cells);
     if (root["bitmap"]) {
       const std::string map = resolve(path, reader.text(root["bitmap"], "bitmap"));
       if (!std::ifstream(map).good()) reader.fail("bitmap", "cannot open the map '" + map + "'");
       try {
-        out.bitmaps.push_back(std::make_shared<BitmapWorld>(tb3_fsr::loadMap(map)));
+        out.bitmaps.push_back(std::make_shared<BitmapWorld>(tb3_fsr::loadMap(map, max_map_cells)));
       } catch (const std::invalid_argument& e) {
         throw WorldLoadError(map, "origin", e.what());
       }
@@ -243,6 +243,6 @@ WorldFile load(const std::string& path, std::vector<std::string> chain) {
 
 }  // namespace
 
-WorldFile loadWorld(const std::string& path) { return load(path, {}); }
+WorldFile loadWorld(const std::string& path, std::size_t max_map_cells) { return load(path, {}, max_map_cells); }
 
 }  // namespace tb3_sim2d

@@ -9,7 +9,7 @@
 // Final approach (both controllers): when the route is done the robot is near the goal (within the switching
 // tolerance); the book's posture law regulates the full goal pose until the position error <= goal.position
 // and the heading error <= goal.heading; then it commands zero, and once that has taken effect (the measured
-// velocity within `rest`) with the errors still within tolerance the goal is reached (GOAL_REACHED); out of
+// velocity within `rest` for rest.duration) with the errors still within tolerance the goal is reached (GOAL_REACHED); out of
 // tolerance again it goes on correcting. A robot still turning when the goal is declared ends off by what it
 // turns while it stops. final_approach_timeout ends it in FAILED, with the errors in the message. Starting
 // close keeps the law's manoeuvre small: its paths scale with rho. Once the position is within tolerance, a
@@ -44,10 +44,11 @@ struct GoalTolerance {
   double heading = M_PI / 180.0;    // rad
 };
 
-// The robot is at rest when its measured velocity is within these.
+// The robot is at rest when its measured velocity stays within these for `duration`.
 struct RestTolerance {
   double linear = 0.002;   // m/s
   double angular = 0.01;   // rad/s
+  double duration = 0.05;  // s
 };
 
 struct PathControllerParams {
@@ -96,8 +97,9 @@ class PathController {
   PathController(std::string name, const PathControllerParams& params);
   virtual ~PathController() = default;
 
-  // Starts a plan from the robot's pose (time t, s). An empty plan stops (IDLE); a plan with a non-finite
-  // pose fails. Either way the next step sends one zero command.
+  // Starts a plan from the robot's pose (time t, s). An empty plan stops (IDLE): the next steps slow the
+  // commands down to zero within the acceleration limits, the last one zero. A plan with a non-finite pose
+  // fails: the next step sends one zero command.
   void setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t);
   // Ends the current plan in FAILED with `reason` (one zero command follows).
   void fail(const std::string& reason);
@@ -163,6 +165,7 @@ class PathController {
   bool zero_pending_ = false;
   bool state_changed_ = false;
   double final_elapsed_ = 0.0;
+  double rest_elapsed_ = 0.0;   // s the robot has been still within tolerance
   double last_time_ = 0.0;
   bool have_time_ = false;
   std::size_t steps_ = 0;
@@ -172,6 +175,7 @@ class PathController {
   std::vector<Point2D> route_;  // start and targets: the distance left for the progress test
   ProgressMonitor progress_;
   Twist2D last_command_;        // the acceleration limiter's reference (zero after every stop)
+  bool ramping_down_ = false;   // IDLE after an empty plan while driving: commands slow down to zero
   double lower_bound_time_ = 0.0;
   Pose2D goal_;
   double goal_position_error_ = 0.0;

@@ -36,8 +36,8 @@ std::string validate(const PathControllerParams& p) {
   if (!positiveFinite(p.progress.timeout) || !positiveFinite(p.progress.distance) ||
       !positiveFinite(p.progress.heading))
     return "progress timeout, distance and heading must be finite and > 0";
-  if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular))
-    return "rest tolerances must be finite and > 0";
+  if (!positiveFinite(p.rest.linear) || !positiveFinite(p.rest.angular) || !(p.rest.duration >= 0.0))
+    return "rest tolerances must be finite and > 0, rest duration >= 0";
   if (std::string why = validate(p.limits); !why.empty()) return why;
   if (std::string why = validate(p.accel); !why.empty()) return why;
   if (p.turn_acceleration > p.accel.max_angular) return "turn_acceleration exceeds the robot's max_angular_accel";
@@ -63,20 +63,27 @@ void PathController::enter(ControllerState state, const std::string& message) {
   if (!active()) zero_pending_ = true;
 }
 
-void PathController::fail(const std::string& reason) { enter(ControllerState::kFailed, reason); }
+void PathController::fail(const std::string& reason) {
+  ramping_down_ = false;  // a fault stops at once: one zero command
+  enter(ControllerState::kFailed, reason);
+}
 
 void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose, double t) {
   steps_ = 0;
   limited_steps_ = 0;
   final_elapsed_ = 0.0;
+  rest_elapsed_ = 0.0;
   last_time_ = t;
   have_time_ = std::isfinite(t);
   lower_bound_time_ = 0.0;
   waypoint_index_ = 0;
   if (plan.empty()) {
-    enter(ControllerState::kIdle, "empty plan: stopped");
+    // A stop while driving (a cancel) slows down within the acceleration limits; FAILED stops at once.
+    ramping_down_ = last_command_.v != 0.0 || last_command_.omega != 0.0;
+    enter(ControllerState::kIdle, ramping_down_ ? "empty plan: stopping" : "empty plan: stopped");
     return;
   }
+  ramping_down_ = false;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!isFinite(plan[i])) {
       fail("plan pose " + std::to_string(i) + " is not finite");
@@ -102,7 +109,15 @@ void PathController::setPlan(const std::vector<Pose2D>& plan, const Pose2D& pose
 
 ControlOutput PathController::step(const Pose2D& pose, const Twist2D& velocity, double t) {
   ControlOutput out;
-  if (!active()) {
+  if (!active() && ramping_down_) {
+    // One command per step towards zero within the acceleration limits; the zero is the last.
+    const double dt = std::isfinite(t) ? advanceClock(t) : 0.0;
+    out.command = std::isfinite(t) ? limitAcceleration({}, last_command_, dt, params_.accel).twist : Twist2D{};
+    out.publish = true;
+    last_command_ = out.command;
+    ramping_down_ = out.command.v != 0.0 || out.command.omega != 0.0;
+    zero_pending_ = ramping_down_;
+  } else if (!active()) {
     out.publish = zero_pending_;
     zero_pending_ = false;
     if (out.publish) last_command_ = {};
@@ -151,6 +166,7 @@ Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& r
   if (r.done && r.failure.empty()) {
     enter(ControllerState::kFinalApproach, "final approach");
     final_elapsed_ = 0.0;
+    rest_elapsed_ = 0.0;
     return {};  // the reference stays the robot's own position until the final approach fills it
   }
   ref.desired = r.desired;
@@ -177,8 +193,11 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
   ref.b_reference = position(goal_);
   const bool within =
       goal_position_error_ <= params_.goal.position && std::abs(goal_heading_error_) <= params_.goal.heading;
-  const bool at_rest = std::abs(velocity.v) <= params_.rest.linear && std::abs(velocity.omega) <= params_.rest.angular;
-  if (within && at_rest) {
+  // At rest: the measured velocity stays within `rest` for rest.duration while the zero is commanded (a
+  // reversal passes through zero for a step; a late measurement still shows the motion before the zero).
+  const bool still = std::abs(velocity.v) <= params_.rest.linear && std::abs(velocity.omega) <= params_.rest.angular;
+  rest_elapsed_ = within && still ? rest_elapsed_ + dt : 0.0;
+  if (within && still && rest_elapsed_ >= params_.rest.duration - 1e-9) {
     char msg[160];
     std::snprintf(msg, sizeof msg, "goal reached at rest: position error %.4f m, heading error %.3f deg",
                   goal_position_error_, goal_heading_error_ * 180.0 / M_PI);
@@ -198,8 +217,8 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
   // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at rho near
   // 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position is done there;
   // a turn on the spot (v = 0 keeps it) removes the heading error.
-  return goal_position_error_ <= params_.goal.position ? turnTowards(goal_heading_error_)
-                                                       : postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+  if (goal_position_error_ <= params_.goal.position) return turnTowards(goal_heading_error_);
+  return postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
 }
 
 void PathController::limit(const Twist2D& raw, double dt, ControlOutput& out) {
