@@ -12,7 +12,8 @@
   <arg name="controller" default="posture" doc="posture | iofl"/>
   <arg name="map_file" default="$(dirname)/../maps/bookstore.yaml"/>
   <arg name="seed" default="1" doc="planner RNG seed"/>
-  <arg name="profile" default="real_robot" doc="controller tolerances: real_robot | sim"/>
+  <arg name="profile" default="default" doc="default | report (the seed's configuration, config/profiles/report)"/>
+  <arg name="tolerance" default="real_robot" doc="controller goal tolerances: real_robot | sim"/>
   <arg name="localizer" default="scan" doc="who publishes map->odom: scan | initialpose | none"/>
   <!-- An unknown localizer stops the launch with a KeyError naming it. -->
   <arg name="localizer_node" value="$(eval {'scan': 'localizer', 'initialpose': 'map_odom_publisher', 'none': ''}[localizer])"/>
@@ -29,6 +30,7 @@
   </node>
 
   <include file="$(find tb3_fsr)/launch/planner.launch">
+    <arg name="profile" value="$(arg profile)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
@@ -40,6 +42,7 @@
   <include file="$(find tb3_fsr)/launch/controller.launch">
     <arg name="controller" value="$(eval {'posture': 'posture_regulation', 'iofl': 'io_linearization'}[controller])"/>
     <arg name="profile" value="$(arg profile)"/>
+    <arg name="tolerance" value="$(arg tolerance)"/>
     <arg name="output" value="log"/>
     <arg name="navigator" value="true"/>
     <arg name="cmd_vel" value="controller/cmd_vel"/>

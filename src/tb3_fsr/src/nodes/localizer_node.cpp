@@ -25,6 +25,7 @@
 #include "localizer_params.h"
 #include "tb3_fsr/LocalizationStatus.h"
 #include "tb3_fsr/localization/localizer.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 
@@ -84,10 +85,17 @@ class LocalizerNode {
                 map_frame_.c_str());
       return;
     }
-    try {
-      localizer_.setMap(fromMsg(msg));
-    } catch (const std::exception& e) {
-      ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", e.what(),
+    OccupancyGrid grid;
+    std::string why = gridFromMsg(msg, caps::kMaxMapCells, grid);
+    if (why.empty()) {
+      try {
+        localizer_.setMap(grid);
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+    }
+    if (!why.empty()) {
+      ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", why.c_str(),
                 localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
       return;
     }

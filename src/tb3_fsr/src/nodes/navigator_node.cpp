@@ -40,6 +40,7 @@
 #include "tb3_fsr/PlannerStatus.h"
 #include "tb3_fsr/SafetyStatus.h"
 #include "tb3_fsr/common/burger.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/navigation/blockage_handler.h"
 #include "tb3_fsr/navigation/goal_lifecycle.h"
@@ -217,10 +218,8 @@ class NavigatorNode {
   }
 
   void onCostmap(const nav_msgs::OccupancyGrid& msg) {
-    try {
-      costmap_ = fromMsg(msg);
-    } catch (const std::invalid_argument& e) {
-      ROS_ERROR_NAMED(kLog, "costmap rejected: %s", e.what());
+    if (const std::string why = gridFromMsg(msg, caps::kMaxMapCells, costmap_); !why.empty()) {
+      ROS_ERROR_NAMED(kLog, "costmap rejected: %s: no path checks until a good one", why.c_str());
       costmap_ = OccupancyGrid();
     }
   }

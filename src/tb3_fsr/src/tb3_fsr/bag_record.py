@@ -7,13 +7,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import rosbag
+import yaml
 
 from tb3_fsr.orientation import yaw_of
 
 # The topics the analysis reads; the demo also records the high-rate /odom, /scan and /tf for replay and RViz.
 ANALYSED = ("/cmd_vel", "/plan", "/base_pose_ground_truth", "/map", "/costmap", "/planner/markers",
             "/planner/status", "/controller/reference", "/controller/status", "/collision", "/navigator/status",
-            "/sim/contact", "/sim/clearance", "/safety/status", "/localization/pose", "/localization/status")
+            "/sim/contact", "/sim/clearance", "/safety/status", "/localization/pose", "/localization/status",
+            "/run_info")
 
 
 def _stamp(msg, t):
@@ -49,6 +51,7 @@ class BagRecord:
     safety_status: list = field(default_factory=list)   # [(t, SafetyStatus)]
     localization: np.ndarray = None   # rows (t, x, y, theta) of /localization/pose in map
     localization_status: list = field(default_factory=list)  # [(t, LocalizationStatus)]
+    run_info: dict = None             # the last /run_info (profile, mission, parameters), None without one
     start_time: float = None
     end_time: float = None
 
@@ -105,6 +108,9 @@ def read_bag(path):
                 loc.append((_stamp(msg, t), msg))
             elif topic == "/localization/status":
                 rec.localization_status.append((_stamp(msg, t), msg))
+            elif topic == "/run_info":
+                info = yaml.safe_load(msg.data)
+                rec.run_info = info if isinstance(info, dict) else None
     rec.cmd_vel = np.array(cmd, dtype=float).reshape(-1, 3)
     rec.ground_truth = _pose_rows(gt)
     rec.ground_truth_twist = np.array([(t, m.twist.twist.linear.x, m.twist.twist.angular.z) for t, m in gt],

@@ -52,7 +52,8 @@ std::vector<Route> loadPlans(const std::string& file) {
   return out;
 }
 
-std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& label, int n, unsigned seed) {
+std::vector<Route> plannedRoutes(const Costmap& costmap, const PlannerConfig& planner, const std::string& label, int n,
+                                 unsigned seed) {
   // std::uniform_real_distribution, as the benchmark's figures were made with (common/random.h draws other
   // queries).
   std::mt19937 rng(seed);
@@ -71,10 +72,10 @@ std::vector<Route> plannedRoutes(const Costmap& costmap, const std::string& labe
     if (distance(start, goal) < 2.0 ||
         costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
       continue;
-    PlannerParams common;
+    PlannerParams common = planner.common;
     common.debug = false;
     common.seed = seed + attempt;
-    const PlanResult r = BiRRTPlanner(common, BiRRTPipelineParams{}).plan(costmap, start, goal);
+    const PlanResult r = BiRRTPlanner(common, planner.birrt).plan(costmap, start, goal);
     if (!r.ok()) continue;
     Route route = makeRoute(label + "_q" + std::to_string(out.size()), r.path, start_yaw, goal_yaw);
     route.costmap = &costmap;

@@ -1,8 +1,9 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
-three-pose plan at 100 Hz with every mission topic (simulated run), the same without ground truth and
-/collision (a real robot's bag), a tracking-controller run, runs with the navigator's goal statuses (reached,
-and canceled mid-way after a preempted first goal), a run among obstacles (the simulator's contacts and
-clearance, the collision monitor's stops, the navigator's replans and recoveries), and unreadable input."""
+three-pose plan at 100 Hz with every mission topic (simulated run, with /run_info), the same without ground
+truth, /collision and /run_info (a real robot's bag), a tracking-controller run, runs with the navigator's goal
+statuses (reached, and canceled mid-way after a preempted first goal), a run among obstacles (the simulator's
+contacts and clearance, the collision monitor's stops, the navigator's replans and recoveries), a localized run,
+and unreadable input; each writes metrics.json, the figures and index.html."""
 import json
 import math
 import os
@@ -17,7 +18,7 @@ rospy = pytest.importorskip("rospy")
 from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
-from std_msgs.msg import Bool, Float32  # noqa: E402
+from std_msgs.msg import Bool, Float32, String  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
@@ -89,6 +90,11 @@ def drive(controller):
     yield t, x, y, th, 0.0, 0.0, len(PLAN) - 1
 
 
+RUN_INFO = {"profile": "report", "controller": "posture", "world": "w.yaml", "map_file": "m.yaml",
+            "start": [0.5, 0.5, 0.0], "goal": [1.5, 1.5, 1.5708],
+            "parameters": {"planner": {"connections": 1, "shortcut": False}, "posture_regulation": {"turn_first": False}}}
+
+
 def nav_status(goal_id, state, t, plan_stamp=None, replans=0, recoveries=0):
     s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state), replans=replans, recoveries=recoveries)
     s.header.stamp = stamp(t)
@@ -121,15 +127,18 @@ def write_obstacle_topics(bag):
 
 
 def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None,
-              obstacles=False, localization=False):
+              obstacles=False, localization=False, run_info=True):
     """Records one synthetic run; returns the facts the analysis must recover. With `navigator`, goal "g2" (after
     a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops).
     With `obstacles` (and `navigator`), the obstacle topics and a goal that was replanned twice and recovered once.
     With `localization`, a /localization/pose on every scan, alternately 1 and 1.5 cm beside the truth and
-    0.01 rad off, and its status."""
-    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0)}
+    0.01 rad off, and its status. With `run_info` the latched /run_info of demo.launch."""
+    facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0), "max_b_error": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
+        if run_info:
+            import yaml
+            bag.write("/run_info", String(data=yaml.safe_dump(RUN_INFO)), stamp(0.1))
         bag.write("/map", grid_msg(0.0), stamp(0.0))
         if obstacles:
             write_obstacle_topics(bag)
@@ -222,6 +231,7 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
             ref.command.linear.x, ref.command.angular.z = v, w
             bag.write("/controller/reference", ref, stamp(t))
             if not final:
+                facts["max_b_error"] = max(facts["max_b_error"], ref.b_error)
                 bag.write("/cmd_vel", ref.command, stamp(t))
                 facts["max_v"] = max(facts["max_v"], abs(v))
                 facts["max_w"] = max(facts["max_w"], abs(w))
@@ -305,6 +315,27 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
     for key in LOCALIZATION_KEYS:  # no localizer in this run
         assert key in m and m[key] is None, key
+    # What ran, from /run_info.
+    assert m["profile"] == "report"
+    assert m["parameters"] == RUN_INFO["parameters"]
+    assert m["mission"]["goal"] == RUN_INFO["goal"] and m["mission"]["world"] == "w.yaml"
+    # Stops of the truth: standing at the first vertex (the slow end of its approach and the turn) and the
+    # slow approach to the goal, still under 2 cm/s when the goal is reached.
+    assert m["stops"] == 2
+    assert m["max_b_error_m"] is None  # posture regulation has no point B
+    assert m["length_time_s"] == pytest.approx(2.0 / BURGER.max_linear)
+    assert m["time_over_length_time"] == pytest.approx(m["time_to_goal_s"] / m["length_time_s"])
+    assert_index(out, m)
+
+
+def assert_index(out, m):
+    """index.html: the metrics table and every PNG figure, by relative paths (opens with no server)."""
+    with open(os.path.join(out, "index.html")) as f:
+        html = f.read()
+    assert html.startswith("<!DOCTYPE html>")
+    for name in FIGS:
+        assert '<img src="%s.png"' % name in html, name
+    assert "time_to_goal_s" in html and "http" not in html.split("<body>", 1)[1]
 
 
 LOCALIZATION_KEYS = ("localization_rms_m", "localization_max_m", "localization_rms_rad", "localization_max_rad",
@@ -342,14 +373,14 @@ def test_convergence_time_needs_the_error_to_stay_small():
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
     bag = str(tmp_path / "robot.bag")
-    write_bag(bag, ground_truth=False)
+    write_bag(bag, ground_truth=False, run_info=False)
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
     for key in ("final_position_error_m", "final_heading_error_rad", "collisions", "wall_time_s",
-                "max_linear_accel", "max_angular_accel"):
+                "max_linear_accel", "max_angular_accel", "profile", "parameters", "mission", "stops"):
         assert m[key] is None, key
     assert m["max_linear_accel_cmd"] > 0.0
     assert m["goal_reached"] is True and m["controller_position_error_m"] < 0.005
@@ -358,13 +389,15 @@ def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
 
 def test_tracking_controller_run(tmp_path):
     bag = str(tmp_path / "iofl.bag")
-    write_bag(bag, controller="iofl")
+    facts = write_bag(bag, controller="iofl")
     out = str(tmp_path / "out")
     r = analyze(bag, out)
     assert r.returncode == 0, r.stderr
     assert_figures(out, FIGS)
     m = load(out)
     assert m["controller"] == "iofl" and m["collisions"] == 0 and m["goal_reached"] is True
+    assert m["max_b_error_m"] == pytest.approx(facts["max_b_error"], abs=1e-12)
+    assert_index(out, m)
 
 
 @pytest.fixture(scope="module")

@@ -27,6 +27,11 @@ double distanceToPolyline(const Point2D& p, const std::vector<Point2D>& polyline
 
 // Length along the polyline from its point nearest to p to its end: what is left to drive.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
+// The same, following a robot along the route: the nearest point of segment `segment` (index of its first
+// vertex) or the next one only, and `segment` moves on to where that point lies. A route that doubles back on
+// itself or passes close to itself later (a tree's dead end, unshortcut) would otherwise snap to that other
+// leg, whose length left does not fall as the robot drives on.
+double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t& segment);
 
 // The polyline from its point nearest to p to its end (empty for an empty polyline).
 std::vector<Point2D> remainingPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
