@@ -67,6 +67,13 @@ TEST(Profile, DefaultIsTheCoresDefaults) {
   EXPECT_EQ(p.planner.birrt.trees.step, planner.birrt.trees.step);
   EXPECT_EQ(p.planner.birrt.trees.max_connect_edge, planner.birrt.trees.max_connect_edge);
   EXPECT_EQ(p.planner.birrt.trees.connections, planner.birrt.trees.connections);
+  EXPECT_EQ(p.planner.birrt.trees.balance, planner.birrt.trees.balance);
+  EXPECT_EQ(p.planner.birrt.trees.local_share, planner.birrt.trees.local_share);
+  EXPECT_EQ(p.planner.birrt.trees.local_margin, planner.birrt.trees.local_margin);
+  EXPECT_EQ(p.planner.birrt.roadmap_link_neighbours, planner.birrt.roadmap_link_neighbours);
+  EXPECT_EQ(p.planner.birrt.improve_rounds, planner.birrt.improve_rounds);
+  EXPECT_EQ(p.planner.birrt.improve_tolerance, planner.birrt.improve_tolerance);
+  EXPECT_EQ(p.planner.birrt.improve_density, planner.birrt.improve_density);
   EXPECT_EQ(p.planner.ompl.range, planner.ompl.range);
   EXPECT_EQ(p.planner.ompl.anytime_budget, planner.ompl.anytime_budget);
   EXPECT_EQ(p.costmap.inflation_radius, CostmapParams{}.inflation_radius);
@@ -104,6 +111,12 @@ TEST(Profile, ReportIsTheSeedsCode) {
   EXPECT_EQ(p.planner.birrt.trees.tree_size, 50);
   EXPECT_EQ(p.planner.birrt.trees.step, 0.8);
   EXPECT_EQ(p.planner.birrt.trees.max_connect_edge, 0.8);
+  // The seed's growth and pipeline: what BiRRTPipelineParams::seedReport() gives the benchmarks.
+  const BiRRTPipelineParams seed = BiRRTPipelineParams::seedReport();
+  EXPECT_EQ(p.planner.birrt.trees.balance, seed.trees.balance);
+  EXPECT_EQ(p.planner.birrt.trees.local_share, seed.trees.local_share);
+  EXPECT_EQ(p.planner.birrt.improve_rounds, seed.improve_rounds);
+  EXPECT_EQ(p.planner.birrt.roadmap_link_neighbours, seed.roadmap_link_neighbours);
   expectSame(p.waypoint.gains, {0.2, 1.2, 0.8});
   expectSame(p.posture_common.final_gains, {0.2, 1.2, 0.8});
   EXPECT_FALSE(p.waypoint.turn_first);
