@@ -4,6 +4,7 @@ find_package(ompl REQUIRED)
 
 add_library(tb3_fsr_planning
   src/core/planning/costmap.cpp
+  src/core/planning/nearest_index.cpp
   src/core/planning/roadmap.cpp
   src/core/planning/astar.cpp
   src/core/planning/shortcut.cpp
@@ -28,7 +29,8 @@ add_executable(bench_planner src/tools/bench_planner.cpp)
 target_compile_definitions(bench_planner PRIVATE
   TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../.."
   TB3_FSR_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/tools")
-target_link_libraries(bench_planner tb3_fsr_tools tb3_fsr_ompl)
+target_include_directories(bench_planner PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bench_planner tb3_fsr_tools tb3_fsr_ompl opencv_imgcodecs)
 
 # The anytime OMPL planners against their budget, as the node runs them (issue 11, item 13).
 add_executable(bench_anytime_budget src/tools/bench_anytime_budget.cpp)
@@ -51,6 +53,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_astar.cpp
     test/test_birrt.cpp
     test/test_planner.cpp
+    test/test_nearest_index.cpp
+    test/test_building_maps.cpp
   )
   target_compile_definitions(test_planning PRIVATE
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")

@@ -1,10 +1,11 @@
 # tools/: what benchmarks, drive_plan and the gtests use, never the nodes: the closed loop (a controller
-# driving the unicycle), the grid-search reference planner and random obstacle maps.
+# driving the unicycle), the grid-search reference planner, random obstacle maps and generated buildings.
 add_library(tb3_fsr_tools
   src/core/tools/bench_maps.cpp
   src/core/tools/closed_loop.cpp
   src/core/tools/grid_search.cpp
   src/core/tools/random_obstacle_map.cpp
+  src/core/tools/building_maps.cpp
   src/core/tools/profile.cpp
   src/core/tools/stop_counter.cpp
 )

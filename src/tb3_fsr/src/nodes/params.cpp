@@ -62,6 +62,13 @@ int positiveIntParam(const ros::NodeHandle& nh, const std::string& name, int fal
   return value;
 }
 
+int nonNegativeIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback) {
+  int value = fallback;
+  read(nh, name, value, "an integer");
+  if (value < 0) reject(nh, name, "an integer >= 0", value);
+  return value;
+}
+
 uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t fallback) {
   int value = static_cast<int>(fallback);
   read(nh, name, value, "an integer");

@@ -26,7 +26,14 @@ BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh) {
   p.trees.step = positiveParam(pnh, "step", p.trees.step);
   p.trees.max_connect_edge = positiveParam(pnh, "max_connect_edge", p.trees.max_connect_edge);
   p.trees.connections = positiveIntParam(pnh, "connections", p.trees.connections);
+  p.trees.balance = boolParam(pnh, "balance", p.trees.balance);
+  p.trees.local_share = nonNegativeParam(pnh, "local_share", p.trees.local_share);
+  p.trees.local_margin = nonNegativeParam(pnh, "local_margin", p.trees.local_margin);
   p.roadmap_link_radius = nonNegativeParam(pnh, "roadmap_link_radius", p.roadmap_link_radius);
+  p.roadmap_link_neighbours = nonNegativeIntParam(pnh, "roadmap_link_neighbours", p.roadmap_link_neighbours);
+  p.improve_rounds = nonNegativeIntParam(pnh, "improve_rounds", p.improve_rounds);
+  p.improve_tolerance = nonNegativeParam(pnh, "improve_tolerance", p.improve_tolerance);
+  p.improve_density = nonNegativeParam(pnh, "improve_density", p.improve_density);
   p.shortcut = boolParam(pnh, "shortcut", p.shortcut);
   p.shortcut_spacing = nonNegativeParam(pnh, "shortcut_spacing", p.shortcut_spacing);
   requireValid(pnh, validate(p));

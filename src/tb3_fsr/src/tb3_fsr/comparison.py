@@ -104,7 +104,8 @@ def table_markdown(sets, args):
         "- query (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f) on `%s`, seeds %d..%d (%d per setting);"
         % (tuple(args.start) + tuple(args.goal) + (args.map_label, sets[0].seeds[0], sets[0].seeds[-1],
                                                    len(sets[0].seeds))),
-        "- planner: the `plan` CLI with profile `%s` (BiRRT, trees of %s nodes, %s m edges, A*), shortcutting %s;"
+        "- planner: the `plan` CLI with profile `%s` (BiRRT grown as the seed grows it, `--seed-growth`: trees of"
+        " %s nodes, %s m edges, then A*), shortcutting %s;"
         % (args.profile, args.planner.get("tree_size"), args.planner.get("step"),
            "on" if args.shortcut else "off (as in the seed)"),
         "- every K in %s with every roadmap link radius R in %s m: K is the number of connections of the trees"

@@ -1,8 +1,9 @@
 // `plan`: plans on a map_server map without a ROS master and prints one JSON object per query.
 //   plan --map M.yaml [--profile default|report] [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar]
-//        [--seed S] [--inflation-radius R] [--connections K] [--link-radius R] [--no-shortcut]
-//        [--time-budget T] (--start X Y --goal X Y | --queries FILE)
+//        [--seed S] [--inflation-radius R] [--connections K] [--link-radius R] [--seed-growth]
+//        [--no-shortcut] [--time-budget T] (--start X Y --goal X Y | --queries FILE)
 // The parameters are the profile's (config/planner.yaml and its overlay: tools/profile.h); the options override.
+// --seed-growth: the BiRRT grown as the seed grows it, stopping after K connections (no improvement rounds).
 // FILE holds one "sx sy gx gy" per line ('#' comments and blank lines skipped); numbers are plain decimals
 // ("0x10", "inf", "nan" are errors). Output is always valid JSON (bytes that are not UTF-8 become U+FFFD).
 // Map loading and inflation are timed once on stderr, with the free-cell count.
@@ -111,8 +112,8 @@ void printResult(const tb3_fsr::PlanResult& r) {
   std::cerr << "plan: " << why << "\n"
             << "usage: plan --map M.yaml [--profile default|report]\n"
             << "            [--planner birrt|ompl_rrtconnect|ompl_rrtstar|ompl_prmstar] [--seed S]\n"
-            << "            [--inflation-radius R] [--connections K] [--link-radius R] [--no-shortcut]\n"
-            << "            [--time-budget T] (--start X Y --goal X Y | --queries FILE)\n";
+            << "            [--inflation-radius R] [--connections K] [--link-radius R] [--seed-growth]\n"
+            << "            [--no-shortcut] [--time-budget T] (--start X Y --goal X Y | --queries FILE)\n";
   std::exit(1);
 }
 
@@ -220,6 +221,7 @@ int main(int argc, char** argv) {
     else if (a == "--link-radius") need(i, 1, a), config.birrt.roadmap_link_radius = number(argv[++i], a);
     else if (a == "--time-budget") need(i, 1, a), config.common.time_budget = number(argv[++i], a);
     else if (a == "--no-shortcut") config.birrt.shortcut = false;
+    else if (a == "--seed-growth") config.birrt.useSeedGrowth();
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];
     else if (a == "--start") {
       need(i, 2, a);

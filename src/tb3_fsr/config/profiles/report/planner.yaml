@@ -7,3 +7,7 @@ max_connect_edge: 0.8      # m, longest greedy connection edge
 connections: 1             # the single connection: stop when the trees first meet
 roadmap_link_radius: 0.0   # the trees and the connection edge only: A* cannot leave a branch
 shortcut: false            # the A* route through the tree nodes as it is
+balance: false             # the trees alternate, as the seed grows them
+local_share: 0.0           # uniform samples only
+improve_rounds: 0          # no informed rounds after the connection
+roadmap_link_neighbours: 0 # (no links anyway)

@@ -11,7 +11,6 @@
 #include <functional>
 #include <limits>
 #include <queue>
-#include <utility>
 #include <vector>
 
 namespace tb3_fsr {
@@ -22,16 +21,17 @@ class BestFirstSearch {
   BestFirstSearch(std::size_t vertices, int start, double start_heuristic)
       : cost_(vertices, std::numeric_limits<Cost>::infinity()), parent_(vertices, -1), closed_(vertices, 0) {
     cost_[start] = Cost(0);
-    open_.push({start_heuristic, start});
+    open_.push({start_heuristic, start, Cost(0)});
   }
 
   // The open vertex of least f = cost + h, closed on return; -1 when none is left. Entries made stale by a
-  // later improve() are skipped.
+  // later improve() or forget() (queued at another cost) are skipped.
   int next() {
     while (!open_.empty()) {
-      const int v = open_.top().second;
+      const Entry top = open_.top();
       open_.pop();
-      if (closed_[v]) continue;
+      const int v = top.vertex;
+      if (closed_[v] || top.cost != cost_[v]) continue;
       closed_[v] = 1;
       ++expanded_;
       return v;
@@ -40,6 +40,7 @@ class BestFirstSearch {
   }
 
   Cost cost(int v) const { return cost_[v]; }
+  int parent(int v) const { return parent_[v]; }
   bool closed(int v) const { return closed_[v] != 0; }
   bool reached(int v) const { return cost_[v] != std::numeric_limits<Cost>::infinity(); }
   std::size_t expanded() const { return expanded_; }
@@ -50,7 +51,15 @@ class BestFirstSearch {
     cost_[v] = cost;
     parent_[v] = from;
     closed_[v] = 0;
-    open_.push({static_cast<double>(cost) + heuristic, v});
+    open_.push({static_cast<double>(cost) + heuristic, v, cost});
+  }
+
+  // Forgets the way into v (its last edge proved invalid before v was expanded): v is unreached and open
+  // again, for an improve() from elsewhere.
+  void forget(int v) {
+    cost_[v] = std::numeric_limits<Cost>::infinity();
+    parent_[v] = -1;
+    closed_[v] = 0;
   }
 
   // Vertices from the start to `goal`; empty when the goal was not reached.
@@ -63,7 +72,13 @@ class BestFirstSearch {
   }
 
  private:
-  using Entry = std::pair<double, int>;  // (f, vertex)
+  struct Entry {
+    double f;
+    int vertex;
+    Cost cost;  // at the push: the entry is stale once the vertex's cost differs
+    // Least f first, ties to the lower vertex id.
+    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && vertex > o.vertex); }
+  };
   std::vector<Cost> cost_;
   std::vector<int> parent_;
   std::vector<char> closed_;

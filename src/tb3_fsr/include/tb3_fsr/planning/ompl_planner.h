@@ -12,6 +12,10 @@ namespace tb3_fsr {
 struct OmplParams {
   double anytime_budget = 0.25;  // s, fixed planning time of the anytime planners (RRT*, PRM*)
   double range = 0.8;            // m, the tree step (RRTConnect, RRT*)
+  // The BiRRT's shortcut (shortcutPath) instead of OMPL's simplifier: bench_planner compares the searches
+  // with the same post-processing (spacing as BiRRTPipelineParams::shortcut_spacing).
+  bool shortcut = false;
+  double shortcut_spacing = 0.1;  // m
 };
 
 // Empty when valid, else what is wrong.

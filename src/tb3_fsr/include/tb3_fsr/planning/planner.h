@@ -50,6 +50,8 @@ struct PlanDebug {
   std::vector<Segment> goal_tree;
   std::vector<Segment> connections;
   std::vector<Point2D> route;  // before shortcutting / simplification
+  // BiRRT: the best length after the first connections and after each improvement round (kept without debug).
+  std::vector<double> lengths;
 };
 
 struct PlanResult {

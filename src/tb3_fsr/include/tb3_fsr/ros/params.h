@@ -31,6 +31,8 @@ double positiveParam(const ros::NodeHandle& nh, const std::string& name, double 
 double nonNegativeParam(const ros::NodeHandle& nh, const std::string& name, double fallback);
 // An integer >= 1 (counts, sizes).
 int positiveIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback);
+// An integer >= 0 (counts where 0 switches a feature off).
+int nonNegativeIntParam(const ros::NodeHandle& nh, const std::string& name, int fallback);
 // An integer >= 0 (random seeds).
 uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t fallback);
 // A list of strings (empty when not set).

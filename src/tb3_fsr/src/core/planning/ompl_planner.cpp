@@ -13,6 +13,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "tb3_fsr/planning/shortcut.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -63,6 +65,7 @@ double secondsUntil(Deadline end) { return std::max(secondsLeft(end), 0.0); }
 std::string validate(const OmplParams& p) {
   if (!(p.anytime_budget > 0.0)) return "anytime_budget must be > 0";
   if (!(p.range > 0.0)) return "ompl_range must be > 0";
+  if (!(p.shortcut_spacing >= 0.0)) return "ompl shortcut_spacing must be >= 0";
   return {};
 }
 
@@ -147,9 +150,15 @@ PlanResult OmplPlanner::solve(const MotionCheck& check, const Point2D& start, co
   if (params().debug) {
     for (const ob::State* st : ss.getSolutionPath().getStates()) r.debug.route.push_back(toPoint(st));
   }
-  // The simplifier stops at the schedule's end, mid-way if need be (it keeps the path valid at every step).
-  ss.simplifySolution(ob::timedPlannerTerminationCondition(secondsUntil(schedule.end)));
-  for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
+  if (ompl_.shortcut) {
+    std::vector<Point2D> route;
+    for (const ob::State* st : ss.getSolutionPath().getStates()) route.push_back(toPoint(st));
+    r.path = shortcutPath(route, check, ompl_.shortcut_spacing);
+  } else {
+    // The simplifier stops at the schedule's end, mid-way if need be (it keeps the path valid at every step).
+    ss.simplifySolution(ob::timedPlannerTerminationCondition(secondsUntil(schedule.end)));
+    for (const ob::State* st : ss.getSolutionPath().getStates()) r.path.push_back(toPoint(st));
+  }
   r.status = PlanStatus::kOk;
   return r;
 }

@@ -170,7 +170,14 @@ Profile loadProfile(const std::string& name, const std::string& dir) {
   pc.birrt.trees.step = planner.get("step", pc.birrt.trees.step);
   pc.birrt.trees.max_connect_edge = planner.get("max_connect_edge", pc.birrt.trees.max_connect_edge);
   pc.birrt.trees.connections = planner.get("connections", pc.birrt.trees.connections);
+  pc.birrt.trees.balance = planner.get("balance", pc.birrt.trees.balance);
+  pc.birrt.trees.local_share = planner.get("local_share", pc.birrt.trees.local_share);
+  pc.birrt.trees.local_margin = planner.get("local_margin", pc.birrt.trees.local_margin);
   pc.birrt.roadmap_link_radius = planner.get("roadmap_link_radius", pc.birrt.roadmap_link_radius);
+  pc.birrt.roadmap_link_neighbours = planner.get("roadmap_link_neighbours", pc.birrt.roadmap_link_neighbours);
+  pc.birrt.improve_rounds = planner.get("improve_rounds", pc.birrt.improve_rounds);
+  pc.birrt.improve_tolerance = planner.get("improve_tolerance", pc.birrt.improve_tolerance);
+  pc.birrt.improve_density = planner.get("improve_density", pc.birrt.improve_density);
   pc.birrt.shortcut = planner.get("shortcut", pc.birrt.shortcut);
   pc.birrt.shortcut_spacing = planner.get("shortcut_spacing", pc.birrt.shortcut_spacing);
   pc.ompl.anytime_budget = planner.get("anytime_budget", pc.ompl.anytime_budget);
