@@ -3,10 +3,7 @@
 map_frame: map
 odom_frame: odom
 base_frame: base_footprint
-transform_tolerance: 0.3  # s, map -> odom is stamped this far past its scan, as amcl does, so that tf composes
-                          # it with odometry until the next scan: the 5 Hz laser's 0.2 s and a margin (amcl's
-                          # 0.1 s default leaves half of every scan period to extrapolation; TurtleBot3's amcl.launch
-                          # uses 0.5 s)
+transform_tolerance: 0.1  # s, map -> odom is stamped this far past each /odom it goes out with (amcl's value)
 max_beams: 360            # returns matched per scan (evenly thinned); the LDS-01 has 360
 
 field:                    # signed distance field of the static map

@@ -1,8 +1,11 @@
 // The localizer node: the ROS side of tb3_fsr::Localizer (core: localization/). Matches every /scan against
 // the static /map, with odometry (tf odom -> base_footprint at the scan's stamp: /odom's pose) predicting
-// between scans; publishes map -> odom post-dated by ~transform_tolerance (as amcl does, so that tf can
-// compose it with odometry until the next scan), /localization/pose and /localization/status. Seeded by
-// ~initial_pose [x, y, yaw] at the first scan, and again by every /initialpose (RViz's "2D Pose Estimate").
+// between scans; publishes /localization/pose and /localization/status per scan, and map -> odom on every
+// /odom, stamped that message's stamp plus ~transform_tolerance (post-dated as amcl does). Sent at the odometry's
+// rate, map -> odom always reaches past the newest odom -> base_footprint, so that tf never has to
+// extrapolate a pose between two scans, and a correction is out one odometry message after its scan (without
+// /odom for a second, map -> odom goes out with each scan instead). Seeded by ~initial_pose [x, y, yaw] at the
+// first scan, and again by every /initialpose (RViz's "2D Pose Estimate").
 #include <time.h>
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -52,13 +56,14 @@ class LocalizerNode {
     map_frame_ = stringParam(pnh, "map_frame", "map");
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
     base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
-    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.3));
+    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.1));
     max_beams_ = positiveIntParam(pnh, "max_beams", 360);
     initial_pose_ = loadInitialPose(pnh);
 
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 10);
     status_pub_ = nh.advertise<LocalizationStatus>("localization/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &LocalizerNode::onMap, this);
+    odom_sub_ = nh.subscribe("odom", 20, &LocalizerNode::onOdom, this, ros::TransportHints().tcpNoDelay());
     initial_pose_sub_ = nh.subscribe("initialpose", 2, &LocalizerNode::onInitialPose, this);
     // A scan waits until odometry reaches its stamp.
     scan_filter_.setTargetFrame(odom_frame_);
@@ -130,6 +135,11 @@ class LocalizerNode {
              pose.theta * 180.0 / M_PI);
   }
 
+  void onOdom(const nav_msgs::Odometry& msg) {
+    last_odom_ = msg.header.stamp;
+    if (localizer_.seeded() && localizer_.hasMap()) publishMapToOdom(msg.header.stamp);
+  }
+
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const double cpu_start = threadCpuMs();
     const ros::Time stamp = msg->header.stamp;
@@ -161,15 +171,21 @@ class LocalizerNode {
       ROS_ERROR_THROTTLE_NAMED(5.0, kLog, "scan ignored: %s", e.what());
       return;
     }
-    if (localizer_.seeded() && localizer_.hasMap()) publishEstimate(stamp);
+    if (localizer_.seeded() && localizer_.hasMap()) {
+      publishEstimate(stamp);
+      if (last_odom_.isZero() || stamp - last_odom_ > ros::Duration(1.0)) publishMapToOdom(stamp);
+    }
     const double cpu = threadCpuMs() - cpu_start;
     cpu_ms_.push_back(cpu);
     publishStatus(stamp, u, cpu);
   }
 
-  void publishEstimate(const ros::Time& stamp) {
+  void publishMapToOdom(const ros::Time& stamp) {
+    const ros::Time post_dated = stamp + transform_tolerance_;
+    if (post_dated <= last_sent_) return;  // tf takes one transform per stamp, in order
+    last_sent_ = post_dated;
     geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp + transform_tolerance_;
+    t.header.stamp = post_dated;
     t.header.frame_id = map_frame_;
     t.child_frame_id = odom_frame_;
     const Pose2D map_odom = localizer_.mapToOdom();
@@ -177,7 +193,9 @@ class LocalizerNode {
     t.transform.translation.y = map_odom.y;
     t.transform.rotation = quaternionFromYaw(map_odom.theta);
     tf_broadcaster_.sendTransform(t);
+  }
 
+  void publishEstimate(const ros::Time& stamp) {
     geometry_msgs::PoseWithCovarianceStamped pose;
     pose.header.stamp = stamp;
     pose.header.frame_id = map_frame_;
@@ -215,6 +233,7 @@ class LocalizerNode {
   int max_beams_ = 360;
   std::optional<Pose2D> initial_pose_;
   ros::Time seeded_;
+  ros::Time last_odom_, last_sent_;  // stamps of the latest /odom and of the latest map -> odom sent
   std::vector<double> cpu_ms_;
   std::optional<LocalizationState> last_state_;
 
@@ -223,7 +242,7 @@ class LocalizerNode {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
-  ros::Subscriber map_sub_, initial_pose_sub_;
+  ros::Subscriber map_sub_, odom_sub_, initial_pose_sub_;
   ros::Publisher pose_pub_, status_pub_;
 };
 
