@@ -85,12 +85,17 @@ if(CATKIN_ENABLE_TESTING)
     test/test_kinematics.cpp
     test/test_limits.cpp
     test/test_map_io.cpp
+    test/test_caps.cpp
   )
   target_compile_definitions(test_core PRIVATE
     TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
     TB3_SHARED_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/maps")
   target_include_directories(test_core PRIVATE ${YAML_CPP_INCLUDE_DIR})
   target_link_libraries(test_core tb3_fsr_common ${YAML_CPP_LIBRARIES} opencv_core opencv_imgcodecs GTest::gtest_main)
+
+  # The ROS glue's input rules (conversions), without a master.
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp)
+  target_link_libraries(test_ros_conversions tb3_fsr_ros GTest::gtest_main)
 
   add_rostest(test/map_server.test)
   add_rostest(test/map_server_gmapping.test)

@@ -6,7 +6,6 @@ planned and handed to the controller with its id on /navigator/plan and the same
 statuses of other goals ignored, GOAL_REACHED of this one SUCCEEDED; controller FAILED and a planner error
 ABORTED with their messages; a newer goal preempting without a stop in between; cancel stopping with an empty
 plan; each plan stamp newer than the last."""
-import math
 import threading
 import time
 import unittest
@@ -22,6 +21,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Path
 
 from tb3_fsr.msg import ControllerStatus, GoalPlan, NavigatorStatus, PlannerStatus
+from tb3_fsr.orientation import set_yaw
 from tb3_fsr.srv import MakePlan, MakePlanResponse
 
 ROBOT = (1.0, 2.0, 0.5)  # x, y, yaw of base_footprint in map
@@ -32,7 +32,7 @@ def pose(x, y, yaw=0.0, frame="map"):
     p = PoseStamped()
     p.header.frame_id = frame
     p.pose.position.x, p.pose.position.y = x, y
-    p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+    set_yaw(p.pose.orientation, yaw)
     return p
 
 
@@ -116,7 +116,7 @@ class NavigatorNodeTest(unittest.TestCase):
         t.header.stamp = rospy.Time.now()
         t.header.frame_id, t.child_frame_id = "map", "base_footprint"
         t.transform.translation.x, t.transform.translation.y = ROBOT[:2]
-        t.transform.rotation.z, t.transform.rotation.w = math.sin(ROBOT[2] / 2), math.cos(ROBOT[2] / 2)
+        set_yaw(t.transform.rotation, ROBOT[2])
         self.tf.sendTransform(t)
         time.sleep(0.5)  # the navigator's tf listener receives it
         state, text = self.wait_done(self.send(pose(3.0, 2.0)))

@@ -3,10 +3,14 @@
 reachable free goal and an occupied goal taken from /map, and checks the plan (endpoints, yaw convention,
 collision-free on /costmap), the GOAL_OCCUPIED and INVALID_REQUEST statuses with empty plans, the goal id
 echoed in the response and on the latched /planner/status, and that the planner neither publishes /plan nor
-takes /move_base_simple/goal (the navigator does). Skips when the map file is absent."""
+takes /move_base_simple/goal (the navigator does). Also checks that the node's costmap from /map has exactly
+as many free cells as the `plan` CLI's from the same YAML (both build from the resolution rounded to /map's
+float32). Skips when the map file is absent."""
 import collections
 import math
 import os
+import re
+import subprocess
 import unittest
 
 import rosgraph
@@ -15,15 +19,9 @@ import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from tb3_fsr.msg import PlannerStatus
+from tb3_fsr.orientation import set_yaw, yaw_of
+from tb3_fsr.planar import angle_diff
 from tb3_fsr.srv import MakePlan
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def angle_diff(a, b):
-    return math.atan2(math.sin(a - b), math.cos(a - b))
 
 
 class Grid(object):
@@ -91,7 +89,7 @@ class PlannerNodeTest(unittest.TestCase):
         p = PoseStamped()
         p.header.frame_id = "map"
         p.pose.position.x, p.pose.position.y = x, y
-        p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        set_yaw(p.pose.orientation, yaw)
         return p
 
     def latched_status(self):
@@ -121,6 +119,16 @@ class PlannerNodeTest(unittest.TestCase):
                 x, y = ax + (bx - ax) * t, ay + (by - ay) * t
                 self.assertEqual(self.costmap.value(x, y), 0, "path crosses a blocked cell at (%.3f, %.3f)" % (x, y))
         return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(pts, pts[1:]))
+
+    def test_costmap_from_map_equals_the_clis(self):
+        node_free = sum(1 for v in self.costmap.data if v == 0)
+        cli = subprocess.run(["rosrun", "tb3_fsr", "plan", "--map", self.map_file, "--inflation-radius",
+                              str(rospy.get_param("/planner/inflation_radius")), "--start", "0", "0", "--goal", "0", "0"],
+                             capture_output=True, text=True, timeout=30)
+        found = re.search(r"(\d+) free cells", cli.stderr)
+        self.assertIsNotNone(found, cli.stderr)
+        rospy.loginfo("free cells: planner node %d, plan CLI %s (%s)", node_free, found.group(1), self.map_file)
+        self.assertEqual(node_free, int(found.group(1)))
 
     def test_make_plan(self):
         start, goal, _ = self.pick_start_and_goal()

@@ -1,10 +1,12 @@
 // map_server work-alike: `rosrun tb3_fsr map_server FILE.yaml` publishes the map latched on /map and
-// /map_metadata and serves static_map (nav_msgs/GetMap).
+// /map_metadata and serves static_map (nav_msgs/GetMap). What it publishes is what the loader validated: the
+// resolution rounded to /map's float32, at most ~max_map_cells cells (config/caps.yaml).
 #include <nav_msgs/GetMap.h>
 #include <nav_msgs/MapMetaData.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
@@ -21,10 +23,11 @@ int main(int argc, char** argv) {
     ROS_FATAL_NAMED(kLog, "usage: map_server MAP.yaml");
     return 2;
   }
-  // Load before contacting the master, so a bad map fails at once and publishes nothing.
+  // Load before contacting the master, so a bad map fails at once and publishes nothing (the compiled cap
+  // here, a lower ~max_map_cells once the parameters can be read).
   nav_msgs::OccupancyGrid map;
   try {
-    map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1]));
+    map = tb3_fsr::toMsg(tb3_fsr::loadMap(args[1], tb3_fsr::caps::kMaxMapCells));
   } catch (const tb3_fsr::MapLoadError& e) {
     ROS_FATAL_NAMED(kLog, "%s", e.what());
     return 1;
@@ -33,6 +36,13 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   try {
     map.header.frame_id = tb3_fsr::stringParam(pnh, "frame_id", "map");
+    const int max_map_cells =
+        tb3_fsr::positiveIntParam(pnh, "max_map_cells", static_cast<int>(tb3_fsr::caps::kMaxMapCells));
+    if (const std::string why = tb3_fsr::cellCountError(map.info.width, map.info.height, max_map_cells);
+        !why.empty()) {
+      ROS_FATAL_NAMED(kLog, "%s: %s", args[1].c_str(), why.c_str());
+      return 1;
+    }
   } catch (const tb3_fsr::ParamError& e) {
     ROS_FATAL_NAMED(kLog, "invalid parameter: %s", e.what());
     return 1;
