@@ -44,6 +44,7 @@
 
   <node if="$(eval localizer_node == 'localizer')" pkg="tb3_fsr" type="localizer" name="localizer" required="true">
     <rosparam command="load" file="$(find tb3_fsr)/config/localizer.yaml"/>
+    <rosparam command="load" file="$(find tb3_fsr)/config/caps.yaml"/>
     <rosparam param="initial_pose" subst_value="true">[$(arg initial_x), $(arg initial_y), $(arg initial_yaw)]</rosparam>
     <param name="field/surface_depth" value="$(arg map_surface_depth)"/>
   </node>

@@ -79,6 +79,9 @@ TEST(DistanceField, ValuesAreClampedAndOutsideIsFar) {
   EXPECT_EQ(outside.dx, 0.0);
   EXPECT_EQ(outside.dy, 0.0);
   EXPECT_EQ(field.nearest(-5.0, 0.0), 0.2);
+  EXPECT_TRUE(field.contains(0.5, -0.5));
+  EXPECT_FALSE(field.contains(0.53, 0.0));
+  EXPECT_FALSE(DistanceField{}.contains(0.0, 0.0));
   EXPECT_EQ(field.sample(std::nan(""), 0.0).value, 0.2);
 }
 

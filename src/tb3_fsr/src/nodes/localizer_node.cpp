@@ -28,6 +28,7 @@
 
 #include "localizer_params.h"
 #include "tb3_fsr/LocalizationStatus.h"
+#include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/localization/localizer.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
@@ -58,6 +59,8 @@ class LocalizerNode {
     base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
     transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.1));
     max_beams_ = positiveIntParam(pnh, "max_beams", 360);
+    max_map_cells_ =
+        static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
     initial_pose_ = loadInitialPose(pnh);
 
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 10);
@@ -89,11 +92,18 @@ class LocalizerNode {
                 map_frame_.c_str());
       return;
     }
-    try {
-      localizer_.setMap(fromMsg(msg));
-    } catch (const std::exception& e) {
-      ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", e.what(),
-                localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
+    OccupancyGrid grid;
+    std::string why = gridFromMsg(msg, max_map_cells_, grid);
+    if (why.empty()) {
+      try {
+        localizer_.setMap(grid);
+      } catch (const std::invalid_argument& e) {  // a rotated origin
+        why = e.what();
+      }
+    }
+    if (!why.empty()) {
+      ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", why.c_str(),
+                      localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
       return;
     }
     ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d surface cells", msg.info.width, msg.info.height,
@@ -117,9 +127,13 @@ class LocalizerNode {
                 map_frame_.c_str());
       return;
     }
-    const Pose2D pose = toPose2D(msg.pose.pose);
-    if (!isFinite(pose)) {
-      ROS_ERROR_NAMED(kLog, "/initialpose is not finite: ignored");
+    Pose2D pose;
+    if (const std::string why = poseFromMsg(msg.pose.pose, pose); !why.empty()) {
+      ROS_ERROR_NAMED(kLog, "/initialpose ignored: %s", why.c_str());
+      return;
+    }
+    if (localizer_.hasMap() && !localizer_.field().contains(pose.x, pose.y)) {
+      ROS_ERROR_NAMED(kLog, "/initialpose (%.3f, %.3f) ignored: outside the map", pose.x, pose.y);
       return;
     }
     // Odometry where the estimate was given; the latest when that is not (yet or any more) in the buffer.
@@ -231,6 +245,7 @@ class LocalizerNode {
   std::string map_frame_, odom_frame_, base_frame_;
   ros::Duration transform_tolerance_;
   int max_beams_ = 360;
+  std::size_t max_map_cells_ = caps::kMaxMapCells;
   std::optional<Pose2D> initial_pose_;
   ros::Time seeded_;
   ros::Time last_odom_, last_sent_;  // stamps of the latest /odom and of the latest map -> odom sent

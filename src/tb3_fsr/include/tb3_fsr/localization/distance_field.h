@@ -43,6 +43,8 @@ class DistanceField {
   double maxDistance() const { return max_distance_; }
   int surfaceCells() const { return surface_cells_; }  // obstacle cells that touch a non-obstacle cell
 
+  // The point lies on the map's grid.
+  bool contains(double x, double y) const;
   // Bilinear interpolation between cell centres; outside the grid: max_distance and a zero gradient.
   FieldSample sample(double x, double y) const;
   // The value at the nearest cell centre (the correlative search's cheap lookup).

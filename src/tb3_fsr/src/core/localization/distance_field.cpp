@@ -65,9 +65,14 @@ double DistanceField::cellValue(int cx, int cy) const {
   return values_[static_cast<size_t>(cy) * width_ + cx];
 }
 
-FieldSample DistanceField::sample(double x, double y) const {
+bool DistanceField::contains(double x, double y) const {
   const double gx = (x - origin_x_) / resolution_, gy = (y - origin_y_) / resolution_;
-  if (empty() || !(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return {max_distance_, 0.0, 0.0};
+  return !empty() && gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_;
+}
+
+FieldSample DistanceField::sample(double x, double y) const {
+  if (!contains(x, y)) return {max_distance_, 0.0, 0.0};
+  const double gx = (x - origin_x_) / resolution_, gy = (y - origin_y_) / resolution_;
   // Between the centres of cells (ix, iy) and (ix + 1, iy + 1).
   const double u = gx - 0.5, v = gy - 0.5;
   const int ix = static_cast<int>(std::floor(u)), iy = static_cast<int>(std::floor(v));
@@ -82,8 +87,8 @@ FieldSample DistanceField::sample(double x, double y) const {
 }
 
 double DistanceField::nearest(double x, double y) const {
+  if (!contains(x, y)) return max_distance_;
   const double gx = (x - origin_x_) / resolution_, gy = (y - origin_y_) / resolution_;
-  if (empty() || !(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return max_distance_;
   return values_[static_cast<size_t>(gy) * width_ + static_cast<size_t>(gx)];
 }
 
