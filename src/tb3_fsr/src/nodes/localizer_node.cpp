@@ -73,23 +73,16 @@ class LocalizerNode {
     scan_filter_.registerCallback(&LocalizerNode::onScan, this);
     if (initial_pose_)
       ROS_INFO_NAMED(kLog, "initial pose (%.3f, %.3f, %.1f deg) in %s", initial_pose_->x, initial_pose_->y,
-               initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
+                     initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
     else
       ROS_INFO_NAMED(kLog, "no ~initial_pose: waiting for /initialpose");
-  }
-
-  ~LocalizerNode() {
-    if (cpu_ms_.empty()) return;
-    std::vector<double> sorted = cpu_ms_;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    ROS_INFO_NAMED(kLog, "%zu scans, median %.2f ms CPU each", cpu_ms_.size(), sorted[sorted.size() / 2]);
   }
 
  private:
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
       ROS_ERROR_NAMED(kLog, "/map in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
-                map_frame_.c_str());
+                      map_frame_.c_str());
       return;
     }
     OccupancyGrid grid;
@@ -107,7 +100,7 @@ class LocalizerNode {
       return;
     }
     ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d surface cells", msg.info.width, msg.info.height,
-             msg.info.resolution, localizer_.field().surfaceCells());
+                   msg.info.resolution, localizer_.field().surfaceCells());
   }
 
   // base_footprint in odom at `stamp`, or nothing.
@@ -116,7 +109,7 @@ class LocalizerNode {
       return toPose2D(tf_buffer_.lookupTransform(odom_frame_, base_frame_, stamp).transform);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s at %.3f: %s", odom_frame_.c_str(), base_frame_.c_str(),
-                        stamp.toSec(), e.what());
+                              stamp.toSec(), e.what());
       return std::nullopt;
     }
   }
@@ -124,7 +117,7 @@ class LocalizerNode {
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
       ROS_ERROR_NAMED(kLog, "/initialpose in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
-                map_frame_.c_str());
+                      map_frame_.c_str());
       return;
     }
     Pose2D pose;
@@ -146,7 +139,7 @@ class LocalizerNode {
     seeded_ = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
     localizer_.seed(pose, *odom, seeded_.toSec());
     ROS_INFO_NAMED(kLog, "reseeded at (%.3f, %.3f, %.1f deg) from /initialpose", pose.x, pose.y,
-             pose.theta * 180.0 / M_PI);
+                   pose.theta * 180.0 / M_PI);
   }
 
   void onOdom(const nav_msgs::Odometry& msg) {
@@ -164,7 +157,7 @@ class LocalizerNode {
       mount = toPose2D(tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id, stamp).transform);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
-                        e.what());
+                              e.what());
       return;
     }
     if (!localizer_.seeded() && initial_pose_) {
@@ -189,14 +182,13 @@ class LocalizerNode {
       publishEstimate(stamp);
       if (last_odom_.isZero() || stamp - last_odom_ > ros::Duration(1.0)) publishMapToOdom(stamp);
     }
-    const double cpu = threadCpuMs() - cpu_start;
-    cpu_ms_.push_back(cpu);
-    publishStatus(stamp, u, cpu);
+    publishStatus(stamp, u, threadCpuMs() - cpu_start);
   }
 
   void publishMapToOdom(const ros::Time& stamp) {
     const ros::Time post_dated = stamp + transform_tolerance_;
-    if (post_dated <= last_sent_) return;  // tf takes one transform per stamp, in order
+    // tf takes one transform per stamp, in order; a clock that went back a second or more started again.
+    if (post_dated <= last_sent_ && last_sent_ - post_dated < ros::Duration(1.0)) return;
     last_sent_ = post_dated;
     geometry_msgs::TransformStamped t;
     t.header.stamp = post_dated;
@@ -249,7 +241,6 @@ class LocalizerNode {
   std::optional<Pose2D> initial_pose_;
   ros::Time seeded_;
   ros::Time last_odom_, last_sent_;  // stamps of the latest /odom and of the latest map -> odom sent
-  std::vector<double> cpu_ms_;
   std::optional<LocalizationState> last_state_;
 
   tf2_ros::Buffer tf_buffer_;
