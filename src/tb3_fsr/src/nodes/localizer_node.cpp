@@ -1,8 +1,11 @@
 // The localizer node: the ROS side of tb3_fsr::Localizer (core: localization/). Matches every /scan against
 // the static /map, with odometry (tf odom -> base_footprint at the scan's stamp: /odom's pose) predicting
-// between scans; publishes map -> odom post-dated by ~transform_tolerance (as amcl does, so that tf can
-// compose it with odometry until the next scan), /localization/pose and /localization/status. Seeded by
-// ~initial_pose [x, y, yaw] at the first scan, and again by every /initialpose (RViz's "2D Pose Estimate").
+// between scans; publishes /localization/pose and /localization/status per scan, and map -> odom on every
+// /odom, stamped that message's stamp plus ~transform_tolerance (post-dated as amcl does). Sent at the odometry's
+// rate, map -> odom always reaches past the newest odom -> base_footprint, so that tf never has to
+// extrapolate a pose between two scans, and a correction is out one odometry message after its scan (without
+// /odom for a second, map -> odom goes out with each scan instead). Seeded by ~initial_pose [x, y, yaw] at the
+// first scan, and again by every /initialpose (RViz's "2D Pose Estimate").
 #include <time.h>
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -24,8 +28,8 @@
 
 #include "localizer_params.h"
 #include "tb3_fsr/LocalizationStatus.h"
-#include "tb3_fsr/localization/localizer.h"
 #include "tb3_fsr/common/caps.h"
+#include "tb3_fsr/localization/localizer.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 
@@ -53,54 +57,50 @@ class LocalizerNode {
     map_frame_ = stringParam(pnh, "map_frame", "map");
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
     base_frame_ = stringParam(pnh, "base_frame", "base_footprint");
-    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.3));
+    transform_tolerance_ = ros::Duration(nonNegativeParam(pnh, "transform_tolerance", 0.1));
     max_beams_ = positiveIntParam(pnh, "max_beams", 360);
+    max_map_cells_ =
+        static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
     initial_pose_ = loadInitialPose(pnh);
 
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 10);
     status_pub_ = nh.advertise<LocalizationStatus>("localization/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &LocalizerNode::onMap, this);
+    odom_sub_ = nh.subscribe("odom", 20, &LocalizerNode::onOdom, this, ros::TransportHints().tcpNoDelay());
     initial_pose_sub_ = nh.subscribe("initialpose", 2, &LocalizerNode::onInitialPose, this);
     // A scan waits until odometry reaches its stamp.
     scan_filter_.setTargetFrame(odom_frame_);
     scan_filter_.registerCallback(&LocalizerNode::onScan, this);
     if (initial_pose_)
       ROS_INFO_NAMED(kLog, "initial pose (%.3f, %.3f, %.1f deg) in %s", initial_pose_->x, initial_pose_->y,
-               initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
+                     initial_pose_->theta * 180.0 / M_PI, map_frame_.c_str());
     else
       ROS_INFO_NAMED(kLog, "no ~initial_pose: waiting for /initialpose");
-  }
-
-  ~LocalizerNode() {
-    if (cpu_ms_.empty()) return;
-    std::vector<double> sorted = cpu_ms_;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    ROS_INFO_NAMED(kLog, "%zu scans, median %.2f ms CPU each", cpu_ms_.size(), sorted[sorted.size() / 2]);
   }
 
  private:
   void onMap(const nav_msgs::OccupancyGrid& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
       ROS_ERROR_NAMED(kLog, "/map in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
-                map_frame_.c_str());
+                      map_frame_.c_str());
       return;
     }
     OccupancyGrid grid;
-    std::string why = gridFromMsg(msg, caps::kMaxMapCells, grid);
+    std::string why = gridFromMsg(msg, max_map_cells_, grid);
     if (why.empty()) {
       try {
         localizer_.setMap(grid);
-      } catch (const std::exception& e) {
+      } catch (const std::invalid_argument& e) {  // a rotated origin
         why = e.what();
       }
     }
     if (!why.empty()) {
       ROS_ERROR_NAMED(kLog, "/map rejected (%s); %s", why.c_str(),
-                localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
+                      localizer_.hasMap() ? "keeping the previous map" : "no map to localize in");
       return;
     }
     ROS_INFO_NAMED(kLog, "map %ux%u at %.3f m, %d surface cells", msg.info.width, msg.info.height,
-             msg.info.resolution, localizer_.field().surfaceCells());
+                   msg.info.resolution, localizer_.field().surfaceCells());
   }
 
   // base_footprint in odom at `stamp`, or nothing.
@@ -109,7 +109,7 @@ class LocalizerNode {
       return toPose2D(tf_buffer_.lookupTransform(odom_frame_, base_frame_, stamp).transform);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s at %.3f: %s", odom_frame_.c_str(), base_frame_.c_str(),
-                        stamp.toSec(), e.what());
+                              stamp.toSec(), e.what());
       return std::nullopt;
     }
   }
@@ -117,12 +117,16 @@ class LocalizerNode {
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     if (!msg.header.frame_id.empty() && msg.header.frame_id != map_frame_) {
       ROS_ERROR_NAMED(kLog, "/initialpose in frame '%s', expected '%s': ignored", msg.header.frame_id.c_str(),
-                map_frame_.c_str());
+                      map_frame_.c_str());
       return;
     }
-    const Pose2D pose = toPose2D(msg.pose.pose);
-    if (!isFinite(pose)) {
-      ROS_ERROR_NAMED(kLog, "/initialpose is not finite: ignored");
+    Pose2D pose;
+    if (const std::string why = poseFromMsg(msg.pose.pose, pose); !why.empty()) {
+      ROS_ERROR_NAMED(kLog, "/initialpose ignored: %s", why.c_str());
+      return;
+    }
+    if (localizer_.hasMap() && !localizer_.field().contains(pose.x, pose.y)) {
+      ROS_ERROR_NAMED(kLog, "/initialpose (%.3f, %.3f) ignored: outside the map", pose.x, pose.y);
       return;
     }
     // Odometry where the estimate was given; the latest when that is not (yet or any more) in the buffer.
@@ -135,7 +139,12 @@ class LocalizerNode {
     seeded_ = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
     localizer_.seed(pose, *odom, seeded_.toSec());
     ROS_INFO_NAMED(kLog, "reseeded at (%.3f, %.3f, %.1f deg) from /initialpose", pose.x, pose.y,
-             pose.theta * 180.0 / M_PI);
+                   pose.theta * 180.0 / M_PI);
+  }
+
+  void onOdom(const nav_msgs::Odometry& msg) {
+    last_odom_ = msg.header.stamp;
+    if (localizer_.seeded() && localizer_.hasMap()) publishMapToOdom(msg.header.stamp);
   }
 
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -148,7 +157,7 @@ class LocalizerNode {
       mount = toPose2D(tf_buffer_.lookupTransform(base_frame_, msg->header.frame_id, stamp).transform);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE_NAMED(5.0, kLog, "no %s -> %s: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
-                        e.what());
+                              e.what());
       return;
     }
     if (!localizer_.seeded() && initial_pose_) {
@@ -169,15 +178,20 @@ class LocalizerNode {
       ROS_ERROR_THROTTLE_NAMED(5.0, kLog, "scan ignored: %s", e.what());
       return;
     }
-    if (localizer_.seeded() && localizer_.hasMap()) publishEstimate(stamp);
-    const double cpu = threadCpuMs() - cpu_start;
-    cpu_ms_.push_back(cpu);
-    publishStatus(stamp, u, cpu);
+    if (localizer_.seeded() && localizer_.hasMap()) {
+      publishEstimate(stamp);
+      if (last_odom_.isZero() || stamp - last_odom_ > ros::Duration(1.0)) publishMapToOdom(stamp);
+    }
+    publishStatus(stamp, u, threadCpuMs() - cpu_start);
   }
 
-  void publishEstimate(const ros::Time& stamp) {
+  void publishMapToOdom(const ros::Time& stamp) {
+    const ros::Time post_dated = stamp + transform_tolerance_;
+    // tf takes one transform per stamp, in order; a clock that went back a second or more started again.
+    if (post_dated <= last_sent_ && last_sent_ - post_dated < ros::Duration(1.0)) return;
+    last_sent_ = post_dated;
     geometry_msgs::TransformStamped t;
-    t.header.stamp = stamp + transform_tolerance_;
+    t.header.stamp = post_dated;
     t.header.frame_id = map_frame_;
     t.child_frame_id = odom_frame_;
     const Pose2D map_odom = localizer_.mapToOdom();
@@ -185,7 +199,9 @@ class LocalizerNode {
     t.transform.translation.y = map_odom.y;
     t.transform.rotation = quaternionFromYaw(map_odom.theta);
     tf_broadcaster_.sendTransform(t);
+  }
 
+  void publishEstimate(const ros::Time& stamp) {
     geometry_msgs::PoseWithCovarianceStamped pose;
     pose.header.stamp = stamp;
     pose.header.frame_id = map_frame_;
@@ -221,9 +237,10 @@ class LocalizerNode {
   std::string map_frame_, odom_frame_, base_frame_;
   ros::Duration transform_tolerance_;
   int max_beams_ = 360;
+  std::size_t max_map_cells_ = caps::kMaxMapCells;
   std::optional<Pose2D> initial_pose_;
   ros::Time seeded_;
-  std::vector<double> cpu_ms_;
+  ros::Time last_odom_, last_sent_;  // stamps of the latest /odom and of the latest map -> odom sent
   std::optional<LocalizationState> last_state_;
 
   tf2_ros::Buffer tf_buffer_;
@@ -231,7 +248,7 @@ class LocalizerNode {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
   tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
-  ros::Subscriber map_sub_, initial_pose_sub_;
+  ros::Subscriber map_sub_, odom_sub_, initial_pose_sub_;
   ros::Publisher pose_pub_, status_pub_;
 };
 
