@@ -7,5 +7,4 @@ reaction_time: 0.1       # s: command period, transport and the drive's delay, t
 scan_timeout: 0.5        # s without /scan -> zero commands
 range: 2.0               # m: returns farther away are not considered
 min_speed: 0.01          # m/s: a slower allowed speed stops the robot instead
-tf_timeout: 0.1          # s to wait for odom -> laser at a scan's stamp
 status_rate: 2.0         # Hz, /safety/status besides every change

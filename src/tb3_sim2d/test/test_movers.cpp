@@ -155,7 +155,7 @@ TEST(SimulatorMovers, AMoverRunsIntoTheStoppedRobot) {
   EXPECT_EQ(sim.contact().movers, std::vector<int>{0});
   EXPECT_NEAR(tb3_fsr::distance(sim.movers()[0].position(), {1.0, 0.0}), 0.2 + tb3_fsr::burger::kRadius, 1e-6);
   // The robot is taken away: the contact ends and the mover walks on.
-  ASSERT_TRUE(sim.teleport({-2.0, -2.0, 0.0}));
+  ASSERT_EQ(sim.teleport({-2.0, -2.0, 0.0}), TeleportStatus::kDone);
   EXPECT_FALSE(sim.inCollision());
   EXPECT_FALSE(sim.contact().robot_at_rest);
   const double x = sim.movers()[0].position().x;
@@ -187,7 +187,7 @@ TEST(SimulatorMovers, RandomPhasesAreSeededAndKeepTheStartFree) {
 
 TEST(SimulatorMovers, TeleportOntoAMoverIsRefusedAndResetBringsThemBack) {
   Simulator sim(room(), idealDrive(), {-2.0, -2.0, 0.0}, {square(true)});
-  EXPECT_FALSE(sim.teleport({0.1, 0.0, 0.0}));
+  EXPECT_EQ(sim.teleport({0.1, 0.0, 0.0}), TeleportStatus::kCollides);
   for (int i = 0; i < 100; ++i) sim.step();
   EXPECT_NEAR(sim.movers()[0].position().x, 0.5, 1e-9);
   sim.reset();
@@ -225,7 +225,8 @@ TEST(WorldFileMovers, MoversBaseAndBitmap) {
   EXPECT_DOUBLE_EQ(f.movers[1].start_delay, 2.0);
   // The static part is the walls, the box and the bitmap's column.
   EXPECT_NEAR(f.world->castRay({1.0, 0.0}, 0.0, 3.5), 0.8, 1e-9);          // the box
-  EXPECT_NEAR(f.world->castRay({-0.5, 2.0}, 0.0, 3.5), 0.5, 1e-9);         // the bitmap's column
+  // The bitmap's cells sit at its float32 resolution (map_server's type): 0.05f is 0.05 + 7e-10.
+  EXPECT_NEAR(f.world->castRay({-0.5, 2.0}, 0.0, 3.5), 0.5, 1e-7);         // the bitmap's column
   EXPECT_NEAR(f.world->castRay({-0.5, 0.0}, 0.0, 3.5), 2.3, 1e-9);         // below the column: the box
   EXPECT_NEAR(f.world->castRay({-0.5, 0.0}, M_PI / 2, 3.5), 2.95, 1e-9);   // the top wall's face
 }
@@ -300,7 +301,7 @@ TEST(SimulatorMovers, ClearanceIsToTheStaticWorldOnly) {
   EXPECT_LE(room()->clearance({2.0, 0.5}, 5.0), 1.0);
   EXPECT_NEAR(sim.clearance(), 1.0 - tb3_fsr::burger::kRadius, 1e-3);
   EXPECT_NEAR(sim.clearance(0.5), 0.5, 1e-12);  // capped
-  ASSERT_TRUE(sim.teleport({0.0, 0.36, 0.0}));    // 0.01 m from the mover: it does not count
+  ASSERT_EQ(sim.teleport({0.0, 0.36, 0.0}), TeleportStatus::kDone);  // 0.01 m from the mover: it does not count
   EXPECT_NEAR(sim.clearance(), 2.0, 1e-12);
   EXPECT_EQ(room()->clearance({3.05, 0.0}, 1.0), 0.0);  // inside the wall
 }

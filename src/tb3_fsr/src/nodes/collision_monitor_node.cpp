@@ -9,11 +9,13 @@
 #include <limits>
 
 #include <geometry_msgs/Twist.h>
+#include <message_filters/subscriber.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Header.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "tb3_fsr/SafetyStatus.h"
@@ -46,9 +48,11 @@ CollisionMonitorParams loadParams(const ros::NodeHandle& pnh) {
 class CollisionMonitorNode {
  public:
   CollisionMonitorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : monitor_(loadParams(pnh)), tf_listener_(tf_buffer_) {
+      : monitor_(loadParams(pnh)),
+        tf_listener_(tf_buffer_),
+        scan_sub_(nh, "scan", 5),
+        scan_filter_(scan_sub_, tf_buffer_, "", 5, nh) {
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
-    tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.1);
     status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
     upstream_ = stringParam(pnh, "lockstep_upstream", "");
     // Deep queues: a simulator in lockstep may run far ahead of a stalled subscriber in wall time.
@@ -62,7 +66,10 @@ class CollisionMonitorNode {
       ack_sub_ = nh.subscribe("sim/lockstep_ack", 1000, &CollisionMonitorNode::onLockstepAnswer, this,
                               ros::TransportHints().tcpNoDelay());
     }
-    scan_sub_ = nh.subscribe("scan", 2, &CollisionMonitorNode::onScan, this);
+    // A scan waits in the filter, not in its callback, for odom -> laser at its stamp: a blocking lookup held
+    // the callback queue, so a simulator in lockstep stepped on without this node's answer.
+    scan_filter_.setTargetFrame(odom_frame_);
+    scan_filter_.registerCallback(&CollisionMonitorNode::onScan, this);
     odom_sub_ = nh.subscribe("odom", 10, &CollisionMonitorNode::onOdom, this, ros::TransportHints().tcpNoDelay());
     timer_ = nh.createTimer(status_period_, [this](const ros::TimerEvent&) { publishStatus(); });
     publishStatus();
@@ -73,10 +80,11 @@ class CollisionMonitorNode {
   }
 
  private:
-  void onScan(const sensor_msgs::LaserScan& scan) {
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    const sensor_msgs::LaserScan& scan = *msg;
     geometry_msgs::TransformStamped tf;
     try {
-      tf = tf_buffer_.lookupTransform(odom_frame_, scan.header.frame_id, scan.header.stamp, ros::Duration(tf_timeout_));
+      tf = tf_buffer_.lookupTransform(odom_frame_, scan.header.frame_id, scan.header.stamp);
     } catch (const tf2::TransformException& e) {
       ROS_WARN_THROTTLE_NAMED(1.0, kLog, "scan ignored: no transform %s -> %s: %s", odom_frame_.c_str(),
                               scan.header.frame_id.c_str(), e.what());
@@ -163,7 +171,6 @@ class CollisionMonitorNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::string odom_frame_;
-  double tf_timeout_ = 0.1;
   ros::Duration status_period_;
   Pose2D pose_;
   double speed_ = 0.0;
@@ -179,7 +186,9 @@ class CollisionMonitorNode {
   uint32_t sent_ = 0;           // commands published on /cmd_vel
   uint32_t from_upstream_ = 0;  // commands received from upstream
   ros::Publisher cmd_pub_, status_pub_, ack_pub_;
-  ros::Subscriber cmd_sub_, scan_sub_, odom_sub_, ack_sub_;
+  ros::Subscriber cmd_sub_, odom_sub_, ack_sub_;
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
   ros::Timer timer_;
 };
 
