@@ -8,3 +8,4 @@ scan_timeout: 0.5        # s without /scan -> zero commands
 range: 2.0               # m: returns farther away are not considered
 min_speed: 0.01          # m/s: a slower allowed speed stops the robot instead
 status_rate: 2.0         # Hz, /safety/status besides every change
+lockstep_relay_timeout: 0.05  # wall s a lockstep answer waits for upstream commands that may have been lost

@@ -49,6 +49,7 @@ class FakeBase:
         self.publishing = True
         self.commands = []  # (simulated time, wall time, v, omega)
         self.odom_stamps = []
+        self.last_odom_wall = None  # wall time of the latest /odom sent
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         identity = TransformStamped()
         identity.header.frame_id, identity.child_frame_id = "map", "odom"
@@ -86,6 +87,7 @@ class FakeBase:
                 self.odom_stamps.append(stamp)
             self.clock.publish(Clock(clock=stamp))
             self.odom.publish(o)
+            self.last_odom_wall = time.monotonic()
 
     def pose(self):
         with self.lock:
@@ -218,7 +220,8 @@ class ControllerNodeTest(unittest.TestCase):
             # The answer to the last /odom may still arrive just after it; the watchdog cannot fire before 0.5 s.
             after = self.base.commands_since_wall(lost + 0.3)
             self.assertEqual([c[1:] for c in after], [(0.0, 0.0)], "exactly one zero command")
-            self.assertGreaterEqual(after[0][0] - lost, 0.5)
+            # 0.5 s after the last /odom, which may have gone out just before `lost`.
+            self.assertGreaterEqual(after[0][0] - self.base.last_odom_wall, 0.5)
             self.assertLess(after[0][0] - lost, 1.0, "within max(0.5 s, 5 steps) of wall time, give or take load")
         finally:
             # The robot is back (and simulated time runs again for the other tests).

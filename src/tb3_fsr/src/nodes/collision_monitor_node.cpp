@@ -4,6 +4,7 @@
 // Parameters: config/collision_monitor.yaml; the footprint and the deceleration limit from burger.yaml (robot/).
 // Lockstep (a simulator listing it in ~lockstep_nodes): it relays the answers of ~lockstep_upstream (the
 // controller) on /sim/lockstep_ack once that node's commands of the step went out on /cmd_vel.
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -55,6 +56,7 @@ class CollisionMonitorNode {
     odom_frame_ = stringParam(pnh, "odom_frame", "odom");
     status_period_ = ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0));
     upstream_ = stringParam(pnh, "lockstep_upstream", "");
+    relay_timeout_ = ros::WallDuration(positiveParam(pnh, "lockstep_relay_timeout", 0.05));
     // Deep queues: a simulator in lockstep may run far ahead of a stalled subscriber in wall time.
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10000);
     status_pub_ = nh.advertise<SafetyStatus>("safety/status", 100, true);
@@ -65,6 +67,7 @@ class CollisionMonitorNode {
       ack_pub_ = nh.advertise<std_msgs::Header>("sim/lockstep_ack", 100);
       ack_sub_ = nh.subscribe("sim/lockstep_ack", 1000, &CollisionMonitorNode::onLockstepAnswer, this,
                               ros::TransportHints().tcpNoDelay());
+      relay_timer_ = nh.createWallTimer(ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { forgetLost(); });
     }
     // A scan waits in the filter, not in its callback, for odom -> laser at its stamp: a blocking lookup held
     // the callback queue, so a simulator in lockstep stepped on without this node's answer.
@@ -124,7 +127,11 @@ class CollisionMonitorNode {
     out.angular.z = d.command.omega;
     cmd_pub_.publish(out);
     ++sent_;
-    if (event.getPublisherName() == upstream_) ++from_upstream_;
+    if (event.getPublisherName() == upstream_) {
+      ++from_upstream_;
+      // A command counted lost that came late after all: it is no longer missing.
+      if (lost_ > 0 && from_upstream_ + lost_ > promised_) --lost_;
+    }
     relayAnswers();
     const bool changed = d.state != last_.state;
     if (d.state == SafetyState::kStopped && last_.state != SafetyState::kStopped) ++stops_;
@@ -138,13 +145,25 @@ class CollisionMonitorNode {
   void onLockstepAnswer(const ros::MessageEvent<const std_msgs::Header>& event) {
     if (event.getPublisherName() != upstream_) return;
     const std_msgs::Header& h = *event.getConstMessage();
-    answers_.push_back({h.stamp, h.frame_id == "cmd_vel" ? h.seq : 0});
+    answers_.push_back({h.stamp, h.frame_id == "cmd_vel" ? h.seq : 0, ros::WallTime::now()});
+    promised_ = std::max(promised_, answers_.back().promised);
+    relayAnswers();
+  }
+
+  // Commands that upstream sent before this node's subscription was connected never arrive: an answer that
+  // waited relay_timeout for them counts them lost, instead of holding this and every later step.
+  void forgetLost() {
+    if (answers_.empty() || ros::WallTime::now() - answers_.front().received < relay_timeout_) return;
+    const uint32_t missing = answers_.front().promised - (from_upstream_ + lost_);
+    ROS_WARN_NAMED(kLog, "lockstep: %u command(s) of %s never arrived; answering step %.3f s without them", missing,
+                   upstream_.c_str(), answers_.front().stamp.toSec());
+    lost_ += missing;
     relayAnswers();
   }
 
   // Answers, in order, every upstream answer whose commands have all gone out, with this node's count.
   void relayAnswers() {
-    while (!answers_.empty() && answers_.front().promised <= from_upstream_) {
+    while (!answers_.empty() && answers_.front().promised <= from_upstream_ + lost_) {
       std_msgs::Header ack;
       ack.stamp = answers_.front().stamp;
       ack.frame_id = "cmd_vel";
@@ -180,11 +199,16 @@ class CollisionMonitorNode {
   struct Answer {
     ros::Time stamp;
     uint32_t promised;
+    ros::WallTime received;
   };
   std::string upstream_;        // resolved name of the node whose lockstep answers are relayed; empty: none
   std::deque<Answer> answers_;  // upstream answers waiting for their commands
   uint32_t sent_ = 0;           // commands published on /cmd_vel
   uint32_t from_upstream_ = 0;  // commands received from upstream
+  uint32_t lost_ = 0;           // commands upstream sent that never arrived (forgetLost)
+  uint32_t promised_ = 0;       // the most commands an upstream answer promised
+  ros::WallDuration relay_timeout_;
+  ros::WallTimer relay_timer_;
   ros::Publisher cmd_pub_, status_pub_, ack_pub_;
   ros::Subscriber cmd_sub_, odom_sub_, ack_sub_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;

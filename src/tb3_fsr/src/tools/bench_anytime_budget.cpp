@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/random.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
 
@@ -23,11 +24,10 @@ constexpr double kMarginMs = 10.0;  // issue 11, item 13: solve + simplify end w
 
 std::vector<std::pair<Point2D, Point2D>> queries(const Costmap& costmap, int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> ux(costmap.freeMin().x, costmap.freeMax().x);
-  std::uniform_real_distribution<double> uy(costmap.freeMin().y, costmap.freeMax().y);
+  const Point2D lo = costmap.freeMin(), hi = costmap.freeMax();
   auto randomFree = [&] {
     while (true) {
-      const Point2D p{ux(rng), uy(rng)};
+      const Point2D p{uniform(rng, lo.x, hi.x), uniform(rng, lo.y, hi.y)};
       if (costmap.isFree(p)) return p;
     }
   };

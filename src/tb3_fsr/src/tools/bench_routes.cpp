@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tb3_fsr/common/path.h"
+#include "tb3_fsr/common/random.h"
 #include "tb3_fsr/planning/birrt_planner.h"
 
 namespace tb3_fsr {
@@ -54,21 +55,18 @@ std::vector<Route> loadPlans(const std::string& file) {
 
 std::vector<Route> plannedRoutes(const Costmap& costmap, const PlannerConfig& planner, const std::string& label, int n,
                                  unsigned seed) {
-  // std::uniform_real_distribution, as the benchmark's figures were made with (common/random.h draws other
-  // queries).
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(costmap.freeMin().x, costmap.freeMax().x),
-      uy(costmap.freeMin().y, costmap.freeMax().y), yaw(-M_PI, M_PI);
+  std::mt19937_64 rng(seed);
+  const Point2D lo = costmap.freeMin(), hi = costmap.freeMax();
   auto randomFree = [&] {
     for (;;) {
-      const Point2D p{ux(rng), uy(rng)};
+      const Point2D p{uniform(rng, lo.x, hi.x), uniform(rng, lo.y, hi.y)};
       if (costmap.isFree(p)) return p;
     }
   };
   std::vector<Route> out;
   for (int attempt = 0; static_cast<int>(out.size()) < n && attempt < 20 * n; ++attempt) {
     const Point2D start = randomFree(), goal = randomFree();
-    const double start_yaw = yaw(rng), goal_yaw = yaw(rng);
+    const double start_yaw = uniform(rng, -M_PI, M_PI), goal_yaw = uniform(rng, -M_PI, M_PI);
     if (distance(start, goal) < 2.0 ||
         costmap.component(costmap.cellOf(start)) != costmap.component(costmap.cellOf(goal)))
       continue;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tb3_fsr/common/random.h"
+
 namespace tb3_sim2d {
 
 std::string validate(const SimulatorConfig& config) {
@@ -37,15 +39,14 @@ Simulator::Simulator(std::shared_ptr<const World> world, const SimulatorConfig& 
   const Point2D at{start_.x, start_.y};
   if (world_->discCollides(at, config_.robot.radius))
     throw std::invalid_argument("simulator: the start pose " + point(at) + " collides with the world");
-  std::mt19937 rng(config_.mover_seed);
+  std::mt19937_64 rng(config_.mover_seed);
   for (std::size_t i = 0; i < movers.size(); ++i) {
     const std::string name = "simulator: mover " + std::to_string(i);
     if (const std::string why = validate(movers[i]); !why.empty()) throw std::invalid_argument(name + ": " + why);
     Mover m(movers[i]);
-    std::uniform_real_distribution<double> phase(0.0, m.cycleLength());
     // A random start is drawn again where it would overlap the robot; a fixed one there is an error.
     for (int tries = 0; config_.mover_random_phase && tries < 100; ++tries) {
-      m = Mover(movers[i], phase(rng));
+      m = Mover(movers[i], tb3_fsr::uniform(rng, 0.0, m.cycleLength()));
       if (tb3_fsr::distance(m.position(), at) >= m.config().radius + config_.robot.radius) break;
     }
     if (tb3_fsr::distance(m.position(), at) < m.config().radius + config_.robot.radius)

@@ -22,16 +22,13 @@ struct Pose2D {
   double theta = 0.0;
 };
 
-// The planar distances, both here so that no part writes its own. distance() is std::hypot's; planarDistance()
-// drops hypot's care for overflow, which is never needed on map coordinates and cost 6 % of a BiRRT plan: the
-// planners' inner loops (tree growth, roadmap edges, A*) use it. The two differ in the last bit: each caller
-// keeps the one its measured figures were made with (one for all changes bench_planner's lengths).
-inline double distance(const Point2D& a, const Point2D& b) { return std::hypot(b.x - a.x, b.y - a.y); }
-inline double distance(const Pose2D& a, const Pose2D& b) { return std::hypot(b.x - a.x, b.y - a.y); }
-inline double planarDistance(const Point2D& a, const Point2D& b) {
+// The one planar distance. Not std::hypot: its care for overflow is never needed on map coordinates and cost
+// 6 % of a BiRRT plan (tree growth, roadmap edges and A* call this in their inner loops).
+inline double distance(const Point2D& a, const Point2D& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   return std::sqrt(dx * dx + dy * dy);
 }
+inline double distance(const Pose2D& a, const Pose2D& b) { return distance(Point2D{a.x, a.y}, Point2D{b.x, b.y}); }
 inline Point2D position(const Pose2D& p) { return {p.x, p.y}; }
 
 // a ⊕ b: the pose b, given in the frame of a, expressed in a's parent frame.

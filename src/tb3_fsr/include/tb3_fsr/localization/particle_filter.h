@@ -53,7 +53,7 @@ class ParticleFilter {
 
   const DistanceField& field_;
   ParticleFilterParams params_;
-  std::mt19937 rng_;
+  std::mt19937_64 rng_;
   std::vector<Pose2D> particles_;
   std::vector<double> weights_;  // normalised
   Pose2D odom_;

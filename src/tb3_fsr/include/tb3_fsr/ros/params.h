@@ -38,9 +38,6 @@ uint32_t seedParam(const ros::NodeHandle& nh, const std::string& name, uint32_t 
 // A list of strings (empty when not set).
 std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
 
-// A list of strings; empty when not set.
-std::vector<std::string> stringListParam(const ros::NodeHandle& nh, const std::string& name);
-
 // Throws ParamError "<namespace>: <error>" when `error` (a validate() result) is not empty.
 void requireValid(const ros::NodeHandle& nh, const std::string& error);
 

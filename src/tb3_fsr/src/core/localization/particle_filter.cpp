@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tb3_fsr/common/random.h"
 #include "tb3_fsr/localization/range_scan.h"
 
 namespace tb3_fsr {
@@ -88,7 +89,7 @@ void ParticleFilter::resample() {
   std::vector<Pose2D> drawn;
   drawn.reserve(n);
   const double step = 1.0 / n;
-  double pointer = std::uniform_real_distribution<double>(0.0, step)(rng_);
+  double pointer = uniform(rng_, 0.0, step);
   double cumulative = weights_[0];
   size_t i = 0;
   for (size_t k = 0; k < n; ++k, pointer += step) {

@@ -173,10 +173,10 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
                 params_.step_aside / params_.back_off_speed};
     how = "stepping aside from a mover";
   } else if (back) {
-    a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed};
+    a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed, {}, 0.0};
     how = "backing off";
   } else {
-    a.motion = {{0.0, params_.rotate_speed}, M_PI / params_.rotate_speed};
+    a.motion = {{0.0, params_.rotate_speed}, M_PI / params_.rotate_speed, {}, 0.0};
   }
   phase_ = Phase::kManoeuvring;
   a.reason = "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries) +

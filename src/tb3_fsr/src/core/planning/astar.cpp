@@ -14,7 +14,7 @@ AStarResult aStar(const Roadmap& graph, int start, int goal, bool use_heuristic,
   const int n = graph.size();
   std::vector<double> h_cache(n, -1.0);
   auto h = [&](int v) {
-    if (h_cache[v] < 0.0) h_cache[v] = use_heuristic ? planarDistance(graph.vertex(v), graph.vertex(goal)) : 0.0;
+    if (h_cache[v] < 0.0) h_cache[v] = use_heuristic ? distance(graph.vertex(v), graph.vertex(goal)) : 0.0;
     return h_cache[v];
   };
   BestFirstSearch<double> search(n, start, h(start));

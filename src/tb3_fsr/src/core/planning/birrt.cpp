@@ -61,7 +61,7 @@ bool BiRRT::insideEllipse(const Point2D& p) const {
 }
 
 bool BiRRT::restrictSamples(double cost) {
-  const double focal = planarDistance(start_, goal_);
+  const double focal = distance(start_, goal_);
   if (!(cost > focal * (1.0 + 1e-9))) return false;
   const double half_major = cost / 2, half_minor = std::sqrt(cost * cost - focal * focal) / 2;
   const Point2D centre{(start_.x + goal_.x) / 2, (start_.y + goal_.y) / 2};
@@ -97,7 +97,7 @@ int BiRRT::add(Tree t, const Point2D& p, int parent) {
 BiRRT::Extend BiRRT::extend(Tree t, const Point2D& q, int* added) {
   const int near = t.index.nearest(q);
   const Point2D from = t.nodes.nodes[near];
-  const double d = planarDistance(from, q);
+  const double d = distance(from, q);
   if (d < 1e-9) return Extend::kTrapped;  // q is already a node: nothing new
   const double step = params_.step;
   const bool reaches = d <= step;
@@ -114,7 +114,7 @@ int BiRRT::connectGreedily(Tree t, const Point2D& target, Deadline deadline) {
   int from = t.index.nearest(target);
   while (true) {
     const Point2D p = t.nodes.nodes[from];
-    const double d = planarDistance(p, target);
+    const double d = distance(p, target);
     if (d <= max_edge) return check_.isValid(p, target) ? from : -1;
     const Point2D q{p.x + (target.x - p.x) * max_edge / d, p.y + (target.y - p.y) * max_edge / d};
     if (!check_.isValid(p, q) || expired(deadline)) return -1;

@@ -17,7 +17,7 @@ int Roadmap::addVertex(const Point2D& p) {
   return size() - 1;
 }
 
-void Roadmap::addEdge(int a, int b) { addEdge(a, b, planarDistance(vertices_.at(a), vertices_.at(b))); }
+void Roadmap::addEdge(int a, int b) { addEdge(a, b, distance(vertices_.at(a), vertices_.at(b))); }
 
 void Roadmap::addEdge(int a, int b, double weight) { insert(a, b, weight); }
 
