@@ -23,12 +23,15 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>map_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>move_base_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <build_depend>pybind11-dev</build_depend>  <!-- tb3_fsr.core, the core for Python (cmake/python.cmake) -->
@@ -36,7 +39,6 @@
   <depend>ompl</depend>
 
   <exec_depend>rospy</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <depend>rosbag_storage</depend>
   <depend>topic_tools</depend>
   <exec_depend>python3-numpy</exec_depend>

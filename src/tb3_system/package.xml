@@ -28,6 +28,7 @@
   <test_depend>move_base_msgs</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>nav_msgs</test_depend>
+  <test_depend>map_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>std_srvs</test_depend>
   <test_depend>tf2_msgs</test_depend>

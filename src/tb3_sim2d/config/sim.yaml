@@ -9,6 +9,7 @@ lockstep_timeout: 0.1    # wall s a step waits for their answers, then a warning
 cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
 contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle
 publish_map_odom: true   # false when a localiser or scan matcher publishes map -> odom
+teleport_on_initialpose: true  # false while a localizer runs: /initialpose is its estimate, not a teleport
 marker_rate: 10.0        # Hz, footprint marker for RViz
 
 map_frame: map
@@ -32,3 +33,7 @@ laser:                   # LDS-01
 odom_noise:              # exact odometry unless enabled (defaults for noisy runs: config/noise.yaml)
   enabled: false
   seed: 1
+
+movers:                  # the world file's movers (people, trolleys): they walk their routes and stop at the robot
+  seed: 1
+  random_phase: false    # true: each starts at a seeded random point of its route (launch: random_movers:=true)

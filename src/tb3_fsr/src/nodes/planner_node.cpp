@@ -1,15 +1,23 @@
-// planner: plans on the latched /map with the planning core; the navigator asks it for each goal's route.
-//   in:  /map (latched), tf (request poses in other frames)
-//   out: /costmap (latched), /planner/markers, /planner/status (latched, with the request's goal_id)
+// planner: plans on the latched /map and the obstacle layer's marks from /scan (the combined costmap) with the
+// planning core; the navigator asks it for each goal's route.
+//   in:  /map (latched), /scan, tf (map -> the laser at each scan; request poses in other frames)
+//   out: /costmap (the current one to each new subscriber, and on every map), /costmap_updates (map_msgs/OccupancyGridUpdate: the
+//        window an update changed), /costmap/moving (nav_msgs/GridCells: marks of moving obstacles),
+//        /planner/markers, /planner/status (latched, with the request's goal_id)
 //   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status
+//   service /planner/clear_obstacles (tb3_fsr/ClearObstacles): forget the marks around a point (recovery)
 // Parameters: config/planner.yaml, config/caps.yaml (max_map_cells). Bad requests never stop the node:
 // ROS_ERROR, status, no path. A map it cannot use is INVALID_MAP, and planning goes on with the last good one.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/GridCells.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/LaserScan.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -18,6 +26,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "planner_params.h"
+#include "tb3_fsr/ClearObstacles.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
 #include "tb3_fsr/common/caps.h"
@@ -63,11 +72,26 @@ class PlannerNode {
       throw ParamError(pnh.resolveName("planner") + ": " + e.what());
     }
 
-    costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
+    obstacles_ = boolParam(pnh, "obstacles/enabled", true);
+    layer_params_ = loadObstacleLayerParams(pnh);
+    scan_wait_ = nonNegativeParam(pnh, "obstacles/tf_wait", 0.5);
+
+    // Latched in effect: each subscriber gets the current costmap (marks included) when it connects, as
+    // costmap_2d does (a latched message would be the first costmap), then the updates.
+    costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, [this](const ros::SingleSubscriberPublisher& s) {
+      if (costmap_) s.publish(costmapMsg());
+    });
+    update_pub_ = nh.advertise<map_msgs::OccupancyGridUpdate>("costmap_updates", 10);
+    moving_pub_ = nh.advertise<nav_msgs::GridCells>("costmap/moving", 2, true);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner/markers", 1, true);
     status_pub_ = nh.advertise<tb3_fsr::PlannerStatus>("planner/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
     service_ = nh.advertiseService("planner/make_plan", &PlannerNode::onMakePlan, this);
+    clear_service_ = nh.advertiseService("planner/clear_obstacles", &PlannerNode::onClearObstacles, this);
+    if (obstacles_) {
+      scan_sub_ = nh.subscribe("scan", 5, &PlannerNode::onScan, this);
+      scan_timer_ = nh.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { placePendingScan(); });
+    }
     ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
                    planner_name_.c_str(), costmap_params_.inflation_radius, config.birrt.trees.connections,
                    config.common.time_budget, static_cast<unsigned long long>(config.common.seed));
@@ -83,12 +107,91 @@ class PlannerNode {
       return;
     }
     costmap_.emplace(grid, costmap_params_);  // cannot throw: grid and parameters are checked
+    static_costmap_ = costmap_;
+    layer_.emplace(*costmap_, layer_params_);  // marks of an older map do not carry over
+    map_load_time_ = msg.info.map_load_time;
+    costmap_pub_.publish(costmapMsg());
+    const std::string layer = obstacles_ ? ", obstacle layer from " + scan_sub_.getTopic() : "";
+    ROS_INFO_NAMED(kLog, "costmap %ux%u, %zu free cells%s", msg.info.width, msg.info.height, costmap_->freeCellCount(),
+                   layer.c_str());
+  }
+
+  nav_msgs::OccupancyGrid costmapMsg() const {
     nav_msgs::OccupancyGrid out = toMsg(costmap_->toOccupancyGrid());
     out.header.frame_id = global_frame_;
     out.header.stamp = ros::Time::now();
-    out.info.map_load_time = msg.info.map_load_time;
-    costmap_pub_.publish(out);
-    ROS_INFO_NAMED(kLog, "costmap %ux%u, %zu free cells", msg.info.width, msg.info.height, costmap_->freeCellCount());
+    out.info.map_load_time = map_load_time_;
+    return out;
+  }
+
+  // A scan waits (at most obstacles/tf_wait) for the transform at its stamp: with a localizer, map -> odom
+  // arrives a little after the scan.
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& scan) {
+    pending_scan_ = scan;
+    placePendingScan();
+  }
+
+  void placePendingScan() {
+    if (!pending_scan_ || !layer_) return;
+    const sensor_msgs::LaserScan::ConstPtr held = pending_scan_;  // the message outlives pending_scan_.reset()
+    const sensor_msgs::LaserScan& scan = *held;
+    geometry_msgs::TransformStamped tf;
+    try {
+      tf = tf_buffer_.lookupTransform(global_frame_, scan.header.frame_id, scan.header.stamp);
+    } catch (const tf2::TransformException& e) {
+      ROS_DEBUG_NAMED(kLog, "scan stamped %.3f waits: %s", scan.header.stamp.toSec(), e.what());
+      if ((ros::Time::now() - scan.header.stamp).toSec() > scan_wait_) {
+        ROS_WARN_THROTTLE_NAMED(5.0, kLog, "scan stamped %.3f dropped: %s", scan.header.stamp.toSec(), e.what());
+        pending_scan_.reset();
+      }
+      return;
+    }
+    pending_scan_.reset();
+    PlacedScan placed;
+    placed.time = scan.header.stamp.toSec();
+    placed.sensor = toPose2D(tf.transform);
+    placed.angle_min = scan.angle_min;
+    placed.angle_increment = scan.angle_increment;
+    placed.range_min = scan.range_min;
+    placed.range_max = scan.range_max;
+    placed.ranges = scan.ranges;
+    applyLayerChange(layer_->addScan(placed), scan.header.stamp);
+  }
+
+  // Re-inflates the combined costmap where the marks changed and publishes that window.
+  void applyLayerChange(const GridWindow& changed, const ros::Time& stamp) {
+    const bool moving_before = !moving_.cells.empty();
+    if (!changed.empty()) {
+      const GridWindow w = costmap_->update(layer_->combined(), changed);
+      map_msgs::OccupancyGridUpdate u;
+      u.header.frame_id = global_frame_;
+      u.header.stamp = stamp;
+      u.x = w.min_x;
+      u.y = w.min_y;
+      u.width = w.width();
+      u.height = w.height();
+      u.data.reserve(static_cast<std::size_t>(u.width) * u.height);
+      for (int y = w.min_y; y <= w.max_y; ++y)
+        for (int x = w.min_x; x <= w.max_x; ++x) u.data.push_back(costmap_->value({x, y}));
+      update_pub_.publish(u);
+    }
+    moving_.header.frame_id = global_frame_;
+    moving_.header.stamp = stamp;
+    moving_.cell_width = moving_.cell_height = static_cast<float>(costmap_->resolution());
+    moving_.cells.clear();
+    for (const Cell& c : layer_->movingCells()) moving_.cells.push_back(toPointMsg(costmap_->grid().cellToWorld(c)));
+    if (!moving_.cells.empty() || moving_before) moving_pub_.publish(moving_);
+  }
+
+  bool onClearObstacles(ClearObstacles::Request& req, ClearObstacles::Response& res) {
+    if (!layer_) return true;
+    const std::size_t before = layer_->markedCount();
+    const double radius = req.radius > 0.0 && std::isfinite(req.radius) ? req.radius : std::numeric_limits<double>::infinity();
+    applyLayerChange(layer_->clear({req.x, req.y}, radius), ros::Time::now());
+    res.cleared = static_cast<uint32_t>(before - layer_->markedCount());
+    ROS_INFO_NAMED(kLog, "obstacle layer: %u marks cleared within %.2f m of (%.2f, %.2f)", res.cleared, req.radius,
+                   req.x, req.y);
+    return true;
   }
 
   // A pose in the global frame, or an error message.
@@ -128,7 +231,15 @@ class PlannerNode {
     const PlanResult r = planner_->plan(*costmap_, position(start), position(goal));
     const ros::Time stamp = ros::Time::now();
     publishMarkers(r, stamp);
-    if (!r.ok()) return reject(goal_id, r.status, r.message, &r);
+    if (!r.ok()) {
+      // Is it the obstacle layer's doing? The request on the static map alone says.
+      const bool blocking = r.status == PlanStatus::kStartOccupied || r.status == PlanStatus::kGoalOccupied ||
+                            r.status == PlanStatus::kNoPath;
+      if (blocking && static_costmap_ && checkRequest(*static_costmap_, position(start), position(goal)).ok())
+        return reject(goal_id, r.status, r.message + " (free on the map: obstacles that are not on it block the way)",
+                      &r, true);
+      return reject(goal_id, r.status, r.message, &r);
+    }
     path->header.frame_id = global_frame_;
     path->header.stamp = stamp;
     path->poses.clear();
@@ -143,16 +254,16 @@ class PlannerNode {
   }
 
   PlannerStatus reject(const std::string& goal_id, PlanStatus status, const std::string& message,
-                       const PlanResult* r = nullptr) {
+                       const PlanResult* r = nullptr, bool obstacles_block = false) {
     ROS_ERROR_NAMED(kLog, "%s: %s", statusName(status), message.c_str());
     PlanResult failed;
     if (r != nullptr) failed = *r;
     failed.status = status;
-    return publishStatus(goal_id, failed, message, ros::Time::now());
+    return publishStatus(goal_id, failed, message, ros::Time::now(), obstacles_block);
   }
 
   PlannerStatus publishStatus(const std::string& goal_id, const PlanResult& r, const std::string& message,
-                              const ros::Time& stamp) {
+                              const ros::Time& stamp, bool obstacles_block = false) {
     tb3_fsr::PlannerStatus s;
     s.header.stamp = stamp;
     s.header.frame_id = global_frame_;
@@ -163,6 +274,7 @@ class PlannerNode {
     s.planning_time_ms = r.time_ms;
     s.length = r.ok() ? r.length : 0.0;
     s.node_count = static_cast<uint32_t>(r.nodes);
+    s.obstacles_block = obstacles_block;
     status_pub_.publish(s);
     return s;
   }
@@ -202,10 +314,19 @@ class PlannerNode {
   CostmapParams costmap_params_;
   std::size_t max_map_cells_ = caps::kMaxMapCells;
   std::unique_ptr<Planner> planner_;
-  std::optional<Costmap> costmap_;
-  ros::Publisher costmap_pub_, markers_pub_, status_pub_;
-  ros::Subscriber map_sub_;
-  ros::ServiceServer service_;
+  std::optional<Costmap> costmap_;         // the static map with the obstacle layer's marks
+  std::optional<Costmap> static_costmap_;  // the static map alone
+  bool obstacles_ = true;
+  ObstacleLayerParams layer_params_;
+  std::optional<ObstacleLayer> layer_;
+  double scan_wait_ = 0.5;
+  sensor_msgs::LaserScan::ConstPtr pending_scan_;
+  nav_msgs::GridCells moving_;
+  ros::Time map_load_time_;
+  ros::Publisher costmap_pub_, update_pub_, moving_pub_, markers_pub_, status_pub_;
+  ros::Subscriber map_sub_, scan_sub_;
+  ros::ServiceServer service_, clear_service_;
+  ros::Timer scan_timer_;
 };
 
 }  // namespace tb3_fsr

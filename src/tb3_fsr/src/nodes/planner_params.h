@@ -4,6 +4,7 @@
 
 #include <ros/node_handle.h>
 
+#include "tb3_fsr/obstacles/obstacle_layer.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
 
@@ -15,5 +16,7 @@ BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh);
 OmplParams loadOmplParams(const ros::NodeHandle& pnh);
 // The three above.
 PlannerConfig loadPlannerConfig(const ros::NodeHandle& pnh);
+// Under obstacles/ (obstacle_range, raytrace_range, persistence, ...).
+ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh);
 
 }  // namespace tb3_fsr

@@ -3,7 +3,9 @@
 A run is the last goal of the bag's /navigator/status and the plan the navigator drove it with (matched by
 goal id and plan stamp); in a bag without the navigator, the last plan. Fields that need a topic the bag
 lacks (ground truth and /collision on a real robot, the controller's status before a controller ran, the
-navigator's result) are None, written as null."""
+navigator's result, /localization/pose without a localizer) are None, written as null. A goal replanned round
+obstacles the map does not have is timed from its first plan; lower_bound_driven_s bounds the time for the path
+the robot really drove (ground truth)."""
 import math
 
 import numpy as np
@@ -23,7 +25,9 @@ STOP_SPEED = 0.02      # m/s
 STOP_TIME = 0.2        # s
 MOVING_SPEED = 0.05    # m/s
 PLANNER_OK = 0     # tb3_fsr/PlannerStatus
+SAFETY_STOPPED = 2  # tb3_fsr/SafetyStatus
 RESULTS = {3: "SUCCEEDED", 4: "ABORTED", 5: "PREEMPTED"}  # tb3_fsr/NavigatorStatus end states
+LOST = 2           # tb3_fsr/LocalizationStatus
 
 
 def _stamp_key(stamp):
@@ -55,6 +59,7 @@ class Run:
             plans = [(t, p) for t, p in rec.plans if _stamp_key(p.header.stamp) in stamps and p.poses]
         else:
             plans = rec.plans[-1:] if rec.plans and rec.plans[-1][1].poses else []
+        self.plans = plans  # the goal's plans in order: the first, then its replans
         self.plan_time, self.plan = plans[-1] if plans else (None, None)
         plan_key = _stamp_key(self.plan.header.stamp) if self.plan else None
         # Statuses of this plan, matched by its stamp (the controller echoes it in plan_stamp).
@@ -67,6 +72,11 @@ class Run:
             self.arrival = self.plan_time
         else:
             self.arrival = rec.start_time
+        # A goal replanned round obstacles started with its first plan.
+        if len(plans) > 1:
+            first_key = _stamp_key(plans[0][1].header.stamp)
+            first = [t for t, s in rec.controller_status if _stamp_key(s.plan_stamp) == first_key and s.state != IDLE]
+            self.arrival = first[0] if first else plans[0][0]
         self.reached_at = next((t for t, s in self.status if s.state == GOAL_REACHED), None)
         self.failed = next((s for t, s in self.status if s.state == FAILED), None)
         # When tracking ended: the final approach began, or the plan ended without one.
@@ -108,6 +118,54 @@ def _max_or_none(values):
     return float(np.max(values)) if len(values) else None
 
 
+def rising_edges(states):
+    """Number of False -> True changes in a sequence of booleans that starts False."""
+    count, before = 0, False
+    for now in states:
+        count += 1 if now and not before else 0
+        before = now
+    return count
+
+
+def driven_lower_bound(gt, burger, begin, end):
+    """Lower bound of the time to drive the ground-truth path between `begin` and `end` (None without two poses):
+    its length at the top speed plus its heading changes at the top turn rate (tb3_fsr/control/time_bound.h's
+    rule, on the path the robot drove rather than the one it was given)."""
+    rows = gt[(gt[:, 0] >= begin) & (gt[:, 0] <= end)] if len(gt) else gt
+    if len(rows) < 2:
+        return None
+    length = float(np.sum(np.hypot(np.diff(rows[:, 1]), np.diff(rows[:, 2]))))
+    turns = float(np.sum(np.abs([normalize_angle(d) for d in np.diff(rows[:, 3])])))
+    return length / burger.max_linear + turns / burger.max_angular
+
+
+def obstacle_metrics(rec, run, burger):
+    """Contacts by kind, replans, recoveries, the collision monitor's stops and the least clearance (issue 14);
+    None where the bag lacks the topic (a real robot has no /sim/contact)."""
+    m = {}
+    in_run = lambda t: run.arrival is None or t >= run.arrival - 1e-9
+    if rec.contacts:
+        c = [msg for _, msg in rec.contacts]
+        m["static_collisions"] = rising_edges(x.static_world for x in c)
+        m["mover_collisions"] = rising_edges(len(x.movers) > 0 for x in c)
+        # Counted apart: a mover that ran into the robot standing still.
+        m["mover_collisions_at_rest"] = rising_edges(len(x.movers) > 0 and x.robot_at_rest for x in c)
+    else:
+        m["static_collisions"] = m["mover_collisions"] = m["mover_collisions_at_rest"] = None
+    last = run.goal_status[-1][1] if run.goal_status else None
+    m["replans"] = int(last.replans) if last is not None else None
+    m["recoveries"] = int(last.recoveries) if last is not None else None
+    states = [s.state for t, s in rec.safety_status if in_run(t)]
+    m["safety_stops"] = rising_edges(s == SAFETY_STOPPED for s in states) if rec.safety_status else None
+    cl = rec.clearance
+    m["min_clearance_m"] = float(np.min(cl[:, 1])) if len(cl) else None
+    result, outcome = run.outcome()
+    end = run.goal_status[0][0] + outcome if outcome is not None else run.reached_at
+    m["lower_bound_driven_s"] = (driven_lower_bound(rec.ground_truth, burger, run.arrival, end)
+                                 if end is not None and run.arrival is not None else None)
+    return m
+
+
 def max_rates(rows):
     """rows (t, v, omega) -> (largest |dv/dt|, largest |domega/dt|) between consecutive samples with
     increasing t, or (None, None) without two such samples."""
@@ -120,6 +178,46 @@ def max_rates(rows):
         return None, None
     rates = np.abs(np.diff(rows[:, 1:], axis=0))[keep] / dt[keep, None]
     return float(rates[:, 0].max()), float(rates[:, 1].max())
+
+
+MAX_TRUTH_GAP = 0.05  # s: a recorder that fell behind dropped samples; no error is made up across the gap
+
+
+def localization_errors(rec):
+    """(stamps s, position errors m, heading errors rad) of every /localization/pose against the ground truth at
+    its stamp, interpolated between the two truth samples around it when they are at most MAX_TRUTH_GAP apart
+    (other estimates are left out), or None without any."""
+    loc, gt = rec.localization, rec.ground_truth
+    if not len(loc) or len(gt) < 2:
+        return None
+    after = np.clip(np.searchsorted(gt[:, 0], loc[:, 0]), 1, len(gt) - 1)
+    inside = (loc[:, 0] >= gt[0, 0]) & (loc[:, 0] <= gt[-1, 0]) & \
+        (gt[after, 0] - gt[after - 1, 0] <= MAX_TRUTH_GAP)
+    if not np.any(inside):
+        return None
+    t = loc[inside, 0]
+    x, y = np.interp(t, gt[:, 0], gt[:, 1]), np.interp(t, gt[:, 0], gt[:, 2])
+    theta = np.interp(t, gt[:, 0], np.unwrap(gt[:, 3]))
+    position = np.hypot(loc[inside, 1] - x, loc[inside, 2] - y)
+    heading = np.abs(np.angle(np.exp(1j * (loc[inside, 3] - theta))))
+    return t, position, heading
+
+
+def convergence_time(errors, position_tol=0.02, heading_tol=math.radians(1.0), hold=1.0):
+    """Seconds from the first estimate to the first one from which the errors (localization_errors) stay within
+    the tolerances for `hold` seconds (or to the end); None when that never happens."""
+    t, position, heading = errors
+    ok = (position <= position_tol) & (heading <= heading_tol)
+    for i in np.nonzero(ok)[0]:
+        bad = np.nonzero(~ok[i:])[0]
+        end = t[i + bad[0] - 1] if len(bad) else t[-1]
+        if len(bad) == 0 or end - t[i] >= hold:
+            return float(t[i] - t[0])
+    return None
+
+
+def _rms(values):
+    return float(np.sqrt(np.mean(np.square(values))))
 
 
 def count_stops(twist, start, end):
@@ -223,6 +321,19 @@ def compute_metrics(rec, burger, wall_time_s=None):
     cmd = np.array([(t, r.command.linear.x, r.command.angular.z) for t, r in rec.reference],
                    dtype=float).reshape(-1, 3)
     m["max_linear_accel_cmd"], m["max_angular_accel_cmd"] = max_rates(cmd)
+    errors = localization_errors(rec)
+    m["localization_rms_m"] = _rms(errors[1]) if errors else None
+    m["localization_max_m"] = float(np.max(errors[1])) if errors else None
+    m["localization_rms_rad"] = _rms(errors[2]) if errors else None
+    m["localization_max_rad"] = float(np.max(errors[2])) if errors else None
+    # From the first estimate to within 2 cm and 1 degree for a second (an initial pose that was off).
+    m["localization_converged_s"] = convergence_time(errors) if errors else None
+    cpu = [s.cpu_ms for _, s in rec.localization_status]
+    m["localization_cpu_ms"] = float(np.median(cpu)) if cpu else None  # median per scan
+    # Scans reported LOST once the localizer had matched (before the map and the first scan it is LOST too).
+    states = [s.state for _, s in rec.localization_status]
+    first = next((i for i, state in enumerate(states) if state != LOST), len(states))
+    m["localization_lost"] = sum(1 for state in states[first:] if state == LOST) if states else None
 
     # Stops of the robot (truth) while it tracked, and the tracking controller's largest B error.
     m["stops"] = (count_stops(rec.ground_truth_twist, run.arrival, run.tracking_end)
@@ -231,6 +342,9 @@ def compute_metrics(rec, burger, wall_time_s=None):
 
     c = rec.collision[:, 1] if len(rec.collision) else None
     m["collisions"] = int(np.sum(np.diff(np.concatenate(([0.0], c))) > 0.5)) if c is not None else None
+    m.update(obstacle_metrics(rec, run, burger))
+    if m["static_collisions"] is not None:
+        m["collisions"] = m["static_collisions"] + m["mover_collisions"]
     m["wall_time_s"] = float(wall_time_s) if wall_time_s is not None else None
     m["sim_duration_s"] = (rec.end_time - rec.start_time) if rec.end_time is not None else None
     return m
@@ -247,6 +361,8 @@ SUMMARY = (("profile", "profile", "%s"), ("controller", "controller", "%s"), ("g
            ("max_abs_v", "|v| max", "%.3f"), ("max_abs_omega", "|w| max", "%.2f"),
            ("max_wheel_speed", "wheel max", "%.4f"), ("max_linear_accel", "acc max", "%.2f"),
            ("max_angular_accel", "ang.acc max", "%.2f"), ("collisions", "coll.", "%d"),
+           ("replans", "repl.", "%d"), ("min_clearance_m", "clear m", "%.3f"),
+           ("localization_rms_m", "loc rms mm", None), ("localization_max_m", "loc max mm", None),
            ("wall_time_s", "wall s", "%.1f"))
 
 
@@ -254,7 +370,7 @@ def _cell(m, key, fmt):
     value = m.get(key)
     if value is None:
         return "-"
-    if key in ("final_position_error_m", "max_b_error_m"):
+    if key in ("final_position_error_m", "max_b_error_m", "localization_rms_m", "localization_max_m"):
         return "%.2f" % (1000.0 * value)
     if key == "final_heading_error_rad":
         return "%.3f" % math.degrees(value)

@@ -1,8 +1,9 @@
 """analyze_bag on short bags this test records itself with the rosbag API: a unicycle driven through a
 three-pose plan at 100 Hz with every mission topic (simulated run, with /run_info), the same without ground
 truth, /collision and /run_info (a real robot's bag), a tracking-controller run, runs with the navigator's goal
-statuses (reached, and canceled mid-way after a preempted first goal), and unreadable input; each writes
-metrics.json, the figures and index.html."""
+statuses (reached, and canceled mid-way after a preempted first goal), a run among obstacles (the simulator's
+contacts and clearance, the collision monitor's stops, the navigator's replans and recoveries), a localized run,
+and unreadable input; each writes metrics.json, the figures and index.html."""
 import json
 import math
 import os
@@ -17,7 +18,7 @@ rospy = pytest.importorskip("rospy")
 from geometry_msgs.msg import Point, PoseStamped, Twist  # noqa: E402
 from nav_msgs.msg import OccupancyGrid, Odometry, Path  # noqa: E402
 from sensor_msgs.msg import LaserScan  # noqa: E402
-from std_msgs.msg import Bool, String  # noqa: E402
+from std_msgs.msg import Bool, Float32, String  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 msg = pytest.importorskip("tb3_fsr.msg")
@@ -94,19 +95,44 @@ RUN_INFO = {"profile": "report", "controller": "posture", "world": "w.yaml", "ma
             "parameters": {"planner": {"connections": 1, "shortcut": False}, "posture_regulation": {"turn_first": False}}}
 
 
-def nav_status(goal_id, state, t, plan_stamp=None):
-    s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state))
+def nav_status(goal_id, state, t, plan_stamp=None, replans=0, recoveries=0):
+    s = msg.NavigatorStatus(goal_id=goal_id, state=state, message=str(state), replans=replans, recoveries=recoveries)
     s.header.stamp = stamp(t)
     if plan_stamp is not None:
         s.plan_stamp = plan_stamp
     return s
 
 
+# Among obstacles: (t, static, movers, robot at rest) of /sim/contact, on change as the simulator sends it (a mover
+# runs into the robot standing still, later the robot touches a wall), and the collision monitor's states.
+CONTACTS = ((0.0, False, [], False), (2.5, False, [1], True), (2.6, False, [], False), (3.0, True, [], False),
+            (3.05, False, [], False))
+SAFETY = ((1.0, 0), (2.0, 2), (2.2, 0), (2.4, 1), (2.5, 2), (2.7, 0))
+LEAST_CLEARANCE = 0.08
+
+
+def write_obstacle_topics(bag):
+    for t, static, movers, at_rest in CONTACTS:
+        c = msg.Contact(static_world=static, movers=movers, robot_at_rest=at_rest)
+        c.kind = (msg.Contact.STATIC if static else 0) | (msg.Contact.MOVER if movers else 0)
+        c.header.stamp = stamp(t)
+        bag.write("/sim/contact", c, stamp(t))
+    for t, state in SAFETY:
+        s = msg.SafetyStatus(state=state)
+        s.header.stamp = stamp(t)
+        bag.write("/safety/status", s, stamp(t))
+    for k in range(60):
+        t = 0.1 * k
+        bag.write("/sim/clearance", Float32(data=LEAST_CLEARANCE if k == 31 else 0.5), stamp(t))
+
+
 def write_bag(path, controller="posture", ground_truth=True, collision_at=None, navigator=False, cancel_at=None,
-              run_info=True):
+              obstacles=False, localization=False, run_info=True):
     """Records one synthetic run; returns the facts the analysis must recover. With `navigator`, goal "g2" (after
-    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops);
-    with `run_info` the latched /run_info of demo.launch."""
+    a goal "g1" it preempted) on /navigator/status, and with `cancel_at` canceled then (an empty plan stops).
+    With `obstacles` (and `navigator`), the obstacle topics and a goal that was replanned twice and recovered once.
+    With `localization`, a /localization/pose on every scan, alternately 1 and 1.5 cm beside the truth and
+    0.01 rad off, and its status. With `run_info` the latched /run_info of demo.launch."""
     facts = {"max_v": 0.0, "max_w": 0.0, "max_rim": 0.0, "accel": (0.0, 0.0), "max_b_error": 0.0}
     plan_stamp = stamp(T_PLAN)
     with rosbag.Bag(path, "w") as bag:
@@ -114,6 +140,8 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
             import yaml
             bag.write("/run_info", String(data=yaml.safe_dump(RUN_INFO)), stamp(0.1))
         bag.write("/map", grid_msg(0.0), stamp(0.0))
+        if obstacles:
+            write_obstacle_topics(bag)
         bag.write("/costmap", grid_msg(0.5, costmap=True), stamp(0.5))
         trees = MarkerArray()
         for i, (ns, col) in enumerate((("start_tree", (0.0, 0.6, 0.0)), ("goal_tree", (0.8, 0.0, 0.8)))):
@@ -176,6 +204,20 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                     bag.write("/collision", Bool(data=hit), stamp(t))
             if k % 20 == 0:
                 bag.write("/scan", LaserScan(ranges=[1.0] * 360), stamp(t))
+                if localization:
+                    from geometry_msgs.msg import PoseWithCovarianceStamped
+                    side = 0.01 if (k // 20) % 2 == 0 else 0.015
+                    lp = PoseWithCovarianceStamped()
+                    lp.header.stamp, lp.header.frame_id = stamp(t), "map"
+                    lp.pose.pose.position.x = x - side * math.sin(th)
+                    lp.pose.pose.position.y = y + side * math.cos(th)
+                    lp.pose.pose.orientation = quat(th + 0.01)
+                    bag.write("/localization/pose", lp, stamp(t))
+                    # LOST on the first scan (no map yet: not counted) and on the fifth.
+                    ls = msg.LocalizationStatus(state=msg.LocalizationStatus.LOST if k in (0, 80) else
+                                                msg.LocalizationStatus.OK, cpu_ms=2.0 if (k // 20) % 3 == 0 else 0.5)
+                    ls.header = lp.header
+                    bag.write("/localization/status", ls, stamp(t))
             ref = msg.ControllerReference(controller=controller)
             ref.header.stamp, ref.header.frame_id = stamp(t), "map"
             ref.pose, ref.desired = pose2d(x, y, th), pose2d(gx, gy, gth)
@@ -202,7 +244,8 @@ def write_bag(path, controller="posture", ground_truth=True, collision_at=None, 
                 cs.header.stamp = stamp(t)
                 bag.write("/controller/status", cs, stamp(t))
                 if final and navigator:
-                    bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp), stamp(t))
+                    bag.write("/navigator/status", nav_status("g2", NS.SUCCEEDED, t, plan_stamp,
+                                                              *((2, 1) if obstacles else ())), stamp(t))
                     facts["outcome"] = t
             if last is not None:
                 facts["accel"] = (max(facts["accel"][0], abs(v - last[4]) / DT),
@@ -273,6 +316,8 @@ def test_simulated_run_writes_every_figure_and_metrics(tmp_path):
     assert m["collisions"] == 1
     assert m["wall_time_s"] == pytest.approx(4.5)
     assert sorted(m["figures"]) == sorted("%s.%s" % (f, e) for f in FIGS for e in ("png", "pdf"))
+    for key in LOCALIZATION_KEYS:  # no localizer in this run
+        assert key in m and m[key] is None, key
     # What ran, from /run_info.
     assert m["profile"] == "report"
     assert m["parameters"] == RUN_INFO["parameters"]
@@ -294,6 +339,39 @@ def assert_index(out, m):
     for name in FIGS:
         assert '<img src="%s.png"' % name in html, name
     assert "time_to_goal_s" in html and "http" not in html.split("<body>", 1)[1]
+
+
+LOCALIZATION_KEYS = ("localization_rms_m", "localization_max_m", "localization_rms_rad", "localization_max_rad",
+                     "localization_converged_s", "localization_cpu_ms", "localization_lost")
+
+
+def test_localized_run_scores_the_estimate_against_the_truth(tmp_path):
+    bag = str(tmp_path / "localized.bag")
+    write_bag(bag, localization=True)
+    out = str(tmp_path / "out")
+    r = analyze(bag, out)
+    assert r.returncode == 0, r.stderr
+    assert "loc rms mm" in r.stdout
+    m = load(out)
+    # Half the scans 1 cm off, half 1.5 cm (up to one odd scan): rms sqrt((1 + 2.25) / 2) cm.
+    assert m["localization_rms_m"] == pytest.approx(math.sqrt(1.625) * 0.01, rel=0.02)
+    assert m["localization_max_m"] == pytest.approx(0.015, abs=1e-9)
+    assert m["localization_rms_rad"] == pytest.approx(0.01, abs=1e-9)
+    assert m["localization_max_rad"] == pytest.approx(0.01, abs=1e-9)
+    assert m["localization_cpu_ms"] == pytest.approx(0.5)  # the median: two scans in three take 0.5 ms
+    assert m["localization_lost"] == 1
+    assert m["localization_converged_s"] == 0.0  # within 2 cm from the start
+
+
+def test_convergence_time_needs_the_error_to_stay_small():
+    from tb3_fsr.run_metrics import convergence_time
+    t = np.arange(0.0, 5.0, 0.2)
+    position = np.where(t < 1.0, 0.3, 0.01)
+    position[(t > 1.9) & (t < 2.1)] = 0.05   # one bad scan at 2.0 s: the hold restarts after it
+    heading = np.full_like(t, 0.001)
+    assert convergence_time((t, position, heading)) == pytest.approx(2.2)
+    assert convergence_time((t, position, np.full_like(t, 0.1))) is None  # heading never within 1 degree
+    assert convergence_time((t, np.full_like(t, 0.01), heading)) == 0.0
 
 
 def test_real_robot_bag_without_ground_truth_gives_nulls(tmp_path):
@@ -331,7 +409,7 @@ def navigator_runs(tmp_path_factory):
     """Analysed once for the tests below: name -> (facts, metrics, stdout)."""
     runs = {}
     for name, kwargs in (("reached", {"navigator": True}), ("canceled", {"navigator": True, "cancel_at": 4.0}),
-                         ("plain", {})):
+                         ("plain", {}), ("obstacles", {"navigator": True, "obstacles": True})):
         d = tmp_path_factory.mktemp(name)
         bag = str(d / "run.bag")
         facts = write_bag(bag, **kwargs)
@@ -365,6 +443,28 @@ def test_every_key_always_present(navigator_runs):
     assert {"result", "time_to_outcome_s"} <= keys[0]
     _, plain, _ = navigator_runs["plain"]
     assert plain["result"] is None and plain["time_to_outcome_s"] is None  # no navigator in this bag
+
+
+def test_obstacle_metrics(navigator_runs):
+    facts, m, _ = navigator_runs["obstacles"]
+    assert m["result"] == "SUCCEEDED"
+    assert (m["static_collisions"], m["mover_collisions"], m["mover_collisions_at_rest"]) == (1, 1, 1)
+    assert m["collisions"] == 2  # their sum
+    assert (m["replans"], m["recoveries"]) == (2, 1)
+    assert m["safety_stops"] == 2
+    assert m["min_clearance_m"] == pytest.approx(LEAST_CLEARANCE)
+    # The bound of the path driven: the synthetic drive's straight legs and turns between plan and goal.
+    assert 0.0 < m["lower_bound_driven_s"] <= m["time_to_goal_s"]
+    assert m["lower_bound_driven_s"] == pytest.approx(2.0 / BURGER.max_linear + (math.pi / 2) / BURGER.max_angular,
+                                                      rel=0.05)
+    # Without the obstacle topics (a real robot, or a bag from before them): null, and collisions from /collision.
+    _, reached, _ = navigator_runs["reached"]
+    for key in ("static_collisions", "mover_collisions", "mover_collisions_at_rest", "safety_stops",
+                "min_clearance_m"):
+        assert reached[key] is None, key
+    assert (reached["replans"], reached["recoveries"]) == (0, 0)
+    _, plain, _ = navigator_runs["plain"]
+    assert plain["replans"] is None and plain["recoveries"] is None
 
 
 def test_bad_input_is_a_clear_error(tmp_path):

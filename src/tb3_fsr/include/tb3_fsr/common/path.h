@@ -33,6 +33,9 @@ double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline);
 // leg, whose length left does not fall as the robot drives on.
 double remainingLength(const Point2D& p, const std::vector<Point2D>& polyline, std::size_t& segment);
 
+// The polyline from its point nearest to p to its end (empty for an empty polyline).
+std::vector<Point2D> remainingPolyline(const Point2D& p, const std::vector<Point2D>& polyline);
+
 // Segments shorter than this have no direction: no turn is made or counted for them.
 constexpr double kMinSegmentLength = 1e-6;
 

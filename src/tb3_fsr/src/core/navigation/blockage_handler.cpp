@@ -1,0 +1,195 @@
+#include "tb3_fsr/navigation/blockage_handler.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace tb3_fsr {
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+std::string at(const Point2D& p) {
+  char text[64];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f)", p.x, p.y);
+  return text;
+}
+
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", s);
+  return text;
+}
+
+}  // namespace
+
+std::string validate(const BlockageParams& p) {
+  if (!(std::isfinite(p.blocked_wait) && p.blocked_wait >= 0.0)) return "blocked_wait must be finite and >= 0";
+  if (p.max_recoveries < 0) return "max_recoveries must be >= 0";
+  if (p.mover_waits < 0) return "mover_waits must be >= 0";
+  if (!(std::isfinite(p.clear_radius) && p.clear_radius >= 0.0)) return "clear_radius must be finite and >= 0";
+  if (!(std::isfinite(p.back_off_distance) && p.back_off_distance >= 0.0))
+    return "back_off_distance must be finite and >= 0";
+  if (!positive(p.back_off_speed)) return "back_off_speed must be finite and > 0";
+  if (!(std::isfinite(p.step_aside) && p.step_aside >= 0.0)) return "step_aside must be finite and >= 0";
+  if (!positive(p.rotate_speed)) return "rotate_speed must be finite and > 0";
+  if (!(std::isfinite(p.settle_time) && p.settle_time >= 0.0)) return "settle_time must be finite and >= 0";
+  if (!positive(p.safety_stop_limit)) return "safety_stop_limit must be finite and > 0";
+  if (!positive(p.progress_reset)) return "progress_reset must be finite and > 0";
+  if (!(std::isfinite(p.replan_interval) && p.replan_interval >= 0.0)) return "replan_interval must be finite and >= 0";
+  return {};
+}
+
+BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params) {
+  if (const std::string why = validate(params); !why.empty()) throw std::invalid_argument("blockage: " + why);
+}
+
+void BlockageHandler::reset() {
+  phase_ = Phase::kDriving;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = 0;
+  last_replan_ = -1e9;
+  mover_ = false;
+  progress_mark_ = -1.0;
+}
+
+BlockageAction BlockageHandler::replan(const std::string& why, bool mover) {
+  phase_ = Phase::kReplanning;
+  mover_ = mover;
+  BlockageAction a;
+  a.replan = true;
+  a.reason = why;
+  return a;
+}
+
+BlockageAction BlockageHandler::update(double time, const Situation& s) {
+  switch (phase_) {
+    case Phase::kDriving: {
+      if (progress_mark_ >= 0.0 && progress_mark_ - s.remaining >= params_.progress_reset) {
+        failed_recoveries_ = 0;
+        progress_mark_ = -1.0;
+      }
+      if (s.blockage.blocked) {
+        blocked_at_ = s.blockage.at;
+        if (s.moving) {
+          phase_ = Phase::kWaiting;
+          since_ = time;
+          waits_ = 0;
+          BlockageAction a;
+          a.stop = true;
+          a.reason = "waiting for a moving obstacle at " + at(s.blockage.at);
+          return a;
+        }
+        // A fresh plan that is blocked at once (the robot deep in an inflation) is not replanned in a loop: the
+        // collision monitor keeps it safe meanwhile.
+        if (time - last_replan_ < params_.replan_interval) return {};
+        last_replan_ = time;
+        char ahead[32];
+        std::snprintf(ahead, sizeof ahead, ", %.2f m ahead", s.blockage.distance);
+        return replan("replanning round an obstacle at " + at(s.blockage.at) + ahead);
+      }
+      if (s.safety_stopped && time - s.safety_stopped_since >= params_.safety_stop_limit) {
+        blocked_at_ = s.robot;
+        return recover(time, "held by the collision monitor for " + seconds(time - s.safety_stopped_since), s);
+      }
+      return {};
+    }
+    case Phase::kWaiting:
+      if (!s.blockage.blocked && !s.mover_near_path) return replan("the way is clear again");
+      if (s.blockage.blocked) blocked_at_ = s.blockage.at;
+      if (time - since_ >= params_.blocked_wait)
+        return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
+                          at(blocked_at_),
+                      true);
+      return {};
+    case Phase::kSettling:
+      if (time - since_ >= params_.settle_time)
+        return replan("recovery " + std::to_string(failed_recoveries_) + " of " +
+                      std::to_string(params_.max_recoveries) + ": replanning");
+      return {};
+    case Phase::kReplanning:
+    case Phase::kManoeuvring:
+    case Phase::kAborted:
+      return {};
+  }
+  return {};
+}
+
+BlockageAction BlockageHandler::planResult(double time, bool ok, const std::string& why, const Situation& s,
+                                           bool start_occupied) {
+  if (phase_ != Phase::kReplanning) return {};
+  // A mover against the robot does not walk on while the robot stands in its way: step aside at once.
+  if (!ok && mover_ && waits_ < params_.mover_waits && !(start_occupied && s.mover_near_robot)) {
+    // No way round the mover (it may stand in a passage, or next to the robot): it moves on, wait again.
+    ++waits_;
+    phase_ = Phase::kWaiting;
+    since_ = time;
+    BlockageAction a;
+    a.reason = "no way round the moving obstacle yet (" + why + "): waiting again (" + std::to_string(waits_) +
+               " of " + std::to_string(params_.mover_waits) + ")";
+    return a;
+  }
+  if (!ok) return recover(time, why, s);
+  ++replans_;
+  phase_ = Phase::kDriving;
+  return {};
+}
+
+BlockageAction BlockageHandler::stuck(double time, const std::string& why, const Situation& s) {
+  if (phase_ != Phase::kDriving && phase_ != Phase::kWaiting) return {};
+  blocked_at_ = s.blockage.blocked ? s.blockage.at : s.robot;
+  return recover(time, why, s);
+}
+
+BlockageAction BlockageHandler::recover(double, const std::string& why, const Situation& s) {
+  BlockageAction a;
+  a.stop = true;
+  if (failed_recoveries_ >= params_.max_recoveries) {
+    phase_ = Phase::kAborted;
+    a.abort = true;
+    a.reason = "blocked at " + at(blocked_at_) + ": no path around the obstacle (" + std::to_string(failed_recoveries_) +
+               " recoveries; " + why + ")";
+    return a;
+  }
+  ++failed_recoveries_;
+  ++recoveries_;
+  progress_mark_ = s.remaining;
+  a.clear_obstacles = true;
+  a.manoeuvre = true;
+  const bool aside = s.mover_near_robot && (s.left_free || s.right_free) && params_.step_aside > 0.0;
+  const bool back = !aside && s.can_back_off && params_.back_off_distance > 0.0;
+  std::string how = "turning on the spot";
+  if (aside) {
+    // Perpendicular to the line from the mover, to the free side; backwards when that needs less turning.
+    const double away = std::atan2(s.robot.y - s.mover_at.y, s.robot.x - s.mover_at.x);
+    const double side = away + (s.left_free ? M_PI / 2 : -M_PI / 2);
+    double turn = normalizeAngle(side - s.heading);
+    double v = params_.back_off_speed;
+    if (std::abs(turn) > M_PI / 2) {
+      turn = normalizeAngle(turn + M_PI);
+      v = -v;
+    }
+    a.motion = {{0.0, std::copysign(params_.rotate_speed, turn)}, std::abs(turn) / params_.rotate_speed, {v, 0.0},
+                params_.step_aside / params_.back_off_speed};
+    how = "stepping aside from a mover";
+  } else if (back) {
+    a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed, {}, 0.0};
+    how = "backing off";
+  } else {
+    a.motion = {{0.0, params_.rotate_speed}, M_PI / params_.rotate_speed, {}, 0.0};
+  }
+  phase_ = Phase::kManoeuvring;
+  a.reason = "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries) +
+             " (" + why + "): clearing the obstacle layer, " + how;
+  return a;
+}
+
+BlockageAction BlockageHandler::manoeuvreDone(double time) {
+  if (phase_ == Phase::kManoeuvring) {
+    phase_ = Phase::kSettling;
+    since_ = time;
+  }
+  return {};
+}
+
+}  // namespace tb3_fsr
