@@ -4,7 +4,6 @@
 // Parameters: config/collision_monitor.yaml; the footprint and the deceleration limit from burger.yaml (robot/).
 // Lockstep (a simulator listing it in ~lockstep_nodes): it relays the answers of ~lockstep_upstream (the
 // controller) on /sim/lockstep_ack once that node's commands of the step went out on /cmd_vel.
-#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -127,11 +126,7 @@ class CollisionMonitorNode {
     out.angular.z = d.command.omega;
     cmd_pub_.publish(out);
     ++sent_;
-    if (event.getPublisherName() == upstream_) {
-      ++from_upstream_;
-      // A command counted lost that came late after all: it is no longer missing.
-      if (lost_ > 0 && from_upstream_ + lost_ > promised_) --lost_;
-    }
+    if (event.getPublisherName() == upstream_) ++from_upstream_;
     relayAnswers();
     const bool changed = d.state != last_.state;
     if (d.state == SafetyState::kStopped && last_.state != SafetyState::kStopped) ++stops_;
@@ -146,12 +141,12 @@ class CollisionMonitorNode {
     if (event.getPublisherName() != upstream_) return;
     const std_msgs::Header& h = *event.getConstMessage();
     answers_.push_back({h.stamp, h.frame_id == "cmd_vel" ? h.seq : 0, ros::WallTime::now()});
-    promised_ = std::max(promised_, answers_.back().promised);
     relayAnswers();
   }
 
   // Commands that upstream sent before this node's subscription was connected never arrive: an answer that
-  // waited relay_timeout for them counts them lost, instead of holding this and every later step.
+  // waited relay_timeout for them counts them lost, instead of holding this and every later step. (One that
+  // only came that late lets one later answer through before its command: a step of latency, not a stall.)
   void forgetLost() {
     if (answers_.empty() || ros::WallTime::now() - answers_.front().received < relay_timeout_) return;
     const uint32_t missing = answers_.front().promised - (from_upstream_ + lost_);
@@ -206,7 +201,6 @@ class CollisionMonitorNode {
   uint32_t sent_ = 0;           // commands published on /cmd_vel
   uint32_t from_upstream_ = 0;  // commands received from upstream
   uint32_t lost_ = 0;           // commands upstream sent that never arrived (forgetLost)
-  uint32_t promised_ = 0;       // the most commands an upstream answer promised
   ros::WallDuration relay_timeout_;
   ros::WallTimer relay_timer_;
   ros::Publisher cmd_pub_, status_pub_, ack_pub_;
