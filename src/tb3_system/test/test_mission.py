@@ -13,6 +13,7 @@ import unittest
 import actionlib
 import rospy
 import rostest
+import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
@@ -72,6 +73,12 @@ class MissionTest(unittest.TestCase):
         rospy.wait_for_message("/odom", Odometry, timeout=60.0)
         rospy.wait_for_message("/costmap", OccupancyGrid, timeout=60.0)  # the planner has the map
         self.assertTrue(self.client.wait_for_server(rospy.Duration(60.0)), "no move_base action server")
+        # Where the robot is must be known first: a goal before map -> odom exists is refused, rightly, with
+        # "no start" (a user sees that message); the mission starts from a known pose.
+        tf_buffer = tf2_ros.Buffer()
+        listener = tf2_ros.TransformListener(tf_buffer)  # noqa: F841 (it fills the buffer while it lives)
+        self.assertTrue(tf_buffer.can_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(60.0)),
+                        "no map -> base_footprint")
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id, goal.target_pose.header.stamp = "map", rospy.Time.now()
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = self.goal[:2]

@@ -215,11 +215,15 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
     return {};
   }
   final_elapsed_ += dt;
-  if (within) return {};  // the commanded zero: the goal is reached once the robot has stopped there
   // Inside the position tolerance the law's gamma is the direction of a sub-tolerance residual (at rho near
   // 1e-16 m, rounding noise): omega = k2 gamma would spin the robot towards it. The position is done there;
-  // a turn on the spot (v = 0 keeps it) removes the heading error.
-  if (goal_position_error_ <= params_.goal.position) return turnTowards(goal_heading_error_);
+  // a turn on the spot (v = 0 keeps it) removes the heading error, down to turn_tolerance rather than to the
+  // goal tolerance's edge, where the law leaves it (0.96 of 1 deg): a localized robot's heading by the truth
+  // is that plus the estimate's error. Then the commanded zero: the goal is reached once the robot stopped.
+  if (goal_position_error_ <= params_.goal.position) {
+    if (std::abs(goal_heading_error_) <= std::min(params_.turn_tolerance, params_.goal.heading)) return {};
+    return turnTowards(goal_heading_error_);
+  }
   return postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
 }
 
