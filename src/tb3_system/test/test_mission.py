@@ -94,6 +94,10 @@ class MissionTest(unittest.TestCase):
             self.assertLess(time.monotonic(), deadline, "no result before the wall-clock timeout")
             time.sleep(0.05)
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        # The controller's status travels on its own connection: it may come just after the action's result.
+        until = time.monotonic() + 5.0
+        while goal_id not in self.final and time.monotonic() < until:
+            time.sleep(0.05)
         planner, final = self.planner.get(goal_id), self.final.get(goal_id)
         self.assertIsNotNone(planner, "no /planner/status for goal %s" % goal_id)
         self.assertEqual(planner.code, PlannerStatus.OK, planner.message)
