@@ -28,7 +28,8 @@ progress:                # TRACKING: no progress for timeout -> zero command, FA
 # because the heading settles through the slow root of l^2 + k2 l + k1^2 k3 = 0 (-0.027 1/s).
 final_gains: {k1: 1.0, k2: 3.0, k3: 2.0}
 
-# Turns on the spot (waypoint mode, at every vertex): omega = -turn_gain * heading error until below this.
+# Turns on the spot (waypoint mode at every vertex; the final heading once the position is within tolerance):
+# omega = -turn_gain * heading error until below turn_tolerance_deg.
 turn_gain: 4.0           # 1/s
 turn_tolerance_deg: 0.6
 turn_acceleration: 3.0   # rad/s^2: farther out turns brake along omega^2 = 2 a |e| - (a / k)^2, within the
