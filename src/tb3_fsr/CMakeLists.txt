@@ -37,6 +37,7 @@ include_directories(include ${EIGEN3_INCLUDE_DIRS})
 # --- common/: the shared ROS-free core (Burger constants, poses, kinematics, limits, grids, the map_server
 # loader, plan conventions).
 add_library(tb3_fsr_common
+  src/core/common/decimal.cpp
   src/core/common/file_error.cpp
   src/core/common/pose.cpp
   src/core/common/kinematics.cpp
@@ -88,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_limits.cpp
     test/test_map_io.cpp
     test/test_caps.cpp
+    test/test_decimal.cpp
   )
   target_compile_definitions(test_core PRIVATE
     TB3_FSR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"

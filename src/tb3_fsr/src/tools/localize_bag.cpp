@@ -32,6 +32,7 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "tb3_fsr/common/decimal.h"
 #include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/localization/localizer.h"
 #include "tb3_fsr/localization/particle_filter.h"
@@ -77,15 +78,7 @@ double threadCpuMs() {
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-bool number(const char* text, double& value) {
-  try {
-    std::size_t used = 0;
-    value = std::stod(text, &used);
-    return used == std::string(text).size() && std::isfinite(value);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool number(const char* text, double& value) { return tb3_fsr::parseDecimal(text, value).empty(); }
 
 }  // namespace
 

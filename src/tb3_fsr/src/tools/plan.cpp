@@ -27,12 +27,14 @@
 #include <vector>
 
 #include "tb3_fsr/planning/costmap.h"
+#include "tb3_fsr/common/decimal.h"
 #include "tb3_fsr/common/map_io.h"
 #include "tb3_fsr/planning/planner_factory.h"
 #include "tb3_fsr/tools/profile.h"
 
 namespace {
 
+using tb3_fsr::parseDecimal;
 using tb3_fsr::Point2D;
 
 struct Query {
@@ -116,31 +118,6 @@ void printResult(const tb3_fsr::PlanResult& r) {
             << "            [--inflation-radius R] [--connections K] [--link-radius R] [--seed-growth]\n"
             << "            [--no-shortcut] [--time-budget T] (--start X Y --goal X Y | --queries FILE)\n";
   std::exit(1);
-}
-
-// A plain decimal ([+-]digits[.digits][e[+-]digits]) that a double holds: no hex, inf or nan, which strtod
-// would take. Empty when `text` is one (then `value` is set), else why not.
-std::string parseDecimal(const std::string& text, double& value) {
-  const auto digits = [&text](size_t& i) {
-    const size_t from = i;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
-    return i - from;
-  };
-  size_t i = 0;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  size_t mantissa = digits(i);
-  if (i < text.size() && text[i] == '.') ++i, mantissa += digits(i);
-  bool ok = mantissa > 0;
-  if (ok && i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    ++i;
-    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-    ok = digits(i) > 0;
-  }
-  if (!ok || i != text.size()) return "not a decimal number: '" + text + "'";
-  errno = 0;
-  value = std::strtod(text.c_str(), nullptr);
-  if (errno == ERANGE && std::abs(value) > 1.0) return "out of range: '" + text + "'";
-  return "";
 }
 
 double number(const char* text, const std::string& option) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tb3_fsr/common/decimal.h"
 #include "tb3_sim2d/world_file.h"
 
 namespace {
@@ -22,15 +23,7 @@ int usage() {
   return 2;
 }
 
-bool parse(const char* text, double& value) {
-  try {
-    std::size_t used = 0;
-    value = std::stod(text, &used);
-    return used == std::string(text).size() && std::isfinite(value);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool parse(const char* text, double& value) { return tb3_fsr::parseDecimal(text, value).empty(); }
 
 }  // namespace
 
