@@ -3,38 +3,21 @@ and exit status 1 (tb3_fsr.params), instead of running on and failing later. Eac
 rosmaster with the bad value on its command line."""
 import os
 import shutil
-import socket
 import subprocess
-import time
 
 import pytest
 
+from tb3_fsr.private_master import free_port, private_master
+
 SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")
 def master():
     if shutil.which("rosmaster") is None:
         pytest.skip("no rosmaster on PATH (source devel/setup.bash)")
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d/" % port)
-    proc = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 10
-    while time.time() < deadline:
-        with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                break
-        time.sleep(0.1)
-    yield env
-    proc.terminate()
-    proc.wait(timeout=10)
+    with private_master() as env:
+        yield env
 
 
 @pytest.mark.parametrize("node, params, message", [

@@ -2,42 +2,23 @@
 missing or malformed worlds, a start pose in collision, bad parameters. Runs the built node against a
 private rosmaster; skips when the workspace is not built."""
 import os
-import socket
 import subprocess
-import time
 
 import pytest
+
+from tb3_fsr.private_master import free_port, private_master
 
 WS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
 NODE = os.path.join(WS, "devel", "lib", "tb3_sim2d", "sim2d")
 WORLDS = os.path.join(WS, "src", "tb3_sim2d", "worlds")
 
 
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 @pytest.fixture(scope="module")
 def master():
     if not os.path.exists(NODE):
         pytest.skip("sim2d is not built: %s" % NODE)
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d/" % port)
-    proc = subprocess.Popen(["rosmaster", "--core", "-p", str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 10
-    while time.time() < deadline:
-        with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                break
-        time.sleep(0.1)
-    yield env
-    proc.terminate()
-    proc.wait(timeout=10)
+    with private_master() as env:
+        yield env
 
 
 def run(env, tmp_path, name, *params):

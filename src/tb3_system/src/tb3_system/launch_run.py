@@ -2,22 +2,17 @@
 a wall-clock limit after which the launch gets SIGINT (its recorders close their bags) and then SIGKILL."""
 import os
 import signal
-import socket
 import subprocess
 import time
 
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from tb3_fsr.private_master import free_port, master_env
 
 
 def run_launch(launch_file, args, log_path, timeout, stop_after=None):
     """roslaunch launch_file args... with output in log_path. Returns (wall seconds, timed_out). stop_after
     (wall s): end the launch then with SIGINT, as a user would (not a timeout)."""
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port)
+    env = master_env(port)
     command = ["roslaunch", "-p", str(port), launch_file] + list(args)
     started = time.monotonic()
     limit = stop_after if stop_after is not None else timeout
