@@ -30,7 +30,8 @@ final_gains: {k1: 1.0, k2: 3.0, k3: 2.0}
 
 # Turns on the spot (waypoint mode at every vertex; the final heading once the position is within tolerance):
 # omega = -turn_gain * heading error until below turn_tolerance_deg.
-turn_gain: 4.0           # 1/s
-turn_tolerance_deg: 0.6
+turn_gain: 4.0           # 1/s (8 oscillates on a drive with 0.15-0.3 s of lag: test_controllers_closed_loop)
+turn_tolerance_deg: 0.2  # by the truth the final heading is this plus the localizer's error (up to 0.5 deg on the
+                         # bookstore): 0.6 left 2 of 40 bench_localization runs over 1 deg
 turn_acceleration: 3.0   # rad/s^2: farther out turns brake along omega^2 = 2 a |e| - (a / k)^2, within the
                          # robot's max_angular_accel 3.2, so the acceleration limiter never cuts a braking turn short

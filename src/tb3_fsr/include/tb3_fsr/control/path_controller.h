@@ -55,7 +55,7 @@ struct PathControllerParams {
   PostureGains final_gains;             // posture law of the final approach
   GoalTolerance goal;
   double turn_gain = 4.0;               // rad/s per rad of heading error, turns on the spot
-  double turn_tolerance = 0.6 * M_PI / 180.0;  // rad: turns on the spot (vertices, final heading) end below it
+  double turn_tolerance = 0.2 * M_PI / 180.0;  // rad: turns on the spot (vertices, final heading) end below it
   double turn_acceleration = 3.0;       // rad/s^2 turns on the spot brake with (<= accel.max_angular)
   double final_approach_timeout = 60.0; // s of final approach before FAILED
   double max_time_gap = 0.1;            // s; a longer gap between steps (stale pose) stops the clocks
