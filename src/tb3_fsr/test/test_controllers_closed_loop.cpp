@@ -271,6 +271,31 @@ TEST(AccelerationLimits, TurnsOnTheSpotBrakeWithoutOvershoot) {
   EXPECT_EQ(omega_reversals, 0);
 }
 
+TEST(AccelerationLimits, TheFinalTurnFollowsItsProfile) {
+  // A plan that only turns, by 150 deg: the final turn's rest-to-rest profile (turn_acceleration 3, 0.9 of
+  // 2.84 rad/s) takes 2.59 / 2.556 + 2.556 / 3 = 1.87 s; the feedback alone (gain 4 below 11 deg) needed about
+  // 1 s more. Then the goal is declared after rest.duration at rest.
+  for (bool tracking : {false, true}) {
+    std::unique_ptr<PathController> c;
+    if (tracking)
+      c = std::make_unique<IoLinearizationController>(PathControllerParams{}, TrackingParams{});
+    else
+      c = std::make_unique<WaypointPostureController>(PathControllerParams{}, WaypointParams{});
+    const std::vector<Pose2D> plan{{1.0, 1.0, 0.0}, {1.0, 1.0, 150.0 * kDeg}};
+    int omega_reversals = 0;
+    double last_w = 0.0;
+    const ClosedLoopResult r = runClosedLoop(*c, plan, plan.front(), kDt, 60.0, [&](const ClosedLoopStep& s) {
+      const double w = s.output.command.omega;
+      if (w * last_w < 0.0) ++omega_reversals;
+      if (w != 0.0) last_w = w;
+    });
+    expectGoalReached(r);
+    EXPECT_LE(r.time, 2.05) << c->name();
+    EXPECT_LE(std::abs(r.final_heading_error), 0.2 * kDeg + 1e-9) << c->name();
+    EXPECT_EQ(omega_reversals, 0) << c->name();
+  }
+}
+
 TEST(AccelerationLimits, NewPlanWhileDrivingSlowsDownWithinTheLimits) {
   // Today a new plan dropped I/O linearization from 0.20 to 0 m/s in one step.
   IoLinearizationController c(PathControllerParams{}, TrackingParams{});

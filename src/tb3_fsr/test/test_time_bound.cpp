@@ -27,6 +27,25 @@ TEST(TimeBound, LengthAtTopSpeedPlusTurnsAtTopRate) {
   EXPECT_NEAR(lowerBoundTime({0.0, 0.0, 0.0}, {{1.0, 0.0, 0.0}}, slow), 10.0, 1e-12);
 }
 
+TEST(TimeBound, WithAccelerationTheEndsStartAndStopAtRest) {
+  const VelocityLimits v;
+  const AccelerationLimits a;  // 2.5 m/s^2, 3.2 rad/s^2
+  // 2.2 m from rest to rest: 10 s at 0.22 m/s plus 0.22 / 2.5 s for the ramps.
+  EXPECT_NEAR(lowerBoundTimeWithAcceleration({0.0, 0.0, 0.0}, {{2.2, 0.0, 0.0}}), 10.0 + 0.22 / 2.5, 1e-12);
+  // A turn too short to reach the top rate is a triangle: 2 sqrt(angle / 3.2).
+  EXPECT_NEAR(lowerBoundTimeWithAcceleration({1.0, 1.0, 0.0}, {{1.0, 1.0, -M_PI / 2}}),
+              2.0 * std::sqrt((M_PI / 2) / 3.2), 1e-12);
+  // Start facing away, goal yaw 90 deg off: the start turn (pi, long enough to cruise at 2.84 rad/s) and the
+  // goal turn are rest to rest, the vertex turn counts at the top rate as in lowerBoundTime.
+  const std::vector<Pose2D> l2{{2.0, 0.0, 0.0}, {2.0, 1.5, M_PI}};
+  const double start_turn = M_PI / 2.84 + 2.84 / 3.2;
+  const double goal_turn = 2.0 * std::sqrt((M_PI / 2) / 3.2);
+  EXPECT_NEAR(lowerBoundTimeWithAcceleration({0.0, 0.0, M_PI}, l2, v, a),
+              3.5 / 0.22 + 0.22 / 2.5 + start_turn + (M_PI / 2) / 2.84 + goal_turn, 1e-12);
+  // Never below lowerBoundTime.
+  EXPECT_GT(lowerBoundTimeWithAcceleration({0.0, 0.0, M_PI}, l2), lowerBoundTime({0.0, 0.0, M_PI}, l2));
+}
+
 TEST(Path, TargetsRouteAndDistance) {
   const std::vector<Pose2D> plan{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {1.0, 1.0, 1.0}};
   const std::vector<Pose2D> targets = planTargets(plan);

@@ -7,7 +7,8 @@
 // checks them against /costmap), and the run reports the smallest obstacle clearance of the wheel-axle centre
 // and how many steps it spent outside the costmap's free cells. --plans FILE replaces both route sets with the
 // JSON lines of the `plan` CLI (start and goal yaw 0). Plus the posture law alone from 96 start poses 0.8 m
-// around a goal with both profiles' gains. Prints time / lower bound, final errors, cross-track, sign changes
+// around a goal with both profiles' gains. Prints time / lower bound (ratio; a_rat: time / the bound with the
+// acceleration limits, control/time_bound.h), final errors, cross-track, sign changes
 // of v, stops (>= 0.2 s below 2 cm/s between the first 5 cm/s and the final approach), the largest B error
 // while tracking and the share of limited steps; writes controllers.csv, regulation.csv, one time series per
 // controller and route, and the seed's comparison (path, v and omega of both controllers on one route:
@@ -25,7 +26,9 @@
 #include "bench_routes.h"
 #include "tb3_fsr/common/limits.h"
 #include "tb3_fsr/common/map_io.h"
+#include "tb3_fsr/common/path.h"
 #include "tb3_fsr/control/posture_regulation.h"
+#include "tb3_fsr/control/time_bound.h"
 #include "tb3_fsr/control/tracking_controller.h"
 #include "tb3_fsr/control/waypoint_controller.h"
 #include "tb3_fsr/planning/costmap.h"
@@ -160,8 +163,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(csv,
-               "profile,controller,route,state,time_s,lower_bound_s,ratio,final_position_mm,final_heading_deg,"
-               "max_cross_track_m,v_sign_changes,stops,max_b_error_m,limited_share,min_clearance_m,"
+               "profile,controller,route,state,time_s,lower_bound_s,ratio,accel_bound_s,accel_ratio,final_position_mm,"
+               "final_heading_deg,max_cross_track_m,v_sign_changes,stops,max_b_error_m,limited_share,min_clearance_m,"
                "outside_free_steps\n");
   std::fprintf(reg, "gains,bearing_rad,heading_rad,time_rho_5mm_s,time_5mm_1deg_s\n");
 
@@ -169,8 +172,8 @@ int main(int argc, char** argv) {
   bool targets_met = true;
   std::printf("bench_controllers: profile %s, closed loop, unicycle model, exact arcs, %g Hz, Burger velocity and "
               "acceleration limits\n", profile.name.c_str(), 1.0 / kDt);
-  std::printf("  %-8s %-15s %-13s %7s %6s %6s %7s %7s %7s %4s %5s %7s %6s %6s %5s\n", "ctrl", "route", "state",
-              "time", "bound", "ratio", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "stops", "b_err_m", "lim%",
+  std::printf("  %-8s %-15s %-13s %7s %6s %6s %6s %7s %7s %7s %4s %5s %7s %6s %6s %5s\n", "ctrl", "route",
+              "state", "time", "bound", "ratio", "a_rat", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "stops", "b_err_m", "lim%",
               "clr_m", "out");
   for (const Variant& v : variants) {
     std::vector<double> ratios;
@@ -200,6 +203,9 @@ int main(int argc, char** argv) {
                    << static_cast<int>(s.output.state) << '\n';
           });
       const double ratio = res.time / res.lower_bound_time;
+      const PathControllerParams& limits = controller->params();
+      const double accel_bound =
+          lowerBoundTimeWithAcceleration(r.plan.front(), planTargets(r.plan), limits.limits, limits.accel);
       const double limited = res.steps ? 100.0 * res.limited_steps / res.steps : 0.0;
       const bool reached = res.state == ControllerState::kGoalReached;
       ratios.push_back(ratio);
@@ -209,13 +215,15 @@ int main(int argc, char** argv) {
       if (tracking && profile.tracking.reference == ReferenceKind::kContinuous &&
           (ratio > 1.10 || res.stops > 0 || max_b_error > 0.01 || outside > 0))
         targets_met = false;
-      std::printf("  %-8s %-15s %-13s %6.1fs %5.1fs %6.2f %7.2f %7.3f %7.3f %4d %5d %7.4f %5.1f%% %6.3f %5d\n",
+      std::printf("  %-8s %-15s %-13s %6.1fs %5.1fs %6.2f %6.2f %7.2f %7.3f %7.3f %4d %5d %7.4f %5.1f%% %6.3f %5d\n",
                   v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
+                  res.time / accel_bound,
                   res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
                   res.velocity_sign_changes, res.stops, tracking ? max_b_error : std::nan(""), limited,
                   clearance, outside);
-      std::fprintf(csv, "%s,%s,%s,%s,%.2f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%d,%.5f,%.4f,%.4f,%d\n", profile.name.c_str(),
-                   v.name, r.name.c_str(), toString(res.state), res.time, res.lower_bound_time, ratio,
+      std::fprintf(csv, "%s,%s,%s,%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%.4f,%.4f,%d,%d,%.5f,%.4f,%.4f,%d\n",
+                   profile.name.c_str(), v.name, r.name.c_str(), toString(res.state), res.time,
+                   res.lower_bound_time, ratio, accel_bound, res.time / accel_bound,
                    res.final_position_error * 1000.0, res.final_heading_error / kDeg, res.max_cross_track,
                    res.velocity_sign_changes, res.stops, tracking ? max_b_error : std::nan(""),
                    limited / 100.0, clearance, outside);

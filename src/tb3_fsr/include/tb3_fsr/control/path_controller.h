@@ -20,7 +20,10 @@
 //
 // Acceleration: every command changes from the last one within `accel` (limitAcceleration), and the turns on
 // the spot brake along a curve within turn_acceleration, so the limiter never cuts a braking turn short
-// (which would overshoot the heading).
+// (which would overshoot the heading). The final turn follows a rest-to-rest profile of the heading (at
+// turn_acceleration, up to kFinalTurnSpeedShare of the top turn rate) with turn_gain feedback on the error
+// to it: it ends when the profile does, where feedback alone would take ln(e / turn_tolerance) / turn_gain
+// (1 s from 11 deg to 0.2 deg at gain 4) in its exponential tail.
 #pragma once
 
 #include <cstddef>
@@ -32,6 +35,7 @@
 #include "tb3_fsr/common/pose.h"
 #include "tb3_fsr/control/posture_regulation.h"
 #include "tb3_fsr/control/progress_monitor.h"
+#include "tb3_fsr/control/trapezoidal_profile.h"
 
 namespace tb3_fsr {
 
@@ -156,6 +160,8 @@ class PathController {
   // limiter on the command. Each fills its part of `reference`.
   Twist2D track(const Pose2D& pose, double dt, ControlReference& reference);
   Twist2D approachGoal(const Pose2D& pose, const Twist2D& velocity, double dt, ControlReference& reference);
+  // The final turn on the spot: the profile from the heading error where it starts, then turnTowards.
+  Twist2D finalTurn(double dt);
   void limit(const Twist2D& raw, double dt, ControlOutput& out);
 
   std::string name_;
@@ -181,6 +187,15 @@ class PathController {
   Pose2D goal_;
   double goal_position_error_ = 0.0;
   double goal_heading_error_ = 0.0;
+  struct FinalTurn {
+    bool started = false;
+    double start_error = 0.0;  // rad, the heading error where the turn started
+    double elapsed = 0.0;      // s along `profile`
+    TrapezoidalProfile profile;  // of |start_error|
+  } final_turn_;
 };
+
+// Share of the top turn rate on the spot that the final turn's profile cruises at: the rest is for feedback.
+inline constexpr double kFinalTurnSpeedShare = 0.9;
 
 }  // namespace tb3_fsr

@@ -168,6 +168,7 @@ Twist2D PathController::track(const Pose2D& pose, double dt, ControlReference& r
     enter(ControllerState::kFinalApproach, "final approach");
     final_elapsed_ = 0.0;
     rest_elapsed_ = 0.0;
+    final_turn_ = {};
     return {};  // the reference stays the robot's own position until the final approach fills it
   }
   ref.desired = r.desired;
@@ -221,10 +222,36 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
   // goal tolerance's edge, where the law leaves it (0.96 of 1 deg): a localized robot's heading by the truth
   // is that plus the estimate's error. Then the commanded zero: the goal is reached once the robot stopped.
   if (goal_position_error_ <= params_.goal.position) {
-    if (std::abs(goal_heading_error_) <= std::min(params_.turn_tolerance, params_.goal.heading)) return {};
-    return turnTowards(goal_heading_error_);
+    if (std::abs(goal_heading_error_) <= std::min(params_.turn_tolerance, params_.goal.heading)) {
+      final_turn_ = {};  // pushed out of tolerance again, the robot starts a new turn from where it is
+      return {};
+    }
+    // The posture law's v = k1 rho cos(gamma) stays: the along-heading part of the position error, well
+    // defined at any rho, so a drive that lags holds its place while the robot turns.
+    Twist2D turn = finalTurn(dt);
+    turn.v = postureRegulationLaw(polarError(pose, goal_), params_.final_gains).v;
+    return turn;
   }
+  final_turn_ = {};
   return postureRegulationLaw(polarError(pose, goal_), params_.final_gains);
+}
+
+Twist2D PathController::finalTurn(double dt) {
+  FinalTurn& turn = final_turn_;
+  if (!turn.started) {
+    const double top = std::min(params_.limits.max_angular,
+                                params_.limits.max_wheel_rim / params_.limits.half_wheel_separation);
+    turn = {true, goal_heading_error_, 0.0,
+            TrapezoidalProfile(std::abs(goal_heading_error_), kFinalTurnSpeedShare * top, params_.turn_acceleration)};
+  } else {
+    turn.elapsed += dt;
+  }
+  if (turn.elapsed >= turn.profile.duration()) return turnTowards(goal_heading_error_);
+  // The profile's heading error falls from start_error to 0; omega is its rate plus feedback on the gap.
+  const double sign = turn.start_error > 0.0 ? 1.0 : -1.0;
+  const double reference = sign * (turn.profile.distance() - turn.profile.position(turn.elapsed));
+  const double feedforward = -sign * turn.profile.speed(turn.elapsed);
+  return {0.0, feedforward - params_.turn_gain * angleDiff(goal_heading_error_, reference)};
 }
 
 void PathController::limit(const Twist2D& raw, double dt, ControlOutput& out) {
