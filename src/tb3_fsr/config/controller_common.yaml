@@ -29,7 +29,8 @@ progress:                # TRACKING: no progress for timeout -> zero command, FA
 final_gains: {k1: 1.0, k2: 3.0, k3: 2.0}
 
 # Turns on the spot (waypoint mode at every vertex; the final heading once the position is within tolerance):
-# omega = -turn_gain * heading error until below turn_tolerance_deg.
+# omega = -turn_gain * heading error until below turn_tolerance_deg. The final turn follows a rest-to-rest
+# heading profile at turn_acceleration (0.9 of the top turn rate) with that feedback on the error to it.
 turn_gain: 4.0           # 1/s (8 oscillates on a drive with 0.15-0.3 s of lag: test_controllers_closed_loop)
 turn_tolerance_deg: 0.2  # by the truth the final heading is this plus the localizer's error (up to 0.5 deg on the
                          # bookstore): 0.6 left 2 of 40 bench_localization runs over 1 deg
