@@ -21,6 +21,7 @@ roadmap_link_neighbours: 24    # the link radius shrinks where more nodes than t
 improve_rounds: 8              # informed densification rounds after the first K connections (0 = the seed's pipeline)
 improve_tolerance: 0.03        # a round shortening the path by less than this share ends them
 improve_density: 2.0           # samples per m2 of the ellipse of shorter paths, per round
+improve_dense_samples: 1000    # a round's samples beyond this many at half the density (0: never): large maps
 shortcut: true                 # collision-checked shortcutting of the A* route
 shortcut_spacing: 0.1          # m, resampling of the route before it is pulled tight
 seed: 1                        # random seed: the same seed gives the same path

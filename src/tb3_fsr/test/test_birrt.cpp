@@ -251,6 +251,17 @@ TEST(BiRRTImprovement, DensifySamplesOnlyInsideTheEllipse) {
 constexpr size_t kSeedNodesMaze11 = 387;
 constexpr double kSeedLengthMaze11 = 25.196826033314235;
 
+TEST(BiRRTImprovement, LargeRoundsAreHalfAsDenseBeyondTheDenseSamples) {
+  BiRRTPipelineParams p;  // improve_density 2 per m2, improve_dense_samples 1000
+  EXPECT_EQ(p.improveSamples(285.0), 570);     // the bookstore's whole box: full density
+  EXPECT_EQ(p.improveSamples(500.0), 1000);
+  EXPECT_EQ(p.improveSamples(3840.0), 4340);  // office_80m's box: 1000 + (7680 - 1000) / 2
+  p.improve_dense_samples = 0;                // never halved
+  EXPECT_EQ(p.improveSamples(3840.0), 7680);
+  p.improve_dense_samples = -1;
+  EXPECT_FALSE(validate(p).empty());
+}
+
 TEST(BiRRTImprovement, ReportProfileKeepsTheSeedsPipeline) {
   const BiRRTPipelineParams seed = BiRRTPipelineParams::seedReport();
   EXPECT_EQ(seed.trees.connections, 1);

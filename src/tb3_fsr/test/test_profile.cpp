@@ -74,6 +74,7 @@ TEST(Profile, DefaultIsTheCoresDefaults) {
   EXPECT_EQ(p.planner.birrt.improve_rounds, planner.birrt.improve_rounds);
   EXPECT_EQ(p.planner.birrt.improve_tolerance, planner.birrt.improve_tolerance);
   EXPECT_EQ(p.planner.birrt.improve_density, planner.birrt.improve_density);
+  EXPECT_EQ(p.planner.birrt.improve_dense_samples, planner.birrt.improve_dense_samples);
   EXPECT_EQ(p.planner.ompl.range, planner.ompl.range);
   EXPECT_EQ(p.planner.ompl.anytime_budget, planner.ompl.anytime_budget);
   EXPECT_EQ(p.costmap.inflation_radius, CostmapParams{}.inflation_radius);

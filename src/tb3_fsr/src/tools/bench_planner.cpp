@@ -196,6 +196,8 @@ int main(int argc, char** argv) {
     else if (a == "--local-margin" && has_value) tuned.birrt.trees.local_margin = std::atof(argv[++i]);
     else if (a == "--no-balance") tuned.birrt.trees.balance = false;
     else if (a == "--improve-density" && has_value) tuned.birrt.improve_density = std::atof(argv[++i]);
+    else if (a == "--improve-dense-samples" && has_value)
+      tuned.birrt.improve_dense_samples = std::atol(argv[++i]);
     else if (a == "--link-neighbours" && has_value) tuned.birrt.roadmap_link_neighbours = std::atoi(argv[++i]);
     else if (a == "--time-budget" && has_value) tuned.common.time_budget = std::atof(argv[++i]);
     else if (a == "--only-birrt") only_birrt = true;

@@ -24,6 +24,13 @@ struct BiRRTPipelineParams {
   int improve_rounds = 8;
   double improve_tolerance = 0.03;
   double improve_density = 2.0;  // samples per m2
+  // A round's samples beyond this many come at half the density (0: never). A first solution on a large map
+  // can leave an ellipse of thousands of m2, which the full density makes the slowest rounds (bench_planner
+  // office_80m: median 5.1 ms, p90 20.6 ms; with this, 3.7 ms and 12 ms). The bookstore maps' rounds stay
+  // below it: their free cells' boxes are at most 19 x 19 m, 722 samples.
+  long improve_dense_samples = 1000;
+  // Samples of a round whose sampling area is `area` m2.
+  long improveSamples(double area) const;
 
   // The pipeline grown as the seed grows it: the seed's trees (BiRRTParams::useSeedGrowth), no improvement
   // rounds, a fixed link radius; it stops after trees.connections connections.

@@ -1,5 +1,6 @@
 #include "tb3_fsr/planning/birrt_planner.h"
 
+
 #include <cmath>
 
 #include "tb3_fsr/common/path.h"
@@ -43,10 +44,17 @@ std::string validate(const BiRRTPipelineParams& p) {
     return "shortcut_spacing and roadmap_link_radius must be >= 0";
   }
   if (p.roadmap_link_neighbours < 0) return "roadmap_link_neighbours must be >= 0";
-  if (p.improve_rounds < 0 || !(p.improve_tolerance >= 0.0) || !(p.improve_density >= 0.0)) {
-    return "improve_rounds, improve_tolerance and improve_density must be >= 0";
+  if (p.improve_rounds < 0 || !(p.improve_tolerance >= 0.0) || !(p.improve_density >= 0.0) ||
+      p.improve_dense_samples < 0) {
+    return "improve_rounds, improve_tolerance, improve_density and improve_dense_samples must be >= 0";
   }
   return validate(p.trees);
+}
+
+long BiRRTPipelineParams::improveSamples(double area) const {
+  const long dense = static_cast<long>(std::ceil(improve_density * area));
+  if (improve_dense_samples <= 0 || dense <= improve_dense_samples) return dense;
+  return improve_dense_samples + (dense - improve_dense_samples) / 2;
 }
 
 PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, const Point2D& goal,
@@ -59,10 +67,11 @@ PlanResult BiRRTPlanner::solve(const MotionCheck& check, const Point2D& start, c
   if (!trees.result().connections.empty()) {
     best = bestPath(trees.result(), check, p);
     r.debug.lengths.push_back(best.length);
-    // Improvement rounds, each as dense in the (shrinking) ellipse; they end when one gains too little or no
-    // path can be shorter. The deadline only cuts a round short; the best path so far is kept.
+    // Improvement rounds, each as dense in the (shrinking) ellipse (beyond improve_dense_samples at half the
+    // density); they end when one gains too little or no path can be shorter. The deadline only cuts a round
+    // short; the best path so far is kept.
     for (int round = 0; round < p.improve_rounds && trees.restrictSamples(best.length); ++round) {
-      if (!trees.densify(static_cast<long>(std::ceil(p.improve_density * trees.samplingArea())), deadline)) break;
+      if (!trees.densify(p.improveSamples(trees.samplingArea()), deadline)) break;
       Candidate next = bestPath(trees.result(), check, p);
       const double gain = best.length - next.length;
       if (gain > 0.0) best = std::move(next);

@@ -175,6 +175,7 @@ void readPlanner(const Params& planner, Profile& prof) {
   pc.birrt.improve_rounds = planner.get("improve_rounds", pc.birrt.improve_rounds);
   pc.birrt.improve_tolerance = planner.get("improve_tolerance", pc.birrt.improve_tolerance);
   pc.birrt.improve_density = planner.get("improve_density", pc.birrt.improve_density);
+  pc.birrt.improve_dense_samples = planner.get("improve_dense_samples", pc.birrt.improve_dense_samples);
   pc.birrt.shortcut = planner.get("shortcut", pc.birrt.shortcut);
   pc.birrt.shortcut_spacing = planner.get("shortcut_spacing", pc.birrt.shortcut_spacing);
   pc.ompl.anytime_budget = planner.get("anytime_budget", pc.ompl.anytime_budget);
