@@ -33,6 +33,12 @@ std::vector<Pose2D> polyline() {
   return planPoses({{0.0, 0.0}, {1.5, 0.0}, {2.5, 1.2}, {4.0, 1.2}, {4.3, -0.3}}, 0.5, -2.5);
 }
 
+// Either controller with the default parameters: I/O linearization when `tracking`, else posture regulation.
+std::unique_ptr<PathController> defaultController(bool tracking) {
+  if (tracking) return std::make_unique<IoLinearizationController>(PathControllerParams{}, TrackingParams{});
+  return std::make_unique<WaypointPostureController>(PathControllerParams{}, WaypointParams{});
+}
+
 void expectGoalReached(const ClosedLoopResult& r, double max_cross_track = 0.05) {
   EXPECT_EQ(r.state, ControllerState::kGoalReached) << r.message;
   EXPECT_LE(r.final_position_error, 0.005);
@@ -276,11 +282,7 @@ TEST(AccelerationLimits, TheFinalTurnFollowsItsProfile) {
   // 2.84 rad/s) takes 2.59 / 2.556 + 2.556 / 3 = 1.87 s; the feedback alone (gain 4 below 11 deg) needed about
   // 1 s more. Then the goal is declared after rest.duration at rest.
   for (bool tracking : {false, true}) {
-    std::unique_ptr<PathController> c;
-    if (tracking)
-      c = std::make_unique<IoLinearizationController>(PathControllerParams{}, TrackingParams{});
-    else
-      c = std::make_unique<WaypointPostureController>(PathControllerParams{}, WaypointParams{});
+    const std::unique_ptr<PathController> c = defaultController(tracking);
     const std::vector<Pose2D> plan{{1.0, 1.0, 0.0}, {1.0, 1.0, 150.0 * kDeg}};
     int omega_reversals = 0;
     double last_w = 0.0;
@@ -396,11 +398,7 @@ TEST(GoalAtRest, LaggingDriveStopsBeforeTheGoalIsDeclared) {
   // A drive that answers with a first-order lag (0.3 s): when the errors first fall within tolerance the robot
   // still turns; declared then, it would come to rest outside the tolerance.
   for (bool tracking : {false, true}) {
-    std::unique_ptr<PathController> c;
-    if (tracking)
-      c = std::make_unique<IoLinearizationController>(PathControllerParams{}, TrackingParams{});
-    else
-      c = std::make_unique<WaypointPostureController>(PathControllerParams{}, WaypointParams{});
+    const std::unique_ptr<PathController> c = defaultController(tracking);
     Twist2D at_end{1.0, 1.0};
     const ClosedLoopResult r = runClosedLoop(
         *c, lPath(), lPath().front(), kDt, 200.0,
