@@ -14,6 +14,14 @@ TEST(Limits, WithinLimitsUntouched) {
   EXPECT_FALSE(limitTwist({0.0, -2.84}).limited);
 }
 
+TEST(Limits, TopTurnRateOnTheSpot) {
+  EXPECT_NEAR(maxTurnRateOnTheSpot(), 2.84, 1e-12);  // the Burger: both limits agree
+  VelocityLimits slow_wheels;
+  slow_wheels.max_wheel_rim = 0.08;                   // the rim binds: 0.08 / 0.08 rad/s
+  EXPECT_NEAR(maxTurnRateOnTheSpot(slow_wheels), 1.0, 1e-12);
+  EXPECT_FALSE(limitTwist({0.0, maxTurnRateOnTheSpot(slow_wheels)}, slow_wheels).limited);
+}
+
 TEST(Limits, ScalingKeepsCurvatureAndSatisfiesAll) {
   const Twist2D commands[] = {{0.5, 0.0}, {0.0, 5.0}, {0.22, 2.84}, {-0.3, 1.0}, {0.2, -0.5}, {1.0, 10.0}};
   for (const Twist2D& c : commands) {

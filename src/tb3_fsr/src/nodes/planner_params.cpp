@@ -34,7 +34,8 @@ BiRRTPipelineParams loadBiRRTPipelineParams(const ros::NodeHandle& pnh) {
   p.improve_rounds = nonNegativeIntParam(pnh, "improve_rounds", p.improve_rounds);
   p.improve_tolerance = nonNegativeParam(pnh, "improve_tolerance", p.improve_tolerance);
   p.improve_density = nonNegativeParam(pnh, "improve_density", p.improve_density);
-  p.improve_dense_samples = nonNegativeIntParam(pnh, "improve_dense_samples", static_cast<int>(p.improve_dense_samples));
+  p.improve_dense_samples =
+      nonNegativeIntParam(pnh, "improve_dense_samples", static_cast<int>(p.improve_dense_samples));
   p.shortcut = boolParam(pnh, "shortcut", p.shortcut);
   p.shortcut_spacing = nonNegativeParam(pnh, "shortcut_spacing", p.shortcut_spacing);
   requireValid(pnh, validate(p));

@@ -173,8 +173,8 @@ int main(int argc, char** argv) {
   std::printf("bench_controllers: profile %s, closed loop, unicycle model, exact arcs, %g Hz, Burger velocity and "
               "acceleration limits\n", profile.name.c_str(), 1.0 / kDt);
   std::printf("  %-8s %-15s %-13s %7s %6s %6s %6s %7s %7s %7s %4s %5s %7s %6s %6s %5s\n", "ctrl", "route",
-              "state", "time", "bound", "ratio", "a_rat", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "stops", "b_err_m", "lim%",
-              "clr_m", "out");
+              "state", "time", "bound", "ratio", "a_rat", "pos_mm", "hdg_deg", "xtrk_m", "v+/-", "stops", "b_err_m",
+              "lim%", "clr_m", "out");
   for (const Variant& v : variants) {
     std::vector<double> ratios;
     const bool tracking = std::strcmp(v.controller, "iofl") == 0;

@@ -23,6 +23,9 @@ std::string validate(const VelocityLimits& limits);
 // Largest rim speed of the two wheels for a command: |v| + (d/2)|omega|.
 double wheelRimSpeed(const Twist2D& twist, const VelocityLimits& limits = {});
 
+// Top turn rate on the spot (v = 0): max_angular, or less where the wheel rim limit binds first.
+double maxTurnRateOnTheSpot(const VelocityLimits& limits = {});
+
 bool withinLimits(const Twist2D& twist, const VelocityLimits& limits = {}, double tolerance = 1e-9);
 
 struct AccelerationLimits {

@@ -18,7 +18,7 @@ double lowerBoundTime(const Pose2D& start, const std::vector<Pose2D>& targets, c
 
 // The same bound with the acceleration limits too (bench_controllers' accel_bound_s): the turn at the start
 // begins at rest and the one at the goal ends at rest, so each takes at least a rest-to-rest profile at
-// (limits.max_angular, accel.max_angular); the drive starts and ends at rest, a rest-to-rest profile over the
+// (maxTurnRateOnTheSpot, accel.max_angular); the drive starts and ends at rest, a rest-to-rest profile over the
 // length at (limits.max_linear, accel.max_linear); the vertex turns count as above. On a short route the
 // accelerations are most of it: 0.5 m with turns of 37 and 157 deg needs 5.1 s, where lowerBoundTime says 3.5 s.
 double lowerBoundTimeWithAcceleration(const Pose2D& start, const std::vector<Pose2D>& targets,

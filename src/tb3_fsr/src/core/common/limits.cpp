@@ -21,6 +21,10 @@ double wheelRimSpeed(const Twist2D& t, const VelocityLimits& l) {
   return std::abs(t.v) + l.half_wheel_separation * std::abs(t.omega);
 }
 
+double maxTurnRateOnTheSpot(const VelocityLimits& l) {
+  return std::min(l.max_angular, l.max_wheel_rim / l.half_wheel_separation);
+}
+
 bool withinLimits(const Twist2D& t, const VelocityLimits& l, double tol) {
   return isFinite(t) && std::abs(t.v) <= l.max_linear + tol && std::abs(t.omega) <= l.max_angular + tol &&
          wheelRimSpeed(t, l) <= l.max_wheel_rim + tol;

@@ -239,10 +239,9 @@ Twist2D PathController::approachGoal(const Pose2D& pose, const Twist2D& velocity
 Twist2D PathController::finalTurn(double dt) {
   FinalTurn& turn = final_turn_;
   if (!turn.started) {
-    const double top = std::min(params_.limits.max_angular,
-                                params_.limits.max_wheel_rim / params_.limits.half_wheel_separation);
+    const double speed = kFinalTurnSpeedShare * maxTurnRateOnTheSpot(params_.limits);
     turn = {true, goal_heading_error_, 0.0,
-            TrapezoidalProfile(std::abs(goal_heading_error_), kFinalTurnSpeedShare * top, params_.turn_acceleration)};
+            TrapezoidalProfile(std::abs(goal_heading_error_), speed, params_.turn_acceleration)};
   } else {
     turn.elapsed += dt;
   }

@@ -47,7 +47,8 @@ double lowerBoundTime(const Pose2D& start, const std::vector<Pose2D>& targets, c
 double lowerBoundTimeWithAcceleration(const Pose2D& start, const std::vector<Pose2D>& targets,
                                       const VelocityLimits& limits, const AccelerationLimits& accel) {
   const RouteDemand d = routeDemand(start, targets);
-  auto turn = [&](double angle) { return TrapezoidalProfile(angle, limits.max_angular, accel.max_angular).duration(); };
+  const double top = maxTurnRateOnTheSpot(limits);
+  auto turn = [&](double angle) { return TrapezoidalProfile(angle, top, accel.max_angular).duration(); };
   return TrapezoidalProfile(d.length, limits.max_linear, accel.max_linear).duration() + turn(d.start_turn) +
          d.vertex_turns / limits.max_angular + turn(d.goal_turn);
 }
