@@ -42,6 +42,7 @@ add_library(tb3_fsr_common
   src/core/common/pose.cpp
   src/core/common/kinematics.cpp
   src/core/common/limits.cpp
+  src/core/common/params.cpp
   src/core/common/occupancy_grid.cpp
   src/core/common/map_io.cpp
   src/core/common/path.cpp
@@ -87,6 +88,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_path.cpp
     test/test_kinematics.cpp
     test/test_limits.cpp
+    test/test_params.cpp
     test/test_map_io.cpp
     test/test_caps.cpp
     test/test_decimal.cpp

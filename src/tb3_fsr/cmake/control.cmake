@@ -16,11 +16,12 @@ add_library(tb3_fsr_control
   src/core/control/path_controller.cpp
   src/core/control/waypoint_controller.cpp
   src/core/control/tracking_controller.cpp
+  src/core/control/controller_params.cpp
 )
 target_link_libraries(tb3_fsr_control tb3_fsr_common)
 
 # --- Nodes: one shared ROS front end, two thin mains.
-add_library(tb3_fsr_controller_node src/nodes/controller_node.cpp src/nodes/controller_params.cpp)
+add_library(tb3_fsr_controller_node src/nodes/controller_node.cpp)
 target_link_libraries(tb3_fsr_controller_node tb3_fsr_control tb3_fsr_ros)
 add_dependencies(tb3_fsr_controller_node ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -16,7 +16,8 @@ target_include_directories(tb3_fsr_planning PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_planning tb3_fsr_common opencv_core opencv_imgproc)
 
 # OMPL stays in this library: no planning header includes OMPL.
-add_library(tb3_fsr_ompl src/core/planning/ompl_planner.cpp src/core/planning/planner_factory.cpp)
+add_library(tb3_fsr_ompl src/core/planning/ompl_planner.cpp src/core/planning/planner_factory.cpp
+  src/core/planning/planner_params.cpp)
 target_include_directories(tb3_fsr_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tb3_fsr_ompl tb3_fsr_planning ${OMPL_LIBRARIES})
 
@@ -37,7 +38,7 @@ add_executable(bench_anytime_budget src/tools/bench_anytime_budget.cpp)
 target_compile_definitions(bench_anytime_budget PRIVATE TB3_FSR_REPO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 target_link_libraries(bench_anytime_budget tb3_fsr_ompl)
 
-add_executable(planner src/nodes/planner_node.cpp src/nodes/planner_params.cpp)
+add_executable(planner src/nodes/planner_node.cpp)
 target_link_libraries(planner tb3_fsr_ompl tb3_fsr_obstacles tb3_fsr_ros)
 add_dependencies(planner ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tb3_fsr/common/params.h"
 #include "tb3_fsr/tools/profile.h"
 
 using namespace tb3_fsr;
@@ -142,19 +143,23 @@ TEST(Profile, ErrorsNameTheProfileAndTheKey) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no profile 'nonesuch'"), std::string::npos) << e.what();
   }
+  // The controller nodes' loaders and messages (control/controller_params.h), the files named.
   const auto bad_b = scratchConfig("io_linearization.yaml", "gains: {b: -1.0}\n");
   try {
     loadProfile("bad", bad_b.string());
     FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("io_linearization (bad): tracking gains"), std::string::npos) << e.what();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("io_linearization (bad): gains/b must be a number > 0 (got -1)"),
+              std::string::npos)
+        << e.what();
   }
   const auto bad_type = scratchConfig("io_linearization.yaml", "switch_radius: far\n");
   try {
     loadProfile("bad", bad_type.string());
     FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("switch_radius has the wrong type"), std::string::npos) << e.what();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("io_linearization (bad): switch_radius must be a number"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove_all(bad_type);
 }
@@ -177,13 +182,24 @@ TEST(Profile, PlannerOverridesByKey) {
   try {
     overridePlannerParams(p, {{"connections", "many"}});
     FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("connections has the wrong type"), std::string::npos) << e.what();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("connections must be an integer"), std::string::npos) << e.what();
   }
   try {
     overridePlannerParams(p, {{"time_budget", "-1"}});
     FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(validate(PlannerParams{-1.0})), std::string::npos) << e.what();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("with overrides): time_budget must be a number > 0 (got -1)"),
+              std::string::npos)
+        << e.what();
+  }
+  // What only the struct's validate() knows, named by the files' label.
+  try {
+    overridePlannerParams(p, {{"local_share", "1.5"}});
+    FAIL();
+  } catch (const ParamError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("planner (report with overrides): ", 0), 0u) << what;
+    EXPECT_NE(what.find("local_share must be in [0, 1]"), std::string::npos) << what;
   }
 }

@@ -7,8 +7,8 @@
 #include <nav_msgs/OccupancyGrid.h>
 
 #include "controller_node.h"
-#include "controller_params.h"
 #include "tb3_fsr/common/caps.h"
+#include "tb3_fsr/control/controller_params.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   ros::Time::waitForValid();  // simulated time: wait for the first /clock
   try {
-    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(pnh);
-    const tb3_fsr::TrackingParams params = tb3_fsr::loadTrackingParams(pnh, common.limits, common.accel);
+    const tb3_fsr::RosParams source(pnh);
+    const tb3_fsr::PathControllerParams common = tb3_fsr::loadPathControllerParams(source);
+    const tb3_fsr::TrackingParams params = tb3_fsr::loadTrackingParams(source, common.limits, common.accel);
     auto controller = std::make_unique<tb3_fsr::IoLinearizationController>(common, params);
     tb3_fsr::IoLinearizationController& tracking = *controller;
     const auto max_cells = static_cast<std::size_t>(

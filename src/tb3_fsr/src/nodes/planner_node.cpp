@@ -25,14 +25,15 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "planner_params.h"
 #include "tb3_fsr/ClearObstacles.h"
 #include "tb3_fsr/MakePlan.h"
 #include "tb3_fsr/PlannerStatus.h"
 #include "tb3_fsr/common/caps.h"
 #include "tb3_fsr/common/path.h"
+#include "tb3_fsr/obstacles/obstacle_layer.h"
 #include "tb3_fsr/planning/costmap.h"
 #include "tb3_fsr/planning/planner_factory.h"
+#include "tb3_fsr/planning/planner_params.h"
 #include "tb3_fsr/ros/conversions.h"
 #include "tb3_fsr/ros/params.h"
 
@@ -41,6 +42,21 @@ namespace tb3_fsr {
 namespace {
 
 constexpr char kLog[] = "planner";
+
+// Under obstacles/ (obstacle_range, raytrace_range, persistence, ...).
+ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh) {
+  ObstacleLayerParams p;
+  p.obstacle_range = positiveParam(pnh, "obstacles/obstacle_range", p.obstacle_range);
+  p.raytrace_range = positiveParam(pnh, "obstacles/raytrace_range", p.raytrace_range);
+  p.persistence = positiveParam(pnh, "obstacles/persistence", p.persistence);
+  p.moving_persistence = positiveParam(pnh, "obstacles/moving_persistence", p.moving_persistence);
+  p.moving_window = nonNegativeParam(pnh, "obstacles/moving_window", p.moving_window);
+  p.moving_clearance = nonNegativeParam(pnh, "obstacles/moving_clearance", p.moving_clearance);
+  p.moving_evidence = positiveIntParam(pnh, "obstacles/moving_evidence", p.moving_evidence);
+  p.static_margin = nonNegativeParam(pnh, "obstacles/static_margin", p.static_margin);
+  requireValid(pnh, validate(p));
+  return p;
+}
 
 visualization_msgs::Marker lineMarker(const std::string& ns, int type, double width, float r, float g, float b) {
   visualization_msgs::Marker m;
@@ -62,8 +78,8 @@ class PlannerNode {
     planner_name_ = stringParam(pnh, "planner", "birrt");
     global_frame_ = stringParam(pnh, "global_frame", "map");
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
-    costmap_params_ = loadCostmapParams(pnh);
-    const PlannerConfig config = loadPlannerConfig(pnh);
+    costmap_params_ = loadCostmapParams(RosParams(pnh));
+    const PlannerConfig config = loadPlannerConfig(RosParams(pnh));
     max_map_cells_ =
         static_cast<std::size_t>(positiveIntParam(pnh, "max_map_cells", static_cast<int>(caps::kMaxMapCells)));
     try {

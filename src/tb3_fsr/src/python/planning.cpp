@@ -38,11 +38,7 @@ PlanResult plan(const Costmap& costmap, const std::array<double, 2>& start, cons
     const std::string k = py::str(key);
     values.emplace_back(k, yamlScalar(k, value));
   }
-  try {
-    overridePlannerParams(profile, values);
-  } catch (const std::runtime_error& e) {
-    throw py::value_error(e.what());
-  }
+  overridePlannerParams(profile, values);  // ValueError (std::invalid_argument) for a bad key or value
   profile.planner.common.seed = seed;
   std::unique_ptr<Planner> planner = makePlanner(planner_name, profile.planner);  // ValueError for a bad name
   py::gil_scoped_release release;

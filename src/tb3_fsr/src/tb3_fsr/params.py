@@ -1,5 +1,5 @@
-"""Node parameters for the rospy nodes, the rules of the C++ layer (include/tb3_fsr/ros/params.h): one reader per
-kind of value, each naming the resolved parameter in its error ("/route_driver/rate must be a number > 0 (got
+"""Node parameters for the rospy nodes, the rules of the C++ layer (include/tb3_fsr/common/params.h): one reader
+per kind of value, each naming the resolved parameter in its error ("/route_driver/rate must be a number > 0 (got
 -1)"); a parameter set with the wrong type is an error (rospy.get_param would hand it on); a node's main reads
 its parameters inside exit_on_param_error(), which logs the error with rospy.logfatal and exits 1.
 

@@ -14,7 +14,6 @@
 #include <cctype>
 #include <cerrno>
 #include <chrono>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -22,8 +21,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tb3_fsr/planning/costmap.h"
@@ -179,8 +180,12 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     usage(e.what());
   }
-  std::string map_file, planner_name = profile.planner_name, queries_file;
-  tb3_fsr::PlannerConfig config = profile.planner;
+  std::string map_file, queries_file;
+  // The planner's options are its config/planner.yaml keys, read over the profile as the Python binding's
+  // keywords are (overridePlannerParams): the same checks, the same messages.
+  std::vector<std::pair<std::string, std::string>> overrides;
+  std::optional<uint64_t> seed;
+  bool seed_growth = false;
   tb3_fsr::CostmapParams costmap_params = profile.costmap;
   bool have_start = false, have_goal = false;
   Point2D start, goal;
@@ -191,15 +196,14 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--map") need(i, 1, a), map_file = argv[++i];
     else if (a == "--profile") need(i, 1, a), ++i;
-    else if (a == "--planner") need(i, 1, a), planner_name = argv[++i];
-    else if (a == "--seed") need(i, 1, a), config.common.seed = integer(argv[++i], a, UINT64_MAX);
+    else if (a == "--planner") need(i, 1, a), overrides.emplace_back("planner", argv[++i]);
+    else if (a == "--seed") need(i, 1, a), seed = integer(argv[++i], a, UINT64_MAX);
     else if (a == "--inflation-radius") need(i, 1, a), costmap_params.inflation_radius = number(argv[++i], a);
-    else if (a == "--connections")
-      need(i, 1, a), config.birrt.trees.connections = static_cast<int>(integer(argv[++i], a, INT_MAX));
-    else if (a == "--link-radius") need(i, 1, a), config.birrt.roadmap_link_radius = number(argv[++i], a);
-    else if (a == "--time-budget") need(i, 1, a), config.common.time_budget = number(argv[++i], a);
-    else if (a == "--no-shortcut") config.birrt.shortcut = false;
-    else if (a == "--seed-growth") config.birrt.useSeedGrowth();
+    else if (a == "--connections") need(i, 1, a), overrides.emplace_back("connections", argv[++i]);
+    else if (a == "--link-radius") need(i, 1, a), overrides.emplace_back("roadmap_link_radius", argv[++i]);
+    else if (a == "--time-budget") need(i, 1, a), overrides.emplace_back("time_budget", argv[++i]);
+    else if (a == "--no-shortcut") overrides.emplace_back("shortcut", "false");
+    else if (a == "--seed-growth") seed_growth = true;
     else if (a == "--queries") need(i, 1, a), queries_file = argv[++i];
     else if (a == "--start") {
       need(i, 2, a);
@@ -220,7 +224,15 @@ int main(int argc, char** argv) {
   if (map_file.empty()) usage("--map is required");
   if (queries_file.empty() == !(have_start && have_goal)) usage("give either --start X Y --goal X Y or --queries FILE");
   if (!(costmap_params.inflation_radius >= 0.0)) usage("--inflation-radius must be >= 0");
-  if (const std::string why = tb3_fsr::validate(config); !why.empty()) usage(why);
+  if (seed_growth) profile.planner.birrt.useSeedGrowth();  // before the options, as the Python binding
+  try {
+    tb3_fsr::overridePlannerParams(profile, overrides);
+  } catch (const std::exception& e) {
+    usage(e.what());
+  }
+  if (seed) profile.planner.common.seed = *seed;
+  const tb3_fsr::PlannerConfig& config = profile.planner;
+  const std::string& planner_name = profile.planner_name;
 
   std::unique_ptr<tb3_fsr::Planner> planner;
   try {

@@ -102,7 +102,7 @@ def test_parameters_are_checked_with_the_cli_messages(bookstore, tmp_path):
         core.plan(bookstore, DEMO_START[:2], DEMO_GOAL[:2], conections=3)
     with pytest.raises(ValueError, match="inflation_radius"):  # a costmap parameter: give it to core.Costmap
         core.plan(bookstore, DEMO_START[:2], DEMO_GOAL[:2], inflation_radius=0.3)
-    with pytest.raises(ValueError, match="connections has the wrong type"):
+    with pytest.raises(ValueError, match="connections must be an integer"):
         core.plan(bookstore, DEMO_START[:2], DEMO_GOAL[:2], connections=2.5)
     with pytest.raises(ValueError, match="unknown planner"):
         core.plan(bookstore, DEMO_START[:2], DEMO_GOAL[:2], planner="dijkstra")

@@ -4,7 +4,8 @@
 //   planner:     config/planner.yaml, then config/profiles/<name>/planner.yaml
 //   controllers: config/burger.yaml (under robot/), config/controller_common.yaml, config/<node>.yaml
 //                (posture_regulation, io_linearization), then config/profiles/<name>/<node>.yaml
-// Profile `default` has no overlay; any other name needs its folder config/profiles/<name>/.
+// Profile `default` has no overlay; any other name needs its folder config/profiles/<name>/. The values go
+// through the nodes' own loaders (control/controller_params.h, planning/planner_params.h).
 #pragma once
 
 #include <memory>
@@ -33,13 +34,14 @@ struct Profile {
 // The source tree's config/ folder.
 std::string defaultConfigDir();
 
-// Throws std::runtime_error naming the file or key for a missing profile, an unreadable file or an invalid value.
+// Throws std::runtime_error naming the file for a missing profile or an unreadable file, ParamError naming the
+// key for an invalid value.
 Profile loadProfile(const std::string& name, const std::string& config_dir = defaultConfigDir());
 
 // The planner's parameters by their keys in config/planner.yaml (planner, seed, connections, ...; not the
 // costmap's), each a YAML scalar ("8", "0.5", "true"), over the profile's, read and validated as loadProfile
-// reads that file. Throws std::invalid_argument for a key that is no planner parameter, std::runtime_error
-// naming the key for a value of the wrong type or an invalid configuration.
+// reads that file. Throws std::invalid_argument for a key that is no planner parameter, ParamError (an
+// std::invalid_argument) naming the key for a value of the wrong type or an invalid configuration.
 void overridePlannerParams(Profile& profile, const std::vector<std::pair<std::string, std::string>>& values);
 
 // "posture" or "iofl" with the profile's parameters; throws std::invalid_argument for another name. With a
