@@ -13,6 +13,7 @@ obstacles:
   escape: 0.4                  # m: inflated cells this close to the robot do not block (plans may start there)
   unknown_blocks: true         # as the planner's allow_unknown: false
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
+  yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
   mover_waits: 3               # waits again when there is no way round it yet, then a recovery
   max_recoveries: 3            # recoveries without a plan before the goal aborts "blocked at (x, y): ..."

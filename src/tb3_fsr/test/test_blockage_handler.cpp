@@ -146,6 +146,31 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
   // backwards.
   EXPECT_NEAR(a.motion.duration, 0.0, 1e-9);
   EXPECT_NEAR(a.motion.then.v * a.motion.then_duration, -0.4, 1e-9);
+  EXPECT_EQ(stepAsideTarget(s.robot, s.mover_at, -1, 0.4).x, -0.4);
+}
+
+TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {
+  // A mover coming in from the side: by the path, close in front, not on it yet.
+  BlockageHandler h;
+  Situation s = clear();
+  s.mover_close_ahead = true;
+  s.mover_near_path = true;
+  s.mover_ahead_at = {0.6, 0.4};
+  const BlockageAction a = h.update(1.0, s);
+  EXPECT_TRUE(a.stop);
+  EXPECT_FALSE(a.replan);
+  EXPECT_NE(a.reason.find("waiting for a moving obstacle close ahead at (0.60, 0.40)"), std::string::npos)
+      << a.reason;
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kWaiting);
+  EXPECT_FALSE(h.update(2.0, s).replan);  // still by the path: the robot waits
+  const BlockageAction b = h.update(2.5, clear());
+  EXPECT_TRUE(b.replan);
+  EXPECT_NE(b.reason.find("clear"), std::string::npos) << b.reason;
+  // A mover far or off the path does not stop the robot.
+  h.planResult(2.5, true, "", clear());
+  Situation near_path = clear();
+  near_path.mover_near_path = true;
+  EXPECT_FALSE(h.update(3.0, near_path).stop);
 }
 
 TEST(BlockageHandler, ProgressStartsTheCountAgain) {

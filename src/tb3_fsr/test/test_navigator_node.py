@@ -5,7 +5,8 @@ publishes /controller/status). In order: no robot pose, then no planner (ABORTED
 planned and handed to the controller with its id on /navigator/plan and the same route on /plan; controller
 statuses of other goals ignored, GOAL_REACHED of this one SUCCEEDED; controller FAILED and a planner error
 ABORTED with their messages; a newer goal preempting without a stop in between; cancel stopping with an empty
-plan; each plan stamp newer than the last."""
+plan; each plan stamp newer than the last; make_plan calls failing in the transport tried again, three times
+at most."""
 import threading
 import time
 import unittest
@@ -42,6 +43,7 @@ class NavigatorNodeTest(unittest.TestCase):
         cls.lock = threading.Lock()
         cls.requests, cls.goal_plans, cls.plans, cls.statuses = [], [], [], []
         cls.planner_code = PlannerStatus.OK
+        cls.failing_calls = 0  # make_plan calls that fail in the transport before it answers again
         rospy.Subscriber("/navigator/plan", GoalPlan, cls.keep(cls.goal_plans), queue_size=20)
         rospy.Subscriber("/plan", Path, cls.keep(cls.plans), queue_size=20)
         rospy.Subscriber("/navigator/status", NavigatorStatus, cls.keep(cls.statuses), queue_size=50)
@@ -61,6 +63,9 @@ class NavigatorNodeTest(unittest.TestCase):
     def make_plan(cls, req):
         with cls.lock:
             cls.requests.append(req)
+            if cls.failing_calls > 0:
+                cls.failing_calls -= 1
+                raise rospy.ServiceException("the planner fails this call")
         res = MakePlanResponse()
         res.status.goal_id, res.status.code = req.goal_id, cls.planner_code
         if cls.planner_code != PlannerStatus.OK:
@@ -190,6 +195,19 @@ class NavigatorNodeTest(unittest.TestCase):
         with self.lock:
             last = self.statuses[-1]
         self.assertEqual((last.goal_id, last.state, last.message), (gid, NavigatorStatus.PREEMPTED, "canceled"))
+
+    def test_5_failed_planner_calls_are_tried_again(self):
+        type(self).failing_calls = 2
+        handle, plan = self.driving(pose(2.0, 3.0))
+        self.assertEqual(len(plan.path.poses), 3)
+        self.report(self.goal_id(handle), ControllerStatus.GOAL_REACHED, "goal reached")
+        self.assertEqual(self.wait_done(handle), ("SUCCEEDED", "goal reached"))
+        type(self).failing_calls = 3
+        try:
+            state, text = self.wait_done(self.send(pose(2.0, 1.0)))
+        finally:
+            type(self).failing_calls = 0
+        self.assertEqual((state, text), ("ABORTED", "planner unavailable: /planner/make_plan failed (3 calls)"))
 
 
 if __name__ == "__main__":

@@ -54,6 +54,7 @@ namespace tb3_fsr {
 namespace {
 
 constexpr char kLog[] = "navigator";  // logger (ROS_*_NAMED)
+constexpr int kPlanCalls = 3;          // /planner/make_plan calls per plan before "planner unavailable"
 using MoveBaseServer = actionlib::ActionServer<move_base_msgs::MoveBaseAction>;
 
 // GOAL_OCCUPIED, NO_PATH, ...: the PlannerStatus constant's name, from the planning core's status names.
@@ -109,6 +110,7 @@ class NavigatorNode {
     check_ = loadBlockageCheck(pnh);
     blockage_ = BlockageHandler(loadBlockageParams(pnh));
     mover_radius_ = nonNegativeParam(pnh, "obstacles/mover_radius", mover_radius_);
+    yield_distance_ = nonNegativeParam(pnh, "obstacles/yield_distance", yield_distance_);
     robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
     const double check_rate = positiveParam(pnh, "obstacles/check_rate", 10.0);
 
@@ -202,9 +204,14 @@ class NavigatorNode {
     srv.request.goal_id = id;
     srv.request.start = *start;
     srv.request.goal = goal_msg_;
-    if (!make_plan_.call(srv)) {
-      reason = "planner unavailable: " + make_plan_.getService() + " failed";
-      return false;
+    // A call that fails in the transport (a connection dropped, the planner restarting) is tried again.
+    int calls = 1;
+    while (!make_plan_.call(srv)) {
+      if (calls == kPlanCalls) {
+        reason = "planner unavailable: " + make_plan_.getService() + " failed (" + std::to_string(calls) + " calls)";
+        return false;
+      }
+      ++calls;
     }
     const PlannerStatus& status = srv.response.status;
     if (obstacles_block != nullptr) *obstacles_block = status.obstacles_block;
@@ -256,10 +263,20 @@ class NavigatorNode {
     for (const Pose2D& p : life_.plan()) route.push_back(position(p));
     s.blockage = findBlockage(costmap_, s.robot, route, check_);
     const std::vector<Point2D> ahead = remainingPolyline(s.robot, route);
+    const Point2D forward{std::cos(robot.theta), std::sin(robot.theta)};
+    double nearest_ahead = yield_distance_;
     for (const Point2D& m : moving_) {
       s.moving = s.moving || (s.blockage.blocked && distance(m, s.blockage.at) <= mover_radius_);
-      s.mover_near_path = s.mover_near_path || (distance(m, s.robot) <= check_.look_ahead + mover_radius_ &&
-                                                distanceToPolyline(m, ahead) <= mover_radius_);
+      const bool by_path = distanceToPolyline(m, ahead) <= mover_radius_;
+      const double d = distance(m, s.robot);
+      s.mover_near_path = s.mover_near_path || (d <= check_.look_ahead + mover_radius_ && by_path);
+      // In front of the robot only: one coming from behind is not waited for.
+      const bool in_front = (m.x - s.robot.x) * forward.x + (m.y - s.robot.y) * forward.y > 0.0;
+      if (by_path && in_front && d <= nearest_ahead) {
+        nearest_ahead = d;
+        s.mover_close_ahead = true;
+        s.mover_ahead_at = m;
+      }
     }
     s.safety_stopped = safety_stopped_;
     s.safety_stopped_since = safety_since_;
@@ -278,12 +295,9 @@ class NavigatorNode {
     if (near > 0) {
       s.mover_near_robot = true;
       s.mover_at = {s.mover_at.x / near, s.mover_at.y / near};
-      const double away = std::atan2(s.robot.y - s.mover_at.y, s.robot.x - s.mover_at.x);
-      const double d = blockage_.params().step_aside;
-      for (int side : {1, -1}) {
-        const double a = away + side * M_PI / 2;
-        (side > 0 ? s.left_free : s.right_free) = footprintFree({s.robot.x + d * std::cos(a), s.robot.y + d * std::sin(a)});
-      }
+      for (int side : {1, -1})
+        (side > 0 ? s.left_free : s.right_free) =
+            footprintFree(stepAsideTarget(s.robot, s.mover_at, side, blockage_.params().step_aside));
     }
     return s;
   }
@@ -541,6 +555,7 @@ class NavigatorNode {
   BlockageCheck check_;
   BlockageHandler blockage_;
   double mover_radius_ = 0.5;             // m: a moving mark this close to the blockage makes it a mover's
+  double yield_distance_ = 1.0;           // m: a moving mark this close in front, by the path, is yielded to
   double robot_radius_ = burger::kRadius;
   OccupancyGrid costmap_;                 // /costmap with its updates
   std::vector<Point2D> moving_;           // /costmap/moving

@@ -3,7 +3,8 @@
 //
 //   DRIVING ──path blocked ahead by a still obstacle──> replan from the robot's pose; the new plan replaces the
 //      │                                                 old one while the robot keeps moving
-//      ├──blocked by a moving one──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
+//      ├──blocked by a moving one, or one close ahead by the path (yield before it comes into the robot)
+//      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  └──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                                              again, up to mover_waits times)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
@@ -41,6 +42,11 @@ struct BlockageParams {
 // Empty when usable, else what is wrong.
 std::string validate(const BlockageParams& params);
 
+// Where stepping aside from a mover whose marks next to the robot centre on `mover` takes the robot at
+// `robot`: `step_aside` m straight sideways off the line from the mover through the robot, to its left
+// (side +1) or right (-1). The handler drives there; the node checks that the footprint there is free.
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, int side, double step_aside);
+
 // A motion on the spot (while the controller is stopped): drive `twist` for `duration` s, then `then` for
 // `then_duration` s.
 struct Manoeuvre {
@@ -77,6 +83,8 @@ class BlockageHandler {
     Blockage blockage;
     bool moving = false;            // a moving obstacle at the blockage
     bool mover_near_path = false;   // a moving obstacle near the path ahead (blocking or not)
+    bool mover_close_ahead = false; // one so close ahead by the path that it may come into the robot: yield
+    Point2D mover_ahead_at;         // the nearest of its marks
     bool safety_stopped = false;
     double safety_stopped_since = 0.0;
     Point2D robot;

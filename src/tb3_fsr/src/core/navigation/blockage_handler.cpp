@@ -41,6 +41,12 @@ std::string validate(const BlockageParams& p) {
   return {};
 }
 
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, int side, double step_aside) {
+  const double away = std::atan2(robot.y - mover.y, robot.x - mover.x);
+  const double side_way = away + (side > 0 ? M_PI / 2 : -M_PI / 2);
+  return {robot.x + step_aside * std::cos(side_way), robot.y + step_aside * std::sin(side_way)};
+}
+
 BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params) {
   if (const std::string why = validate(params); !why.empty()) throw std::invalid_argument("blockage: " + why);
 }
@@ -69,17 +75,21 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         failed_recoveries_ = 0;
         progress_mark_ = -1.0;
       }
+      const bool mover_blocks = s.blockage.blocked && s.moving;
+      if (mover_blocks || (s.mover_close_ahead && !s.blockage.blocked)) {
+        // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
+        blocked_at_ = mover_blocks ? s.blockage.at : s.mover_ahead_at;
+        phase_ = Phase::kWaiting;
+        since_ = time;
+        waits_ = 0;
+        BlockageAction a;
+        a.stop = true;
+        a.reason = std::string("waiting for a moving obstacle ") + (mover_blocks ? "at " : "close ahead at ") +
+                   at(blocked_at_);
+        return a;
+      }
       if (s.blockage.blocked) {
         blocked_at_ = s.blockage.at;
-        if (s.moving) {
-          phase_ = Phase::kWaiting;
-          since_ = time;
-          waits_ = 0;
-          BlockageAction a;
-          a.stop = true;
-          a.reason = "waiting for a moving obstacle at " + at(s.blockage.at);
-          return a;
-        }
         // A fresh plan that is blocked at once (the robot deep in an inflation) is not replanned in a loop: the
         // collision monitor keeps it safe meanwhile.
         if (time - last_replan_ < params_.replan_interval) return {};
@@ -161,16 +171,16 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   std::string how = "turning on the spot";
   if (aside) {
     // Perpendicular to the line from the mover, to the free side; backwards when that needs less turning.
-    const double away = std::atan2(s.robot.y - s.mover_at.y, s.robot.x - s.mover_at.x);
-    const double side = away + (s.left_free ? M_PI / 2 : -M_PI / 2);
-    double turn = normalizeAngle(side - s.heading);
+    const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.left_free ? 1 : -1, params_.step_aside);
+    const double travel = distance(s.robot, target);
+    double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
     double v = params_.back_off_speed;
     if (std::abs(turn) > M_PI / 2) {
       turn = normalizeAngle(turn + M_PI);
       v = -v;
     }
     a.motion = {{0.0, std::copysign(params_.rotate_speed, turn)}, std::abs(turn) / params_.rotate_speed, {v, 0.0},
-                params_.step_aside / params_.back_off_speed};
+                travel / params_.back_off_speed};
     how = "stepping aside from a mover";
   } else if (back) {
     a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed, {}, 0.0};
