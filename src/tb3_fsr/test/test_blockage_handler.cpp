@@ -167,10 +167,30 @@ TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {
   EXPECT_TRUE(b.replan);
   EXPECT_NE(b.reason.find("clear"), std::string::npos) << b.reason;
   // A mover far or off the path does not stop the robot.
-  h.planResult(2.5, true, "", clear());
+  ASSERT_TRUE(h.planResult(2.5, true, "", clear()).reason.empty());
   Situation near_path = clear();
   near_path.mover_near_path = true;
   EXPECT_FALSE(h.update(3.0, near_path).stop);
+}
+
+TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
+  // Marks that stay by the path (a box's edge taken for a mover): one wait, a plan round them, then the robot
+  // drives on by them, and is stopped for them again only after progress_reset of progress.
+  BlockageHandler h;
+  Situation s = clear();
+  s.mover_close_ahead = true;
+  s.mover_near_path = true;
+  s.mover_ahead_at = {0.6, 0.4};
+  ASSERT_TRUE(h.update(0.0, s).stop);
+  const BlockageAction round = h.update(5.0, s);
+  ASSERT_TRUE(round.replan);
+  EXPECT_NE(round.reason.find("planning round a moving obstacle"), std::string::npos) << round.reason;
+  h.planResult(5.0, true, "", s);
+  EXPECT_FALSE(h.update(5.1, s).stop);
+  s.remaining = 9.5;
+  EXPECT_FALSE(h.update(7.0, s).stop);
+  s.remaining = 8.9;
+  EXPECT_TRUE(h.update(9.0, s).stop);
 }
 
 TEST(BlockageHandler, ProgressStartsTheCountAgain) {

@@ -16,6 +16,7 @@
 // The count of recoveries starts again once the robot has made progress_reset metres of progress.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "tb3_fsr/common/kinematics.h"
@@ -119,6 +120,9 @@ class BlockageHandler {
   Phase phase_ = Phase::kDriving;
   double since_ = 0.0;            // start of the current wait or settling
   double last_replan_ = -1e9;     // when the latest replan round a still obstacle was asked for
+  // A mover close ahead is yielded to while the remaining distance is below this: after a wait that ran out,
+  // only once progress_reset more of the way is done.
+  double yield_below_ = std::numeric_limits<double>::infinity();
   int replans_ = 0;
   int waits_ = 0;                 // waits for the current moving obstacle
   bool mover_ = false;            // the replan asked for is one round a moving obstacle

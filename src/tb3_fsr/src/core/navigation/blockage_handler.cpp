@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace tb3_fsr {
@@ -55,6 +56,7 @@ void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
   replans_ = recoveries_ = failed_recoveries_ = waits_ = 0;
   last_replan_ = -1e9;
+  yield_below_ = std::numeric_limits<double>::infinity();
   mover_ = false;
   progress_mark_ = -1.0;
 }
@@ -76,7 +78,8 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
-      if (mover_blocks || (s.mover_close_ahead && !s.blockage.blocked)) {
+      const bool yield = s.mover_close_ahead && !s.blockage.blocked && s.remaining < yield_below_;
+      if (mover_blocks || yield) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
         blocked_at_ = mover_blocks ? s.blockage.at : s.mover_ahead_at;
         phase_ = Phase::kWaiting;
@@ -107,10 +110,13 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
     case Phase::kWaiting:
       if (!s.blockage.blocked && !s.mover_near_path) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
-      if (time - since_ >= params_.blocked_wait)
+      if (time - since_ >= params_.blocked_wait) {
+        // Marks that stay are no mover to yield to (a box's edge taken for one): not again before progress.
+        yield_below_ = s.remaining - params_.progress_reset;
         return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
                           at(blocked_at_),
                       true);
+      }
       return {};
     case Phase::kSettling:
       if (time - since_ >= params_.settle_time)
