@@ -25,6 +25,15 @@ Situation blocked(bool moving = false) {
   return s;
 }
 
+// A mover by the path, close in front of the robot, not on the path (yet).
+Situation moverCloseAhead() {
+  Situation s = clear();
+  s.mover_close_ahead = true;
+  s.mover_near_path = true;
+  s.mover_ahead_at = {0.6, 0.4};
+  return s;
+}
+
 // Drives the recovery after a failed replan through its manoeuvre and settling up to the next replan.
 BlockageAction throughRecovery(BlockageHandler& h, double& t, const BlockageAction& start) {
   EXPECT_TRUE(start.stop && start.clear_obstacles && start.manoeuvre) << start.reason;
@@ -152,10 +161,7 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
 TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {
   // A mover coming in from the side: by the path, close in front, not on it yet.
   BlockageHandler h;
-  Situation s = clear();
-  s.mover_close_ahead = true;
-  s.mover_near_path = true;
-  s.mover_ahead_at = {0.6, 0.4};
+  Situation s = moverCloseAhead();
   const BlockageAction a = h.update(1.0, s);
   EXPECT_TRUE(a.stop);
   EXPECT_FALSE(a.replan);
@@ -177,10 +183,7 @@ TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
   // Marks that stay by the path (a box's edge taken for a mover): one wait, a plan round them, then the robot
   // drives on by them, and is stopped for them again only after progress_reset of progress.
   BlockageHandler h;
-  Situation s = clear();
-  s.mover_close_ahead = true;
-  s.mover_near_path = true;
-  s.mover_ahead_at = {0.6, 0.4};
+  Situation s = moverCloseAhead();
   ASSERT_TRUE(h.update(0.0, s).stop);
   const BlockageAction round = h.update(5.0, s);
   ASSERT_TRUE(round.replan);
