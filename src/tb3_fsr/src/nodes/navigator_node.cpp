@@ -109,9 +109,10 @@ class NavigatorNode {
     obstacles_ = boolParam(pnh, "obstacles/enabled", true);
     check_ = loadBlockageCheck(pnh);
     blockage_ = BlockageHandler(loadBlockageParams(pnh));
-    mover_radius_ = nonNegativeParam(pnh, "obstacles/mover_radius", mover_radius_);
-    yield_distance_ = nonNegativeParam(pnh, "obstacles/yield_distance", yield_distance_);
+    movers_.mover_radius = nonNegativeParam(pnh, "obstacles/mover_radius", movers_.mover_radius);
+    movers_.yield_distance = nonNegativeParam(pnh, "obstacles/yield_distance", movers_.yield_distance);
     robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
+    movers_.next_to = robot_radius_ + 0.35;
     const double check_rate = positiveParam(pnh, "obstacles/check_rate", 10.0);
 
     goal_plan_pub_ = nh.advertise<GoalPlan>("navigator/plan", 1, true);
@@ -262,22 +263,11 @@ class NavigatorNode {
     std::vector<Point2D> route;
     for (const Pose2D& p : life_.plan()) route.push_back(position(p));
     s.blockage = findBlockage(costmap_, s.robot, route, check_);
-    const std::vector<Point2D> ahead = remainingPolyline(s.robot, route);
-    const Point2D forward{std::cos(robot.theta), std::sin(robot.theta)};
-    double nearest_ahead = yield_distance_;
-    for (const Point2D& m : moving_) {
-      s.moving = s.moving || (s.blockage.blocked && distance(m, s.blockage.at) <= mover_radius_);
-      const bool by_path = distanceToPolyline(m, ahead) <= mover_radius_;
-      const double d = distance(m, s.robot);
-      s.mover_near_path = s.mover_near_path || (d <= check_.look_ahead + mover_radius_ && by_path);
-      // In front of the robot only: one coming from behind is not waited for.
-      const bool in_front = (m.x - s.robot.x) * forward.x + (m.y - s.robot.y) * forward.y > 0.0;
-      if (by_path && in_front && d <= nearest_ahead) {
-        nearest_ahead = d;
-        s.mover_close_ahead = true;
-        s.mover_ahead_at = m;
-      }
-    }
+    const MovingMarks marks = findMovingMarks(moving_, robot, route, s.blockage, check_, movers_);
+    s.moving = marks.at_blockage;
+    s.mover_near_path = marks.near_path;
+    s.mover_close_ahead = marks.close_ahead;
+    s.mover_ahead_at = marks.nearest_ahead;
     s.safety_stopped = safety_stopped_;
     s.safety_stopped_since = safety_since_;
     s.remaining = life_.distanceRemaining(s.robot);
@@ -285,16 +275,10 @@ class NavigatorNode {
     const double back = blockage_.params().back_off_distance;
     s.can_back_off = footprintFree({robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)});
     // A mover right next to the robot (it ran into it): the sides off its line.
-    int near = 0;
-    for (const Point2D& m : moving_) {
-      if (distance(m, s.robot) > robot_radius_ + 0.35) continue;
-      s.mover_at.x += m.x, s.mover_at.y += m.y;
-      ++near;
-    }
     s.heading = robot.theta;
-    if (near > 0) {
+    if (marks.next_to_robot) {
       s.mover_near_robot = true;
-      s.mover_at = {s.mover_at.x / near, s.mover_at.y / near};
+      s.mover_at = marks.next_to_at;
       for (int side : {1, -1})
         (side > 0 ? s.left_free : s.right_free) =
             footprintFree(stepAsideTarget(s.robot, s.mover_at, side, blockage_.params().step_aside));
@@ -554,8 +538,7 @@ class NavigatorNode {
   bool obstacles_ = true;
   BlockageCheck check_;
   BlockageHandler blockage_;
-  double mover_radius_ = 0.5;             // m: a moving mark this close to the blockage makes it a mover's
-  double yield_distance_ = 1.0;           // m: a moving mark this close in front, by the path, is yielded to
+  MoverCheck movers_;
   double robot_radius_ = burger::kRadius;
   OccupancyGrid costmap_;                 // /costmap with its updates
   std::vector<Point2D> moving_;           // /costmap/moving

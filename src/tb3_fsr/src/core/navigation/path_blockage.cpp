@@ -53,4 +53,36 @@ Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const 
   return b;
 }
 
+MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& robot, const std::vector<Point2D>& route,
+                            const Blockage& blockage, const BlockageCheck& check, const MoverCheck& movers) {
+  MovingMarks out;
+  const Point2D at{robot.x, robot.y};
+  const std::vector<Point2D> ahead = remainingPolyline(at, route);
+  const Point2D forward{std::cos(robot.theta), std::sin(robot.theta)};
+  double nearest = movers.yield_distance;
+  int next_to = 0;
+  for (const Point2D& m : marks) {
+    out.at_blockage = out.at_blockage || (blockage.blocked && distance(m, blockage.at) <= movers.mover_radius);
+    const bool by_path = !ahead.empty() && distanceToPolyline(m, ahead) <= movers.mover_radius;
+    const double d = distance(m, at);
+    out.near_path = out.near_path || (by_path && d <= check.look_ahead + movers.mover_radius);
+    // In front of the robot only: one coming from behind is not waited for.
+    const bool in_front = (m.x - at.x) * forward.x + (m.y - at.y) * forward.y > 0.0;
+    if (by_path && in_front && d <= nearest) {
+      nearest = d;
+      out.close_ahead = true;
+      out.nearest_ahead = m;
+    }
+    if (d <= movers.next_to) {
+      out.next_to_at.x += m.x, out.next_to_at.y += m.y;
+      ++next_to;
+    }
+  }
+  if (next_to > 0) {
+    out.next_to_robot = true;
+    out.next_to_at = {out.next_to_at.x / next_to, out.next_to_at.y / next_to};
+  }
+  return out;
+}
+
 }  // namespace tb3_fsr
