@@ -5,6 +5,7 @@ add_library(tb3_fsr_navigation
   src/core/navigation/goal_lifecycle.cpp
   src/core/navigation/path_blockage.cpp
   src/core/navigation/blockage_handler.cpp
+  src/core/navigation/mover_track.cpp
 )
 target_link_libraries(tb3_fsr_navigation tb3_fsr_common)
 
@@ -19,7 +20,8 @@ install(TARGETS tb3_fsr_navigation navigator
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_navigation test/test_goal_lifecycle.cpp test/test_path_blockage.cpp test/test_blockage_handler.cpp)
+  catkin_add_gtest(test_navigation test/test_goal_lifecycle.cpp test/test_path_blockage.cpp test/test_blockage_handler.cpp
+                  test/test_mover_track.cpp)
   target_link_libraries(test_navigation tb3_fsr_navigation GTest::gtest_main)
   # The node's contract against a scripted robot, planner and controller (with the simulator: tb3_system).
   find_package(rostest REQUIRED)

@@ -16,11 +16,13 @@ obstacles:
   yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
   mover_waits: 3               # waits again when there is no way round it yet, then a recovery
+  contact_wait: 1.0            # s a mover stands against the waiting robot before it steps aside (it waits too)
   max_recoveries: 3            # recoveries without a plan before the goal aborts "blocked at (x, y): ..."
   clear_radius: 1.0            # m of the obstacle layer forgotten round the robot in a recovery
   back_off_distance: 0.15      # m driven backwards in a recovery (a half turn on the spot when that is blocked)
   back_off_speed: 0.1          # m/s
   step_aside: 0.4              # m sideways off a mover's line when one ran into the robot (a turn, then a drive)
+  step_aside_speed: 0.2        # m/s of that drive: out of the mover's way before it walks on into the robot
   rotate_speed: 1.0            # rad/s
   settle_time: 0.6             # s for fresh scans to mark what is there before replanning
   safety_stop_limit: 5.0       # s held by the collision monitor while driving counts as stuck

@@ -3,6 +3,9 @@
 // abort with the reason, being stuck, the count starting again after progress.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
+
 #include "tb3_fsr/navigation/blockage_handler.h"
 
 namespace tb3_fsr {
@@ -138,11 +141,14 @@ TEST(BlockageHandler, TurnsOnTheSpotWhenTheWayBackIsBlockedAndStuckRecoversToo) 
 }
 
 TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
-  // A mover against the robot's left (+y): waiting would never end (it stands while the robot is in its way).
+  // A mover against the robot's left (+y), not seen walking: waiting would never end (it stands while the robot
+  // is in its way). Its line runs through the robot.
   BlockageHandler h;
   Situation s = blocked(true);
   s.mover_near_robot = true;
   s.mover_at = {0.0, 0.35};
+  s.mover_line = stepAsideLine(s.robot, s.mover_at, std::nullopt);
+  EXPECT_NEAR(s.mover_line.y, -1.0, 1e-12);
   s.heading = 0.0;
   s.left_free = false;
   s.right_free = true;
@@ -151,11 +157,91 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
   const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
   ASSERT_TRUE(a.manoeuvre) << a.reason;
   EXPECT_NE(a.reason.find("stepping aside"), std::string::npos) << a.reason;
-  // Away from the mover is -y; its free side (right of that line) is -x, behind the robot: no turn, 0.4 m
-  // backwards.
-  EXPECT_NEAR(a.motion.duration, 0.0, 1e-9);
+  // Away from the mover is -y; its free side (right of that line) is -x, behind the robot, leaning away from the
+  // mover by about 20 degrees: a short turn, then 0.4 m backwards.
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
+  EXPECT_NEAR(distance(target, s.robot), 0.4, 1e-12);
+  EXPECT_LT(target.x, -0.37);
+  EXPECT_LT(target.y, -0.12);
+  EXPECT_NEAR(std::abs(a.motion.twist.omega) * a.motion.duration, std::atan2(-target.y, -target.x), 1e-9);
   EXPECT_NEAR(a.motion.then.v * a.motion.then_duration, -0.4, 1e-9);
-  EXPECT_EQ(stepAsideTarget(s.robot, s.mover_at, -1, 0.4).x, -0.4);
+}
+
+TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
+  // A mover that walked -x into the robot and touches it a little ahead of abeam on the right: the step goes
+  // across its way (+-y), to the side of it the robot stands on (+y, the robot's left), leaning away from it.
+  BlockageHandler h;
+  Situation s = blocked(true);
+  s.mover_near_robot = true;
+  s.mover_at = {0.25, -0.08};
+  s.mover_line = stepAsideLine(s.robot, s.mover_at, Point2D{-1.0, 0.0});
+  EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line), -1);  // right of a way walked -x, at y = -0.08
+  s.heading = M_PI / 2;
+  s.left_free = s.right_free = true;
+  h.update(0.0, s);
+  ASSERT_TRUE(h.update(5.0, s).replan);
+  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
+  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  // The robot is right of the way (cross < 0): the step goes to its right side, +y; straight across would go
+  // a little towards the mover, so it leans away: a fifth of it or more.
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
+  EXPECT_NEAR(distance(target, s.robot), 0.4, 1e-12);
+  EXPECT_GT(target.y, 0.35);
+  const double d = distance(s.robot, s.mover_at);
+  EXPECT_GE((target.x * -s.mover_at.x + target.y * -s.mover_at.y) / d, 0.4 * 0.35 - 1e-9);
+  // Facing +y already: a short turn left (away from the mover) and forwards.
+  EXPECT_GT(a.motion.twist.omega, 0.0);
+  EXPECT_LT(a.motion.duration * std::abs(a.motion.twist.omega), 0.4);
+  EXPECT_GT(a.motion.then.v, 0.0);
+  // Its right side taken: the other one.
+  s.right_free = false;
+  BlockageHandler g;
+  g.update(0.0, s);
+  ASSERT_TRUE(g.update(5.0, s).replan);
+  const BlockageAction b = g.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
+  ASSERT_TRUE(b.manoeuvre) << b.reason;
+  EXPECT_LT(b.motion.then.v, 0.0);  // -y: backwards, facing +y
+  const Point2D other = stepAsideTarget(s.robot, s.mover_at, s.mover_line, 1, 0.4);
+  EXPECT_LT(other.y, -0.2);
+  EXPECT_LT(other.x, -0.2);  // away from the mover, not into it
+}
+
+TEST(BlockageHandler, AMoverThatStandsAgainstTheWaitingRobotIsSteppedAsideFrom) {
+  // Yielding to a mover close ahead, which then walks into the robot and stands there (it waits for the robot):
+  // after contact_wait the robot steps aside, long before blocked_wait runs out.
+  BlockageHandler h;
+  Situation s = moverCloseAhead();
+  ASSERT_TRUE(h.update(0.0, s).stop);
+  s.mover_near_robot = true;
+  s.mover_at = {0.3, 0.1};
+  s.mover_line = stepAsideLine(s.robot, s.mover_at, Point2D{-1.0, 0.0});
+  s.left_free = s.right_free = true;
+  EXPECT_FALSE(h.update(1.0, s).manoeuvre);
+  s.mover_near_robot = false;  // it walked on: the contact time starts again
+  EXPECT_FALSE(h.update(1.5, s).manoeuvre);
+  s.mover_near_robot = true;
+  EXPECT_FALSE(h.update(2.0, s).manoeuvre);
+  EXPECT_FALSE(h.update(2.9, s).manoeuvre);
+  const BlockageAction a = h.update(3.0, s);
+  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  EXPECT_TRUE(a.stop && a.clear_obstacles);
+  EXPECT_NE(a.reason.find("a moving obstacle stands against the robot at (0.30, 0.10)"), std::string::npos) << a.reason;
+  EXPECT_NE(a.reason.find("stepping aside (1 of 3)"), std::string::npos) << a.reason;
+  EXPECT_EQ(h.recoveries(), 1);
+  // A yield, not a failed recovery: after it, all max_recoveries are left before an abort.
+  h.manoeuvreDone(7.0);
+  const BlockageAction after = h.update(7.7, s);
+  ASSERT_TRUE(after.replan);
+  EXPECT_EQ(after.reason, "after stepping aside: replanning");
+  double t = 7.7;
+  BlockageAction r = h.planResult(t, false, "NO_PATH: no way", clear());
+  for (int k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(r.manoeuvre) << k << ": " << r.reason;
+    EXPECT_NE(r.reason.find("recovery " + std::to_string(k) + " of 3"), std::string::npos) << r.reason;
+    r = throughRecovery(h, t, r);
+    r = h.planResult(t, false, "NO_PATH: no way", clear());
+  }
+  EXPECT_TRUE(r.abort) << r.reason;
 }
 
 TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {

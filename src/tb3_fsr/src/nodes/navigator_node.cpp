@@ -44,6 +44,7 @@
 #include "tb3_fsr/common/path.h"
 #include "tb3_fsr/navigation/blockage_handler.h"
 #include "tb3_fsr/navigation/goal_lifecycle.h"
+#include "tb3_fsr/navigation/mover_track.h"
 #include "tb3_fsr/navigation/path_blockage.h"
 #include "tb3_fsr/planning/planner.h"
 #include "tb3_fsr/ros/conversions.h"
@@ -68,11 +69,13 @@ BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
   BlockageParams p;
   p.blocked_wait = nonNegativeParam(pnh, "obstacles/blocked_wait", p.blocked_wait);
   p.mover_waits = positiveIntParam(pnh, "obstacles/mover_waits", p.mover_waits);
+  p.contact_wait = nonNegativeParam(pnh, "obstacles/contact_wait", p.contact_wait);
   p.max_recoveries = positiveIntParam(pnh, "obstacles/max_recoveries", p.max_recoveries);
   p.clear_radius = nonNegativeParam(pnh, "obstacles/clear_radius", p.clear_radius);
   p.back_off_distance = nonNegativeParam(pnh, "obstacles/back_off_distance", p.back_off_distance);
   p.back_off_speed = positiveParam(pnh, "obstacles/back_off_speed", p.back_off_speed);
   p.step_aside = nonNegativeParam(pnh, "obstacles/step_aside", p.step_aside);
+  p.step_aside_speed = positiveParam(pnh, "obstacles/step_aside_speed", p.step_aside_speed);
   p.rotate_speed = positiveParam(pnh, "obstacles/rotate_speed", p.rotate_speed);
   p.settle_time = nonNegativeParam(pnh, "obstacles/settle_time", p.settle_time);
   p.safety_stop_limit = positiveParam(pnh, "obstacles/safety_stop_limit", p.safety_stop_limit);
@@ -248,6 +251,9 @@ class NavigatorNode {
   void onMoving(const nav_msgs::GridCells& msg) {
     moving_.clear();
     for (const auto& p : msg.cells) moving_.push_back({p.x, p.y});
+    std::string reason;
+    if (const std::optional<geometry_msgs::PoseStamped> pose = robotPose(reason))
+      mover_track_.update(ros::Time::now().toSec(), moving_, position(toPose2D(pose->pose)));
   }
 
   void onSafety(const SafetyStatus& s) {
@@ -279,9 +285,10 @@ class NavigatorNode {
     if (marks.next_to_robot) {
       s.mover_near_robot = true;
       s.mover_at = marks.next_to_at;
+      s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(ros::Time::now().toSec()));
       for (int side : {1, -1})
         (side > 0 ? s.left_free : s.right_free) =
-            footprintFree(stepAsideTarget(s.robot, s.mover_at, side, blockage_.params().step_aside));
+            footprintFree(stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, blockage_.params().step_aside));
     }
     return s;
   }
@@ -539,6 +546,7 @@ class NavigatorNode {
   BlockageCheck check_;
   BlockageHandler blockage_;
   MoverCheck movers_;
+  MoverTrack mover_track_;  // which way the mover nearest the robot walks
   double robot_radius_ = burger::kRadius;
   OccupancyGrid costmap_;                 // /costmap with its updates
   std::vector<Point2D> moving_;           // /costmap/moving

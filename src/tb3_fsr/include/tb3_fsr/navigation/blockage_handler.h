@@ -5,8 +5,10 @@
 //      │                                                 old one while the robot keeps moving
 //      ├──blocked by a moving one, or one close ahead by the path (yield before it comes into the robot)
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
-//      │                                  └──blocked_wait──────────> replan round it (no way round yet: wait
-//      │                                                              again, up to mover_waits times)
+//      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
+//      │                                  │                           again, up to mover_waits times)
+//      │                                  └──a mover against the robot for contact_wait (it waits for the
+//      │                                       robot)──> step aside from it, replan (no recovery used up)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
 //              ──> RECOVERING: stop, clear the obstacle layer round the robot, back off (rotate in place when
 //                  the way back is blocked; step aside, off its line, from a mover next to the robot), let fresh
@@ -17,6 +19,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tb3_fsr/common/kinematics.h"
@@ -28,11 +31,14 @@ namespace tb3_fsr {
 struct BlockageParams {
   double blocked_wait = 5.0;       // s a moving obstacle in the way is waited for before planning round it
   int mover_waits = 3;             // waits for a moving obstacle without a way round it before recovering
+  double contact_wait = 1.0;       // s a mover stands against the waiting robot before it steps aside (at
+                                   // most mover_waits times before progress; no recovery is used up)
   int max_recoveries = 3;          // recoveries without a plan before the goal is aborted
   double clear_radius = 1.0;       // m of obstacle layer forgotten round the robot in a recovery
   double back_off_distance = 0.15; // m driven backwards in a recovery
   double back_off_speed = 0.1;     // m/s
   double step_aside = 0.4;         // m sideways, off the line of a mover next to the robot
+  double step_aside_speed = 0.2;   // m/s: out of the mover's way before it walks on into the robot again
   double rotate_speed = 1.0;       // rad/s of the half turn on the spot when backing off is not possible
   double settle_time = 0.6;        // s after a manoeuvre for fresh scans (5 Hz) to mark what is there
   double safety_stop_limit = 5.0;  // s held by the collision monitor while driving: stuck
@@ -43,10 +49,19 @@ struct BlockageParams {
 // Empty when usable, else what is wrong.
 std::string validate(const BlockageParams& params);
 
-// Where stepping aside from a mover whose marks next to the robot centre on `mover` takes the robot at
-// `robot`: `step_aside` m straight sideways off the line from the mover through the robot, to its left
-// (side +1) or right (-1). The handler drives there; the node checks that the footprint there is free.
-Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, int side, double step_aside);
+// The line a step aside leaves (a unit vector): the way the mover walked when it was seen walking, else the
+// line from its marks next to the robot (centred on `mover`) through the robot.
+Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::optional<Point2D>& walking);
+
+// Where stepping aside takes the robot at `robot`: `step_aside` m to the left (side +1) or right (-1) of `line`,
+// and never towards the mover at `mover`: at least about 20 degrees away from it (straight across brushes a mover
+// that touches the robot just ahead of abeam; the collision monitor, and the mover, stop that). The node checks
+// that the footprint there is free.
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside);
+
+// The side of the mover's line (through `mover` along `line`) the robot stands on: +1 left, -1 right, 0 within
+// `on_line` m of it.
+int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line, double on_line = 0.05);
 
 // A motion on the spot (while the controller is stopped): drive `twist` for `duration` s, then `then` for
 // `then_duration` s.
@@ -93,8 +108,9 @@ class BlockageHandler {
     bool can_back_off = false;
     bool mover_near_robot = false;  // moving marks right next to the robot: a mover that ran into it
     Point2D mover_at;               // their centre
+    Point2D mover_line;             // the line to step aside from (stepAsideLine)
     double heading = 0.0;           // the robot's yaw
-    bool left_free = false;         // step_aside to the left (right) of the line from the mover is free
+    bool left_free = false;         // step_aside to the left (right) of mover_line is free
     bool right_free = false;
   };
   BlockageAction update(double time, const Situation& s);
@@ -114,11 +130,15 @@ class BlockageHandler {
 
  private:
   BlockageAction recover(double time, const std::string& why, const Situation& s);
+  BlockageAction stepAsideFromContact(const Situation& s);
+  bool canStepAside(const Situation& s) const;
+  Manoeuvre stepAsideMotion(const Situation& s) const;
   BlockageAction replan(const std::string& why, bool mover = false);
 
   BlockageParams params_;
   Phase phase_ = Phase::kDriving;
   double since_ = 0.0;            // start of the current wait or settling
+  double contact_since_ = -1.0;   // since when a mover stands against the waiting robot (-1: none)
   double last_replan_ = -1e9;     // when the latest replan round a still obstacle was asked for
   // A mover close ahead is yielded to while the remaining distance is below this: after a wait that ran out,
   // only once progress_reset more of the way is done.
@@ -128,6 +148,8 @@ class BlockageHandler {
   bool mover_ = false;            // the replan asked for is one round a moving obstacle
   int recoveries_ = 0;            // in all, for the goal
   int failed_recoveries_ = 0;     // since the last progress
+  int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
+  std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
   Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)
 };

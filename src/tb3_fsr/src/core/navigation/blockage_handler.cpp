@@ -29,11 +29,13 @@ std::string validate(const BlockageParams& p) {
   if (!(std::isfinite(p.blocked_wait) && p.blocked_wait >= 0.0)) return "blocked_wait must be finite and >= 0";
   if (p.max_recoveries < 0) return "max_recoveries must be >= 0";
   if (p.mover_waits < 0) return "mover_waits must be >= 0";
+  if (!(std::isfinite(p.contact_wait) && p.contact_wait >= 0.0)) return "contact_wait must be finite and >= 0";
   if (!(std::isfinite(p.clear_radius) && p.clear_radius >= 0.0)) return "clear_radius must be finite and >= 0";
   if (!(std::isfinite(p.back_off_distance) && p.back_off_distance >= 0.0))
     return "back_off_distance must be finite and >= 0";
   if (!positive(p.back_off_speed)) return "back_off_speed must be finite and > 0";
   if (!(std::isfinite(p.step_aside) && p.step_aside >= 0.0)) return "step_aside must be finite and >= 0";
+  if (!positive(p.step_aside_speed)) return "step_aside_speed must be finite and > 0";
   if (!positive(p.rotate_speed)) return "rotate_speed must be finite and > 0";
   if (!(std::isfinite(p.settle_time) && p.settle_time >= 0.0)) return "settle_time must be finite and >= 0";
   if (!positive(p.safety_stop_limit)) return "safety_stop_limit must be finite and > 0";
@@ -42,10 +44,36 @@ std::string validate(const BlockageParams& p) {
   return {};
 }
 
-Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, int side, double step_aside) {
-  const double away = std::atan2(robot.y - mover.y, robot.x - mover.x);
-  const double side_way = away + (side > 0 ? M_PI / 2 : -M_PI / 2);
-  return {robot.x + step_aside * std::cos(side_way), robot.y + step_aside * std::sin(side_way)};
+Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::optional<Point2D>& walking) {
+  if (walking) return *walking;
+  const double d = distance(robot, mover);
+  if (!(d > 0.0)) return {1.0, 0.0};
+  return {(robot.x - mover.x) / d, (robot.y - mover.y) / d};
+}
+
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside) {
+  constexpr double kLean = 0.35;  // the least share of the step that goes away from the mover (about 20 degrees)
+  const double s = side > 0 ? 1.0 : -1.0;
+  Point2D way{-s * line.y, s * line.x};
+  const double d = distance(robot, mover);
+  if (d > 0.0) {
+    const Point2D away{(robot.x - mover.x) / d, (robot.y - mover.y) / d};
+    const double along = way.x * away.x + way.y * away.y;
+    if (along < kLean) {
+      // Never towards the mover at contact (the drive cannot push into it): along its tangent, leaning away.
+      Point2D tangent{way.x - along * away.x, way.y - along * away.y};
+      const double n = std::hypot(tangent.x, tangent.y);
+      tangent = n > 1e-9 ? Point2D{tangent.x / n, tangent.y / n} : Point2D{-s * away.y, s * away.x};
+      const double across = std::sqrt(1.0 - kLean * kLean);
+      way = {across * tangent.x + kLean * away.x, across * tangent.y + kLean * away.y};
+    }
+  }
+  return {robot.x + step_aside * way.x, robot.y + step_aside * way.y};
+}
+
+int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line, double on_line) {
+  const double cross = line.x * (robot.y - mover.y) - line.y * (robot.x - mover.x);
+  return cross > on_line ? 1 : cross < -on_line ? -1 : 0;
 }
 
 BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params) {
@@ -54,8 +82,9 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
-  replans_ = recoveries_ = failed_recoveries_ = waits_ = 0;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = 0;
   last_replan_ = -1e9;
+  contact_since_ = -1.0;
   yield_below_ = std::numeric_limits<double>::infinity();
   mover_ = false;
   progress_mark_ = -1.0;
@@ -74,7 +103,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
   switch (phase_) {
     case Phase::kDriving: {
       if (progress_mark_ >= 0.0 && progress_mark_ - s.remaining >= params_.progress_reset) {
-        failed_recoveries_ = 0;
+        failed_recoveries_ = contact_steps_ = 0;
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
@@ -110,6 +139,16 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
     case Phase::kWaiting:
       if (!s.blockage.blocked && !s.mover_near_path) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
+      // A mover does not walk on while the robot stands in its way: waiting for it never ends.
+      if (!s.mover_near_robot) {
+        contact_since_ = -1.0;
+      } else if (contact_since_ < 0.0) {
+        contact_since_ = time;
+      } else if (time - contact_since_ >= params_.contact_wait && contact_steps_ < params_.mover_waits &&
+                 canStepAside(s)) {
+        contact_since_ = -1.0;
+        return stepAsideFromContact(s);
+      }
       if (time - since_ >= params_.blocked_wait) {
         // Marks that stay are no mover to yield to (a box's edge taken for one): not again before progress.
         yield_below_ = s.remaining - params_.progress_reset;
@@ -119,9 +158,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       }
       return {};
     case Phase::kSettling:
-      if (time - since_ >= params_.settle_time)
-        return replan("recovery " + std::to_string(failed_recoveries_) + " of " +
-                      std::to_string(params_.max_recoveries) + ": replanning");
+      if (time - since_ >= params_.settle_time) return replan(after_manoeuvre_);
       return {};
     case Phase::kReplanning:
     case Phase::kManoeuvring:
@@ -172,21 +209,10 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   progress_mark_ = s.remaining;
   a.clear_obstacles = true;
   a.manoeuvre = true;
-  const bool aside = s.mover_near_robot && (s.left_free || s.right_free) && params_.step_aside > 0.0;
-  const bool back = !aside && s.can_back_off && params_.back_off_distance > 0.0;
+  const bool back = !canStepAside(s) && s.can_back_off && params_.back_off_distance > 0.0;
   std::string how = "turning on the spot";
-  if (aside) {
-    // Perpendicular to the line from the mover, to the free side; backwards when that needs less turning.
-    const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.left_free ? 1 : -1, params_.step_aside);
-    const double travel = distance(s.robot, target);
-    double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
-    double v = params_.back_off_speed;
-    if (std::abs(turn) > M_PI / 2) {
-      turn = normalizeAngle(turn + M_PI);
-      v = -v;
-    }
-    a.motion = {{0.0, std::copysign(params_.rotate_speed, turn)}, std::abs(turn) / params_.rotate_speed, {v, 0.0},
-                travel / params_.back_off_speed};
+  if (canStepAside(s)) {
+    a.motion = stepAsideMotion(s);
     how = "stepping aside from a mover";
   } else if (back) {
     a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed, {}, 0.0};
@@ -195,8 +221,46 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
     a.motion = {{0.0, params_.rotate_speed}, M_PI / params_.rotate_speed, {}, 0.0};
   }
   phase_ = Phase::kManoeuvring;
-  a.reason = "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries) +
-             " (" + why + "): clearing the obstacle layer, " + how;
+  const std::string count =
+      "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries);
+  after_manoeuvre_ = count + ": replanning";
+  a.reason = count + " (" + why + "): clearing the obstacle layer, " + how;
+  return a;
+}
+
+bool BlockageHandler::canStepAside(const Situation& s) const {
+  return s.mover_near_robot && (s.left_free || s.right_free) && params_.step_aside > 0.0;
+}
+
+Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s) const {
+  // Off the mover's way, to the side of it the robot is on when that is free (else the free one); backwards
+  // when that needs less turning.
+  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line);
+  const int side = on > 0 ? (s.left_free ? 1 : -1) : on < 0 ? (s.right_free ? -1 : 1) : (s.left_free ? 1 : -1);
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, params_.step_aside);
+  double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
+  double v = params_.step_aside_speed;
+  if (std::abs(turn) > M_PI / 2) {
+    turn = normalizeAngle(turn + M_PI);
+    v = -v;
+  }
+  return {{0.0, std::copysign(params_.rotate_speed, turn)}, std::abs(turn) / params_.rotate_speed, {v, 0.0},
+          distance(s.robot, target) / params_.step_aside_speed};
+}
+
+BlockageAction BlockageHandler::stepAsideFromContact(const Situation& s) {
+  // A yield, not a failure: the recoveries left are kept; mover_waits of them before progress at most.
+  ++contact_steps_;
+  ++recoveries_;
+  if (progress_mark_ < 0.0) progress_mark_ = s.remaining;
+  blocked_at_ = s.mover_at;
+  BlockageAction a;
+  a.stop = a.clear_obstacles = a.manoeuvre = true;
+  a.motion = stepAsideMotion(s);
+  phase_ = Phase::kManoeuvring;
+  after_manoeuvre_ = "after stepping aside: replanning";
+  a.reason = "a moving obstacle stands against the robot at " + at(s.mover_at) + ": stepping aside (" +
+             std::to_string(contact_steps_) + " of " + std::to_string(params_.mover_waits) + ")";
   return a;
 }
 
