@@ -2,6 +2,9 @@
 // look-ahead, the escape from a start inside the inflation, unknown cells, the part of the plan behind the robot.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <vector>
+
 #include "tb3_fsr/navigation/path_blockage.h"
 #include "tb3_fsr/planning/costmap.h"
 
@@ -92,6 +95,16 @@ TEST(PathBlockage, MovingMarksAgainstTheRobotAndItsPath) {
   EXPECT_TRUE(touching.next_to_robot);
   EXPECT_NEAR(touching.next_to_at.x, 0.3, 1e-12);
   EXPECT_NEAR(touching.next_to_at.y, 1.3, 1e-12);
+}
+
+TEST(PathBlockage, CentreOfTheMarksWithinARadius) {
+  const std::vector<Point2D> marks{{1.0, 0.0}, {1.0, 0.2}, {0.8, 0.1}, {3.0, 3.0}};
+  const std::optional<Point2D> c = centreOfMarksWithin(marks, {1.0, 0.1}, 0.25);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->x, 2.8 / 3.0, 1e-12);
+  EXPECT_NEAR(c->y, 0.1, 1e-12);
+  EXPECT_FALSE(centreOfMarksWithin(marks, {-2.0, 0.0}, 1.0));
+  EXPECT_FALSE(centreOfMarksWithin({}, {0.0, 0.0}, 1.0));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // (static map and obstacle layer, as /costmap and /costmap_updates carry it) each control period.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "tb3_fsr/common/occupancy_grid.h"
@@ -27,6 +28,9 @@ struct BlockageCheck {
 // at the route's end.
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
                       const BlockageCheck& check);
+
+// The centre of the marks within `radius` of `around`; none when no mark is.
+std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, const Point2D& around, double radius);
 
 struct MoverCheck {
   double mover_radius = 0.5;    // m: a moving mark this close to the blockage, or to the path, is a mover's

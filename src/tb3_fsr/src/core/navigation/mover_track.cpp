@@ -1,6 +1,6 @@
 #include "tb3_fsr/navigation/mover_track.h"
 
-#include <limits>
+#include "tb3_fsr/navigation/path_blockage.h"
 
 namespace tb3_fsr {
 
@@ -19,14 +19,7 @@ void MoverTrack::update(double time, const std::vector<Point2D>& marks, const Po
   while (!history_.empty() && time - history_.front().first > params_.window) history_.pop_front();
   if (!nearest) return;
   // The visible side of one mover: the marks round the nearest one, their centre its estimate.
-  Point2D centre;
-  int n = 0;
-  for (const Point2D& m : marks) {
-    if (distance(m, *nearest) > params_.cluster) continue;
-    centre.x += m.x, centre.y += m.y;
-    ++n;
-  }
-  centre = {centre.x / n, centre.y / n};
+  const Point2D centre = *centreOfMarksWithin(marks, *nearest, params_.cluster);
   if (!history_.empty() && distance(history_.back().second, centre) > params_.max_jump) history_.clear();
   history_.emplace_back(time, centre);
   const auto& [t0, p0] = history_.front();

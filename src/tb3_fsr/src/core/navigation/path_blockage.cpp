@@ -53,6 +53,18 @@ Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const 
   return b;
 }
 
+std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, const Point2D& around, double radius) {
+  Point2D sum;
+  int n = 0;
+  for (const Point2D& m : marks) {
+    if (distance(m, around) > radius) continue;
+    sum.x += m.x, sum.y += m.y;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return Point2D{sum.x / n, sum.y / n};
+}
+
 MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& robot, const std::vector<Point2D>& route,
                             const Blockage& blockage, const BlockageCheck& check, const MoverCheck& movers) {
   MovingMarks out;
@@ -60,7 +72,6 @@ MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& rob
   const std::vector<Point2D> ahead = remainingPolyline(at, route);
   const Point2D forward{std::cos(robot.theta), std::sin(robot.theta)};
   double nearest = movers.yield_distance;
-  int next_to = 0;
   for (const Point2D& m : marks) {
     out.at_blockage = out.at_blockage || (blockage.blocked && distance(m, blockage.at) <= movers.mover_radius);
     const bool by_path = !ahead.empty() && distanceToPolyline(m, ahead) <= movers.mover_radius;
@@ -73,14 +84,10 @@ MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& rob
       out.close_ahead = true;
       out.nearest_ahead = m;
     }
-    if (d <= movers.next_to) {
-      out.next_to_at.x += m.x, out.next_to_at.y += m.y;
-      ++next_to;
-    }
   }
-  if (next_to > 0) {
+  if (const std::optional<Point2D> centre = centreOfMarksWithin(marks, at, movers.next_to)) {
     out.next_to_robot = true;
-    out.next_to_at = {out.next_to_at.x / next_to, out.next_to_at.y / next_to};
+    out.next_to_at = *centre;
   }
   return out;
 }
