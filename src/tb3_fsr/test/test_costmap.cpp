@@ -139,6 +139,23 @@ TEST(Costmap, ComponentsSplitByWalls) {
   EXPECT_NEAR(costmap.freeMax().x, 3.0, 1e-12);
 }
 
+TEST(Costmap, ComponentsAreFourConnected) {
+  // The planners step between edge neighbours: free cells that touch only at a corner are apart.
+  OccupancyGrid g(4, 3, 0.05, Pose2D{}, OccupancyGrid::kOccupied);
+  g.at({0, 0}) = g.at({1, 1}) = g.at({2, 1}) = g.at({3, 1}) = g.at({3, 2}) = OccupancyGrid::kFree;
+  CostmapParams params;
+  params.inflation_radius = 0.0;
+  const Costmap costmap(g, params);
+  EXPECT_EQ(costmap.freeCellCount(), 5u);
+  EXPECT_GE(costmap.component(Cell{0, 0}), 0);
+  EXPECT_NE(costmap.component(Cell{0, 0}), costmap.component(Cell{1, 1}));
+  EXPECT_EQ(costmap.component(Cell{1, 1}), costmap.component(Cell{3, 2}));
+  EXPECT_EQ(costmap.component(Cell{1, 0}), -1);
+  EXPECT_NEAR(costmap.freeMin().y, 0.0, 1e-12);
+  EXPECT_NEAR(costmap.freeMax().x, 0.20, 1e-12);
+  EXPECT_NEAR(costmap.freeMax().y, 0.15, 1e-12);
+}
+
 TEST(Costmap, PublishedValues) {
   OccupancyGrid g(21, 5, 0.05, Pose2D{}, OccupancyGrid::kFree);
   g.at({0, 2}) = OccupancyGrid::kOccupied;

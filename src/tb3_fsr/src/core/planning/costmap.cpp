@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <limits>
 #include <stdexcept>
 
@@ -87,39 +86,24 @@ GridWindow Costmap::update(const OccupancyGrid& grid, const GridWindow& changed)
 }
 
 void Costmap::labelComponents() {
+  // OpenCV's labelling (4-connected, as the planners move between free cells) runs after every obstacle-layer
+  // update: a queue-based flood fill of the whole grid cost the planner node tens of ms per scan at 2.5 cm.
   const int w = grid_.width, h = grid_.height;
-  component_.assign(blocked_.size(), -1);
-  free_count_ = 0;
-  int min_x = w, min_y = h, max_x = -1, max_y = -1;
-  int label = 0;
-  std::vector<int> queue;
-  for (int start = 0; start < w * h; ++start) {
-    if (blocked_[start] || component_[start] >= 0) continue;
-    queue.assign(1, start);
-    component_[start] = label;
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int i = queue[q];
-      const int x = i % w, y = i / w;
-      ++free_count_;
-      min_x = std::min(min_x, x), max_x = std::max(max_x, x);
-      min_y = std::min(min_y, y), max_y = std::max(max_y, y);
-      const int neighbours[4][2] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
-      for (const auto& nb : neighbours) {
-        if (nb[0] < 0 || nb[1] < 0 || nb[0] >= w || nb[1] >= h) continue;
-        const int j = nb[1] * w + nb[0];
-        if (blocked_[j] || component_[j] >= 0) continue;
-        component_[j] = label;
-        queue.push_back(j);
-      }
-    }
-    ++label;
-  }
+  const cv::Mat blocked(h, w, CV_8U, blocked_.data());
+  cv::Mat free_mask = blocked == 0;
+  component_.resize(blocked_.size());
+  cv::Mat labels(h, w, CV_32S, component_.data());  // written in place: the size and type already match
+  cv::connectedComponents(free_mask, labels, 4, CV_32S);
+  labels -= 1;  // OpenCV's label 0 is the background (blocked): -1 here, the components count from 0
+  free_count_ = static_cast<size_t>(cv::countNonZero(free_mask));
   if (free_count_ == 0) {
     free_min_ = free_max_ = {grid_.origin.x, grid_.origin.y};
     return;
   }
-  free_min_ = {grid_.origin.x + min_x * grid_.resolution, grid_.origin.y + min_y * grid_.resolution};
-  free_max_ = {grid_.origin.x + (max_x + 1) * grid_.resolution, grid_.origin.y + (max_y + 1) * grid_.resolution};
+  const cv::Rect box = cv::boundingRect(free_mask);
+  free_min_ = {grid_.origin.x + box.x * grid_.resolution, grid_.origin.y + box.y * grid_.resolution};
+  free_max_ = {grid_.origin.x + (box.x + box.width) * grid_.resolution,
+               grid_.origin.y + (box.y + box.height) * grid_.resolution};
 }
 
 bool Costmap::isUnknown(const Point2D& p) const {
