@@ -126,7 +126,9 @@ class NavigatorNode {
     simple_goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &NavigatorNode::onSimpleGoal, this);
     controller_sub_ = nh.subscribe("controller/status", 20, &NavigatorNode::onController, this);
     localization_sub_ = nh.subscribe("localization/status", 10, &NavigatorNode::onLocalization, this);
-    make_plan_ = nh.serviceClient<MakePlan>("planner/make_plan");
+    // Persistent: a replan pays neither a master lookup nor a new connection (tens of ms under load).
+    make_plan_nh_ = nh;
+    make_plan_ = nh.serviceClient<MakePlan>("planner/make_plan", true);
     timer_ = nh.createTimer(ros::Duration(1.0 / feedback_rate), &NavigatorNode::onTimer, this);
     if (obstacles_) {
       costmap_sub_ = nh.subscribe("costmap", 1, &NavigatorNode::onCostmap, this);
@@ -200,22 +202,27 @@ class NavigatorNode {
       reason = "INVALID_REQUEST: no start: " + reason;
       return false;
     }
-    if (!make_plan_.waitForExistence(ros::Duration(planner_wait_))) {
-      reason = "planner unavailable: no service " + make_plan_.getService();
-      return false;
-    }
     MakePlan srv;
     srv.request.goal_id = id;
     srv.request.start = *start;
     srv.request.goal = goal_msg_;
-    // A call that fails in the transport (a connection dropped, the planner restarting) is tried again.
-    int calls = 1;
-    while (!make_plan_.call(srv)) {
+    // A call that fails in the transport (a connection dropped, the planner restarting) is tried again on a
+    // new connection: a persistent client stays invalid once its connection is gone.
+    for (int calls = 1;; ++calls) {
+      if (!make_plan_.isValid()) {
+        make_plan_ = make_plan_nh_.serviceClient<MakePlan>(make_plan_.getService(), true);
+        planner_answered_ = false;
+      }
+      if (!planner_answered_ && !make_plan_.waitForExistence(ros::Duration(planner_wait_))) {
+        reason = "planner unavailable: no service " + make_plan_.getService();
+        return false;
+      }
+      planner_answered_ = make_plan_.call(srv);
+      if (planner_answered_) break;
       if (calls == kPlanCalls) {
         reason = "planner unavailable: " + make_plan_.getService() + " failed (" + std::to_string(calls) + " calls)";
         return false;
       }
-      ++calls;
     }
     const PlannerStatus& status = srv.response.status;
     if (obstacles_block != nullptr) *obstacles_block = status.obstacles_block;
@@ -558,7 +565,9 @@ class NavigatorNode {
   ros::Publisher goal_plan_pub_, plan_pub_, status_pub_, action_goal_pub_, cmd_pub_;
   ros::Subscriber simple_goal_sub_, controller_sub_, localization_sub_, costmap_sub_, update_sub_, moving_sub_,
       safety_sub_;
+  ros::NodeHandle make_plan_nh_;   // makes the make_plan client again when its connection is lost
   ros::ServiceClient make_plan_, clear_obstacles_;
+  bool planner_answered_ = false;  // the persistent make_plan connection is up: no waitForExistence
   ros::Timer timer_, check_timer_;
 };
 

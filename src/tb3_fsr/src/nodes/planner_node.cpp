@@ -4,13 +4,15 @@
 //   out: /costmap (the current one to each new subscriber, and on every map), /costmap_updates (map_msgs/OccupancyGridUpdate: the
 //        window an update changed), /costmap/moving (nav_msgs/GridCells: marks of moving obstacles),
 //        /planner/markers, /planner/status (latched, with the request's goal_id)
-//   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status
+//   service /planner/make_plan (tb3_fsr/MakePlan): the sparse route between two poses and its status (served on
+//     its own thread, so that a request does not wait behind the queued scans)
 //   service /planner/clear_obstacles (tb3_fsr/ClearObstacles): forget the marks around a point (recovery)
 // Parameters: config/planner.yaml, config/caps.yaml (max_map_cells). Bad requests never stop the node:
 // ROS_ERROR, status, no path. A map it cannot use is INVALID_MAP, and planning goes on with the last good one.
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -19,6 +21,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/LaserScan.h>
 #include <nav_msgs/Path.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -95,6 +98,7 @@ class PlannerNode {
     // Latched in effect: each subscriber gets the current costmap (marks included) when it connects, as
     // costmap_2d does (a latched message would be the first costmap), then the updates.
     costmap_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, [this](const ros::SingleSubscriberPublisher& s) {
+      const std::lock_guard<std::mutex> lock(costmap_mutex_);
       if (costmap_) s.publish(costmapMsg());
     });
     update_pub_ = nh.advertise<map_msgs::OccupancyGridUpdate>("costmap_updates", 10);
@@ -102,7 +106,11 @@ class PlannerNode {
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner/markers", 1, true);
     status_pub_ = nh.advertise<tb3_fsr::PlannerStatus>("planner/status", 10, true);
     map_sub_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
-    service_ = nh.advertiseService("planner/make_plan", &PlannerNode::onMakePlan, this);
+    // make_plan has its own thread: a request waits for at most one costmap update, not for the scans queued
+    // before it.
+    ros::NodeHandle plan_nh(nh);
+    plan_nh.setCallbackQueue(&plan_queue_);
+    service_ = plan_nh.advertiseService("planner/make_plan", &PlannerNode::onMakePlan, this);
     clear_service_ = nh.advertiseService("planner/clear_obstacles", &PlannerNode::onClearObstacles, this);
     if (obstacles_) {
       scan_sub_ = nh.subscribe("scan", 5, &PlannerNode::onScan, this);
@@ -111,6 +119,7 @@ class PlannerNode {
     ROS_INFO_NAMED(kLog, "%s, inflation %.3f m, K=%d connections, time budget %.2f s, seed %llu",
                    planner_name_.c_str(), costmap_params_.inflation_radius, config.birrt.trees.connections,
                    config.common.time_budget, static_cast<unsigned long long>(config.common.seed));
+    plan_spinner_.start();
   }
 
  private:
@@ -122,6 +131,7 @@ class PlannerNode {
                                               (costmap_ ? "; planning on the last good map" : "; no map yet"));
       return;
     }
+    const std::lock_guard<std::mutex> lock(costmap_mutex_);
     costmap_.emplace(grid, costmap_params_);  // cannot throw: grid and parameters are checked
     static_costmap_ = costmap_;
     layer_.emplace(*costmap_, layer_params_);  // marks of an older map do not carry over
@@ -176,6 +186,7 @@ class PlannerNode {
 
   // Re-inflates the combined costmap where the marks changed and publishes that window.
   void applyLayerChange(const GridWindow& changed, const ros::Time& stamp) {
+    const std::lock_guard<std::mutex> lock(costmap_mutex_);
     const bool moving_before = !moving_.cells.empty();
     if (!changed.empty()) {
       const GridWindow w = costmap_->update(layer_->combined(), changed);
@@ -243,6 +254,7 @@ class PlannerNode {
 
   // Plans, publishes status and markers, fills `path` on success.
   PlannerStatus plan(const std::string& goal_id, const Pose2D& start, const Pose2D& goal, nav_msgs::Path* path) {
+    const std::lock_guard<std::mutex> lock(costmap_mutex_);
     if (!costmap_) return reject(goal_id, PlanStatus::kNoMap, "no map received on " + map_sub_.getTopic() + " yet");
     const PlanResult r = planner_->plan(*costmap_, position(start), position(goal));
     const ros::Time stamp = ros::Time::now();
@@ -343,6 +355,10 @@ class PlannerNode {
   ros::Subscriber map_sub_, scan_sub_;
   ros::ServiceServer service_, clear_service_;
   ros::Timer scan_timer_;
+  // The costmaps, the layer's grid they come from and the planner, shared by the scans' thread and make_plan's.
+  std::mutex costmap_mutex_;
+  ros::CallbackQueue plan_queue_;
+  ros::AsyncSpinner plan_spinner_{1, &plan_queue_};  // last: stopped before the rest goes
 };
 
 }  // namespace tb3_fsr
