@@ -72,7 +72,10 @@ class MissionTest(unittest.TestCase):
     def send_goal(self):
         rospy.wait_for_message("/odom", Odometry, timeout=60.0)
         rospy.wait_for_message("/costmap", OccupancyGrid, timeout=60.0)  # the planner has the map
-        self.assertTrue(self.client.wait_for_server(rospy.Duration(60.0)), "no move_base action server")
+        # 60 s of wall time: at rate 50 in lockstep, 60 simulated seconds were about a second of a loaded start-up.
+        deadline = time.monotonic() + 60.0
+        while not self.client.wait_for_server(rospy.Duration(0.5)):
+            self.assertLess(time.monotonic(), deadline, "no move_base action server")
         # Where the robot is must be known first: a goal before map -> odom exists is refused, rightly, with
         # "no start" (a user sees that message); the mission starts from a known pose.
         tf_buffer = tf2_ros.Buffer()
