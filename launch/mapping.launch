@@ -4,6 +4,7 @@
          roslaunch launch/mapping.launch                                 (bookstore -> results/maps/)
          roslaunch launch/mapping.launch noise:=true correct:=true rviz:=true
          roslaunch launch/mapping.launch world:=empty_room output:=/tmp/room
+         roslaunch launch/mapping.launch resolution:=0.025              (as `./run maps` builds maps/)
        `world` names src/tb3_sim2d/worlds/<world>.yaml and src/tb3_fsr/config/routes/<world>.yaml. -->
   <arg name="world" default="bookstore"/>
   <arg name="world_file" default="$(find tb3_sim2d)/worlds/$(arg world).yaml"/>
@@ -14,6 +15,7 @@
   <arg name="seed" default="1"/>
   <arg name="correct" default="$(arg noise)"/> <!-- scan matching corrects odometry, publishes map -> odom -->
   <arg name="drive_on_truth" default="false"/> <!-- the driver follows the ground truth: same path every run -->
+  <arg name="resolution" default=""/>          <!-- m per cell; empty: tb3_fsr/config/mapper.yaml's (5 cm) -->
   <arg name="rviz" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -26,6 +28,7 @@
   </include>
   <include file="$(find tb3_fsr)/launch/mapper.launch">
     <arg name="output" value="$(arg output)"/>
+    <arg name="resolution" value="$(arg resolution)"/>
     <arg name="scan_matching" value="$(arg correct)"/>
     <!-- The simulator's ground truth at the start anchors the map in the world's frame. -->
     <arg name="initial_pose_topic" value="/base_pose_ground_truth"/>

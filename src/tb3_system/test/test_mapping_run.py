@@ -69,9 +69,11 @@ class MappingRunTest(unittest.TestCase):
         msg = later[0]
 
         self.assertEqual(msg.header.frame_id, "map")
-        self.assertAlmostEqual(msg.info.resolution, 0.05, places=6)
+        resolution = rospy.get_param("/mapper/resolution")  # config/mapper.yaml, as mapper.launch loads it
+        self.assertAlmostEqual(msg.info.resolution, resolution, places=6)
         for v in (msg.info.origin.position.x, msg.info.origin.position.y):
-            self.assertAlmostEqual(v / 0.05, round(v / 0.05), places=3, msg="origin off the 0.05 m lattice")
+            self.assertAlmostEqual(v / resolution, round(v / resolution), places=3,
+                                   msg="origin off the %g m lattice" % resolution)
         self.assertEqual(len(msg.data), msg.info.width * msg.info.height)
         self.assertGreaterEqual(msg.info.width * msg.info.height, first.info.width * first.info.height)
         published = GridMap(cells=np.array(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width),

@@ -56,9 +56,11 @@ class ObstacleLayerTest(unittest.TestCase):
             return int(self.grid[cell(self.info, x, y)])
 
     def door_marks(self):
-        """Lethal cells on the door's centre line where the box's face is (x -0.2..0: the box is 0.2 m deep,
-        only its face is seen)."""
-        return [x for x in (-0.175, -0.125, -0.075, -0.025) if self.value(x, 0.0) == LETHAL]
+        """x of the lethal cells on the door's centre line where the box's face is (x -0.2..0: the box is 0.2 m
+        deep, only its face is seen; a return on the face may fall in the cell just before it), a sample per
+        half cell."""
+        step = self.info.resolution / 2.0
+        return [x for x in np.arange(-0.25 + step / 2.0, 0.0, step) if self.value(x, 0.0) == LETHAL]
 
     def wait_for(self, what, predicate, seconds=10.0):
         deadline = rospy.Time.now() + rospy.Duration(seconds)

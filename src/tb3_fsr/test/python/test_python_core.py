@@ -151,7 +151,7 @@ def test_controller_steps_one_at_a_time():
 def test_maps_and_their_errors():
     m = core.load_map(BOOKSTORE)
     assert m.cells.dtype == np.int8 and m.cells.shape == (m.height, m.width)
-    assert m.resolution == pytest.approx(0.05) and len(m.origin) == 3
+    assert m.resolution == pytest.approx(0.025) and len(m.origin) == 3
     with pytest.raises(ValueError):
         m.cells[0, 0] = 0  # a read-only view of the map
     with pytest.raises(core.MapLoadError) as e:

@@ -17,7 +17,7 @@ WORLD = os.path.join(rospkg.RosPack().get_path("tb3_sim2d"), "worlds", "bookstor
 
 def test_committed_bookstore_map_matches_the_world():
     built = load_map(MAP)
-    assert built.resolution == pytest.approx(0.05)
+    assert built.resolution == pytest.approx(0.025)  # scripts/make_maps's MAP_RESOLUTION
     quality = evaluate(truth_around(built, WORLD), built, world_start(WORLD)[:2])
     assert quality.precision >= 0.90, quality.summary()
     assert quality.recall >= 0.90, quality.summary()
