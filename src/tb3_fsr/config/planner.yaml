@@ -1,6 +1,7 @@
 # Parameters of the planner node (loaded into its private namespace by launch/planner.launch).
 planner: birrt                 # birrt | ompl_rrtconnect | ompl_rrtstar | ompl_prmstar
 global_frame: map
+robot_frame: base_footprint    # where the robot is at each scan (the obstacle layer's footprint clearing)
 tf_timeout: 0.5                # s to wait for a transform of a request pose given in another frame
 
 # Costmap
@@ -41,4 +42,6 @@ obstacles:
   moving_clearance: 0.15       # m: cells within this of a return are not seen free (range noise, pose error)
   moving_evidence: 3           # returns on cells seen free that make a blob of marks a moving obstacle
   static_margin: 0.15          # m: returns this close to a mapped obstacle are that obstacle (pose, map error)
+  footprint_clearing: 0.13     # m: marks this close to the robot are cleared at every scan (costmap_2d's footprint
+                               # clearing): something against the robot must not make its start occupied
   tf_wait: 0.5                 # s a scan waits for its map -> laser transform, then it is dropped

@@ -214,6 +214,28 @@ TEST(ObstacleLayer, ClearAroundAPoint) {
   EXPECT_GT(layer.markedCount(), 0u);
 }
 
+TEST(ObstacleLayer, FootprintClearingKeepsTheRobotsStartFree) {
+  // A mover against the robot (its face 0.11 m from the robot's centre, 0.142 m from the laser behind it) and a
+  // -inf return straight ahead, which marks range_min: inside the footprint.
+  const Point2D robot{0.025, 0.025};  // a cell centre
+  const Pose2D sensor{robot.x - 0.032, robot.y, 0.0};
+  PlacedScan s = scan(0.0, sensor, {{{robot.x + 0.36, robot.y}, 0.25}});
+  s.ranges[0] = -std::numeric_limits<float>::infinity();
+  ObstacleLayer without(room(), {});
+  without.addScan(s);
+  ASSERT_GT(markedNear(without, robot, burger::kRadius), 0u);
+  EXPECT_FALSE(Costmap(without.combined(), CostmapParams{}).isFootprintFree(robot));  // START_OCCUPIED
+
+  s.robot = robot;
+  ObstacleLayer with(room(), {});
+  with.addScan(s);
+  EXPECT_EQ(markedNear(with, robot, with.params().footprint_clearing), 0u);
+  EXPECT_GT(markedNear(with, {robot.x + 0.36, robot.y}, 0.3), 0u);  // the rest of the mover's face stays
+  const Costmap costmap(with.combined(), CostmapParams{});
+  EXPECT_TRUE(costmap.isFootprintFree(robot));  // a start the planner may leave the inflation from
+  EXPECT_FALSE(costmap.isFree(robot));
+}
+
 TEST(ObstacleLayer, BadParametersAreNamed) {
   ObstacleLayerParams p;
   p.persistence = 0.0;
@@ -221,6 +243,9 @@ TEST(ObstacleLayer, BadParametersAreNamed) {
   p = {};
   p.raytrace_range = kInf;
   EXPECT_NE(validate(p).find("raytrace_range"), std::string::npos);
+  p = {};
+  p.footprint_clearing = -0.1;
+  EXPECT_NE(validate(p).find("footprint_clearing"), std::string::npos);
   EXPECT_THROW(ObstacleLayer(room(), p), std::invalid_argument);
   EXPECT_THROW(ObstacleLayer(Costmap(), ObstacleLayerParams{}), std::invalid_argument);
 }

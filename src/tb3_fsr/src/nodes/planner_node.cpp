@@ -1,6 +1,6 @@
 // planner: plans on the latched /map and the obstacle layer's marks from /scan (the combined costmap) with the
 // planning core; the navigator asks it for each goal's route.
-//   in:  /map (latched), /scan, tf (map -> the laser at each scan; request poses in other frames)
+//   in:  /map (latched), /scan, tf (map -> the laser and the robot at each scan; request poses in other frames)
 //   out: /costmap (the current one to each new subscriber, and on every map), /costmap_updates (map_msgs/OccupancyGridUpdate: the
 //        window an update changed), /costmap/moving (nav_msgs/GridCells: marks of moving obstacles),
 //        /planner/markers, /planner/status (latched, with the request's goal_id)
@@ -57,6 +57,7 @@ ObstacleLayerParams loadObstacleLayerParams(const ros::NodeHandle& pnh) {
   p.moving_clearance = nonNegativeParam(pnh, "obstacles/moving_clearance", p.moving_clearance);
   p.moving_evidence = positiveIntParam(pnh, "obstacles/moving_evidence", p.moving_evidence);
   p.static_margin = nonNegativeParam(pnh, "obstacles/static_margin", p.static_margin);
+  p.footprint_clearing = nonNegativeParam(pnh, "obstacles/footprint_clearing", p.footprint_clearing);
   requireValid(pnh, validate(p));
   return p;
 }
@@ -80,6 +81,7 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), tf_listener_(tf_buffer_) {
     planner_name_ = stringParam(pnh, "planner", "birrt");
     global_frame_ = stringParam(pnh, "global_frame", "map");
+    robot_frame_ = stringParam(pnh, "robot_frame", "base_footprint");
     tf_timeout_ = nonNegativeParam(pnh, "tf_timeout", 0.5);
     costmap_params_ = loadCostmapParams(RosParams(pnh));
     const PlannerConfig config = loadPlannerConfig(RosParams(pnh));
@@ -161,9 +163,10 @@ class PlannerNode {
     if (!pending_scan_ || !layer_) return;
     const sensor_msgs::LaserScan::ConstPtr held = pending_scan_;  // the message outlives pending_scan_.reset()
     const sensor_msgs::LaserScan& scan = *held;
-    geometry_msgs::TransformStamped tf;
+    geometry_msgs::TransformStamped tf, robot;
     try {
       tf = tf_buffer_.lookupTransform(global_frame_, scan.header.frame_id, scan.header.stamp);
+      robot = tf_buffer_.lookupTransform(global_frame_, robot_frame_, scan.header.stamp);
     } catch (const tf2::TransformException& e) {
       ROS_DEBUG_NAMED(kLog, "scan stamped %.3f waits: %s", scan.header.stamp.toSec(), e.what());
       if ((ros::Time::now() - scan.header.stamp).toSec() > scan_wait_) {
@@ -181,6 +184,7 @@ class PlannerNode {
     placed.range_min = scan.range_min;
     placed.range_max = scan.range_max;
     placed.ranges = scan.ranges;
+    placed.robot = position(toPose2D(robot.transform));
     applyLayerChange(layer_->addScan(placed), scan.header.stamp);
   }
 
@@ -337,7 +341,7 @@ class PlannerNode {
   ros::NodeHandle nh_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::string planner_name_, global_frame_;
+  std::string planner_name_, global_frame_, robot_frame_;
   double tf_timeout_ = 0.5;
   CostmapParams costmap_params_;
   std::size_t max_map_cells_ = caps::kMaxMapCells;

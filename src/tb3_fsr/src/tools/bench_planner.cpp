@@ -264,7 +264,7 @@ int main(int argc, char** argv) {
     int rejected = 0;
     const std::vector<Query> queries = makeQueries(costmap, n, seed, &rejected);
     const auto t2 = Clock::now();
-    std::printf("\n== %s: %.0f m x %.0f m at %.2f m (%dx%d cells, %.0f m2 free), inflation %.0f ms, %d references in %.1f s%s\n",
+    std::printf("\n== %s: %.0f m x %.0f m at %g m (%dx%d cells, %.0f m2 free), inflation %.0f ms, %d references in %.1f s%s\n",
                 m.name.c_str(), grid.width * grid.resolution, grid.height * grid.resolution, grid.resolution, grid.width,
                 grid.height, costmap.freeCellCount() * grid.resolution * grid.resolution,
                 std::chrono::duration<double, std::milli>(t1 - t0).count(), n, std::chrono::duration<double>(t2 - t1).count(),

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct ObstacleLayerParams {
   double moving_clearance = 0.15;   // m: cells within this of a return are not seen free (range noise, pose error)
   int moving_evidence = 3;          // returns on cells seen free that make a blob a moving obstacle
   double static_margin = 0.10;      // m: returns this close to a mapped obstacle are that obstacle (pose error)
+  // m: marks this close to the robot are cleared at every scan, as costmap_2d's footprint clearing: the robot
+  // stands there, so they are something against it (a mover's -inf returns land at range_min, inside the
+  // footprint) and would make its own start occupied; the collision monitor guards that contact. 0: none.
+  double footprint_clearing = 0.13;
 };
 
 // Empty when usable, else what is wrong.
@@ -40,6 +45,7 @@ struct PlacedScan {
   double range_min = 0.0;
   double range_max = 0.0;
   std::vector<float> ranges;
+  std::optional<Point2D> robot;  // the robot (base_footprint) at `time`; none: no footprint clearing
 };
 
 class ObstacleLayer {
@@ -73,6 +79,8 @@ class ObstacleLayer {
   void setMark(int index, uint8_t state);
   GridWindow commit();
   void forget(double time);
+  // Unmarks the cells whose centre is within `radius` of `centre` (changes to commit()).
+  void unmarkWithin(const Point2D& centre, double radius);
   // Stamps the cells within `cells` (Euclidean, in cells) of cell `index` with the current scan.
   void stampAround(int index, int cells, std::vector<uint32_t>& stamps) const;
 

@@ -1,5 +1,6 @@
 #include "tb3_fsr/obstacles/obstacle_layer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -26,6 +27,7 @@ std::string validate(const ObstacleLayerParams& p) {
   if (!nonNegativeFinite(p.moving_clearance)) return "moving_clearance must be finite and >= 0";
   if (p.moving_evidence < 1) return "moving_evidence must be >= 1";
   if (!nonNegativeFinite(p.static_margin)) return "static_margin must be finite and >= 0";
+  if (!nonNegativeFinite(p.footprint_clearing)) return "footprint_clearing must be finite and >= 0";
   return {};
 }
 
@@ -183,6 +185,7 @@ GridWindow ObstacleLayer::addScan(const PlacedScan& scan) {
       for (int i : blob) setMark(i, kMoving);
   }
   for (int i : seen_free) crossed_at_[i] = scan.time;
+  if (scan.robot && params_.footprint_clearing > 0.0) unmarkWithin(*scan.robot, params_.footprint_clearing);
   forget(scan.time);
   return commit();
 }
@@ -201,13 +204,27 @@ GridWindow ObstacleLayer::expire(double time) {
 }
 
 GridWindow ObstacleLayer::clear(const Point2D& centre, double radius) {
-  for (int y = 0; y < combined_.height; ++y) {
-    for (int x = 0; x < combined_.width; ++x) {
+  unmarkWithin(centre, radius);
+  return commit();
+}
+
+void ObstacleLayer::unmarkWithin(const Point2D& centre, double radius) {
+  // The cells of the disc's bounding box (all of them for an infinite radius); NaN unmarks nothing.
+  if (!(radius >= 0.0) || !std::isfinite(centre.x) || !std::isfinite(centre.y)) return;
+  const auto cellRange = [&](double c, double origin, int n, int& lo, int& hi) {
+    const double res = combined_.resolution;
+    lo = static_cast<int>(std::clamp(std::floor((c - radius - origin) / res), 0.0, static_cast<double>(n - 1)));
+    hi = static_cast<int>(std::clamp(std::floor((c + radius - origin) / res), 0.0, static_cast<double>(n - 1)));
+  };
+  int x0, x1, y0, y1;
+  cellRange(centre.x, combined_.origin.x, combined_.width, x0, x1);
+  cellRange(centre.y, combined_.origin.y, combined_.height, y0, y1);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
       const int i = combined_.index({x, y});
       if (state_[i] != kNone && distance(combined_.cellToWorld({x, y}), centre) <= radius) setMark(i, kNone);
     }
   }
-  return commit();
 }
 
 std::size_t ObstacleLayer::markedCount() const {
