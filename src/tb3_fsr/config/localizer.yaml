@@ -34,5 +34,6 @@ lost_timeout: 2.0         # s without an accepted match -> LOST
 search:                   # correlative search after an initial pose and while LOST
   linear: 0.5             # m, half-width of the window in x and y
   angular: 0.35           # rad, half-width in heading (20 degrees)
+  step: 0.05              # m, translation step (the map's cell if coarser); cost goes with 1/step^3
   points: 90              # returns scored per candidate
   truncation: 0.1         # m, a return farther from a surface scores nothing

@@ -263,6 +263,7 @@ TEST(Localizer, DefaultsMatchTheNodesYaml) {
   EXPECT_DOUBLE_EQ(y["lost_timeout"].as<double>(), p.lost_timeout);
   EXPECT_DOUBLE_EQ(y["search"]["linear"].as<double>(), p.search.linear);
   EXPECT_DOUBLE_EQ(y["search"]["angular"].as<double>(), p.search.angular);
+  EXPECT_DOUBLE_EQ(y["search"]["step"].as<double>(), p.search.step);
   EXPECT_EQ(y["search"]["points"].as<int>(), p.search_points);
   EXPECT_DOUBLE_EQ(y["search"]["truncation"].as<double>(), p.search_truncation);
 }
@@ -278,6 +279,9 @@ TEST(Localizer, ValidateNamesTheBadParameter) {
   p = {};
   p.field.surface_depth = 2.0;
   EXPECT_NE(validate(p).find("surface_depth"), std::string::npos);
+  p = {};
+  p.search.step = 0.0;
+  EXPECT_NE(validate(p).find("search step"), std::string::npos);
 }
 
 }  // namespace

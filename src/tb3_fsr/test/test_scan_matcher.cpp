@@ -117,10 +117,34 @@ TEST(CorrelativeSearch, FindsTheBasinFromThirtyCentimetresAndTenDegrees) {
   }
 }
 
+TEST(CorrelativeSearch, TheStepNotTheMapsCellSetsTheCost) {
+  const test::SegmentWorld world = test::room();
+  const Pose2D truth{0.5, -0.4, 1.0};
+  const Pose2D centre{truth.x + 0.3, truth.y - 0.2, truth.theta - 10 * kDeg};
+  const auto points = thinned(Scene(world).points(truth, 0.01), 90);
+  int candidates[3] = {};
+  const double resolutions[3] = {0.05, 0.025, 0.1};
+  for (int i = 0; i < 3; ++i) {
+    const DistanceField field(world.rasterize(-6.525, -2.525, 6.5, 2.5, resolutions[i]));
+    const SearchResult s = correlativeSearch(field, points, centre, SearchWindow{}, 0.1);
+    EXPECT_LT(distance(s.pose, truth), 0.05) << resolutions[i];
+    EXPECT_LT(headingError(s.pose, truth), 1.5 * kDeg) << resolutions[i];
+    candidates[i] = s.candidates;
+  }
+  EXPECT_EQ(candidates[1], candidates[0]);      // a finer map: the same 5 cm lattice
+  EXPECT_LT(candidates[2], candidates[0] / 6);  // a coarser map: its own cells (2x the step: 1/8 the poses)
+  SearchWindow fine;
+  fine.step = 0.025;
+  const DistanceField field(world.rasterize(-6.525, -2.525, 6.5, 2.5, 0.025));
+  EXPECT_GT(correlativeSearch(field, points, centre, fine, 0.1).candidates, 6 * candidates[0]);
+}
+
 TEST(CorrelativeSearch, RejectsBadInput) {
   const Scene scene(test::room());
   EXPECT_THROW(correlativeSearch(scene.field, {}, Pose2D{}, SearchWindow{-1.0, 0.1}, 0.1), std::invalid_argument);
   EXPECT_THROW(correlativeSearch(scene.field, {}, Pose2D{}, SearchWindow{}, 0.0), std::invalid_argument);
+  EXPECT_THROW(correlativeSearch(scene.field, {}, Pose2D{}, SearchWindow{0.5, 0.35, 0.0}, 0.1),
+               std::invalid_argument);
   EXPECT_THROW(correlativeSearch(DistanceField{}, {}, Pose2D{}, SearchWindow{}, 0.1), std::invalid_argument);
   EXPECT_EQ(correlativeSearch(scene.field, {}, Pose2D{1.0, 0.0, 0.0}, SearchWindow{}, 0.1).pose.x, 1.0);
 }

@@ -34,6 +34,7 @@ LocalizerParams loadLocalizerParams(const ros::NodeHandle& pnh) {
   p.lost_timeout = positiveParam(pnh, "lost_timeout", p.lost_timeout);
   p.search.linear = nonNegativeParam(pnh, "search/linear", p.search.linear);
   p.search.angular = nonNegativeParam(pnh, "search/angular", p.search.angular);
+  p.search.step = positiveParam(pnh, "search/step", p.search.step);
   p.search_points = positiveIntParam(pnh, "search/points", p.search_points);
   p.search_truncation = positiveParam(pnh, "search/truncation", p.search_truncation);
   requireValid(pnh, validate(p));

@@ -12,6 +12,8 @@ SearchResult correlativeSearch(const DistanceField& field, const std::vector<Poi
   if (!(window.linear >= 0.0) || !(window.angular >= 0.0) || !std::isfinite(window.linear) ||
       !std::isfinite(window.angular))
     throw std::invalid_argument("correlative search: the window must be finite and >= 0");
+  if (!(window.step > 0.0) || !std::isfinite(window.step))
+    throw std::invalid_argument("correlative search: the step must be positive");
   if (!(truncation > 0.0) || !std::isfinite(truncation))
     throw std::invalid_argument("correlative search: truncation must be positive");
   if (!isFinite(centre)) throw std::invalid_argument("correlative search: the centre must be finite");
@@ -19,12 +21,12 @@ SearchResult correlativeSearch(const DistanceField& field, const std::vector<Poi
   SearchResult best;
   best.pose = centre;
   if (points.empty()) return best;
-  // Steps: one cell in translation; in heading, the angle that moves the farthest return by one cell.
-  const double res = field.resolution();
-  double reach = res;
+  // Steps: `step` (at least a cell) in translation; in heading, the angle that moves the farthest return as far.
+  const double step = std::max(window.step, field.resolution());
+  double reach = step;
   for (const Point2D& p : points) reach = std::max(reach, std::hypot(p.x, p.y));
-  const double angular_step = res / reach;
-  const int n_lin = static_cast<int>(std::ceil(window.linear / res));
+  const double angular_step = step / reach;
+  const int n_lin = static_cast<int>(std::ceil(window.linear / step));
   const int n_ang = static_cast<int>(std::ceil(window.angular / angular_step));
   const double inv_t2 = 1.0 / (truncation * truncation);
 
@@ -37,7 +39,7 @@ SearchResult correlativeSearch(const DistanceField& field, const std::vector<Poi
       rotated[i] = {centre.x + c * points[i].x - s * points[i].y, centre.y + s * points[i].x + c * points[i].y};
     for (int iy = -n_lin; iy <= n_lin; ++iy) {
       for (int ix = -n_lin; ix <= n_lin; ++ix) {
-        const double dx = ix * res, dy = iy * res;
+        const double dx = ix * step, dy = iy * step;
         double score = 0.0;
         for (const Point2D& q : rotated) {
           const double d = field.nearest(q.x + dx, q.y + dy);

@@ -46,6 +46,7 @@ std::string validate(const LocalizerParams& p) {
   if (!positive(p.lost_timeout)) return "lost_timeout must be positive";
   if (!nonNegative(p.search.linear) || !nonNegative(p.search.angular))
     return "the search window must be finite and >= 0";
+  if (!positive(p.search.step)) return "search step must be positive";
   if (p.search_points < 3) return "search_points must be >= 3";
   if (!positive(p.search_truncation)) return "search_truncation must be positive";
   return {};
