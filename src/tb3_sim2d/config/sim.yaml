@@ -8,6 +8,7 @@ lockstep_nodes: []       # nodes every step waits for (their /sim/lockstep_ack),
 lockstep_timeout: 0.1    # wall s a step waits for their answers, then a warning and the next step
 cmd_vel_timeout: 0.5     # s without /cmd_vel -> stop, like the real base's watchdog
 contact_margin: 0.001    # m: /collision is true while the footprint is this close to an obstacle
+mover_release: 0.01      # m: a mover's contact lasts until it is this far (it follows a robot that gives way)
 publish_map_odom: true   # false when a localiser or scan matcher publishes map -> odom
 teleport_on_initialpose: true  # false while a localizer runs: /initialpose is its estimate, not a teleport
 marker_rate: 10.0        # Hz, footprint marker for RViz

@@ -163,6 +163,60 @@ TEST(SimulatorMovers, AMoverRunsIntoTheStoppedRobot) {
   EXPECT_GT(sim.movers()[0].position().x, x);
 }
 
+// Contacts begun (rising edges) while the robot, stopped in the mover's way until the mover has stood against
+// it for 0.5 s, drives on ahead along the mover's route at 0.2 m/s for `drive` s, then stops (with the Burger's
+// acceleration limits); `at_rest` counts those begun with the robot standing.
+struct Pushes {
+  int contacts = 0, at_rest = 0;
+  double gap_at_release = -1.0;  // the mover's distance to the footprint when the contact ended (-1: it did not)
+};
+Pushes pushAlong(const SimulatorConfig& config, double mover_speed, double drive) {
+  MoverConfig m = square(false);
+  m.speed = mover_speed;
+  Simulator sim(room(), config, {1.0, 0.0, 0.0}, {m});
+  Pushes p;
+  bool was = false;
+  double start = -1.0;
+  for (int i = 0; i < 1200; ++i) {
+    if (start >= 0.0 && sim.time() > start) sim.setCommand({sim.time() < start + drive ? 0.2 : 0.0, 0.0});
+    sim.step();
+    const bool now = !sim.contact().movers.empty();
+    if (now && !was) ++p.contacts, p.at_rest += sim.contact().robot_at_rest ? 1 : 0;
+    if (now && start < 0.0) start = sim.time() + 0.5;
+    if (was && !now && p.gap_at_release < 0.0)
+      p.gap_at_release = tb3_fsr::distance(sim.movers()[0].position(), {sim.pose().x, sim.pose().y}) - 0.2 -
+                         tb3_fsr::burger::kRadius;
+    was = now;
+  }
+  return p;
+}
+
+TEST(SimulatorMovers, AMoverThatFollowsTheRobotOutOfItsWayIsOneContact) {
+  // The mover (0.5 m/s) presses on the robot as it drives on ahead of it and stops again: one push, begun
+  // with the robot at rest.
+  const SimulatorConfig config;
+  const Pushes follow = pushAlong(config, 0.5, 1.5);
+  EXPECT_EQ(follow.contacts, 1);
+  EXPECT_EQ(follow.at_rest, 1);
+  EXPECT_LT(follow.gap_at_release, 0.0);  // it never let go
+  // Released at the margin, the robot leaves the contact at 2 mm a step, and the mover catches it again as it
+  // slows: a second contact, begun with the robot moving.
+  SimulatorConfig at_margin = config;
+  at_margin.mover_release = at_margin.contact_margin;
+  const Pushes twice = pushAlong(at_margin, 0.5, 1.5);
+  EXPECT_EQ(twice.contacts, 2);
+  EXPECT_EQ(twice.at_rest, 1);
+  // A slower mover (0.1 m/s) is left behind: its contact ends once the gap has opened past mover_release.
+  const Pushes left = pushAlong(config, 0.1, 1e9);
+  EXPECT_EQ(left.contacts, 1);
+  EXPECT_GT(left.gap_at_release, config.mover_release);
+  EXPECT_LT(left.gap_at_release, config.mover_release + 0.002);  // within a step (1 mm at 0.1 m/s)
+  // A mover release below the contact margin is refused.
+  SimulatorConfig bad = config;
+  bad.mover_release = 0.5 * bad.contact_margin;
+  EXPECT_NE(validate(bad).find("mover_release"), std::string::npos);
+}
+
 TEST(SimulatorMovers, RandomPhasesAreSeededAndKeepTheStartFree) {
   SimulatorConfig config = idealDrive();
   config.mover_random_phase = true;

@@ -22,6 +22,10 @@ struct SimulatorConfig {
   double step = 0.01;            // s, one integration step (100 Hz)
   double command_timeout = 0.5;  // s without a command -> stop
   double contact_margin = 1e-3;  // m: a disc this close to an obstacle is in contact
+  // m: a mover in contact stays in that contact until it is this far from the robot. A mover presses on a
+  // robot that moves out of its way and follows it millimetres behind (it walks 6 mm a step, the robot 2 mm):
+  // one push, not a new contact, each begun with the robot moving, at every step the gap opens past the margin.
+  double mover_release = 0.01;
   RobotConfig robot;
   LaserConfig laser;
   OdometryNoiseConfig odometry;
@@ -33,7 +37,8 @@ struct SimulatorConfig {
 struct Contact {
   bool static_world = false;   // the world's fixed obstacles
   std::vector<int> movers;     // indices of the movers touching it
-  bool robot_at_rest = false;  // the footprint stood still (turning on the spot at most): whatever touches it ran into it
+  bool robot_at_rest = false;  // the footprint stood still (turning on the spot at most) when the contact began:
+                               // whatever touches it ran into it
   bool any() const { return static_world || !movers.empty(); }
 };
 

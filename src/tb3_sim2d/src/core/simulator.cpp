@@ -14,6 +14,10 @@ std::string validate(const SimulatorConfig& config) {
   if (!(config.step > 0.0) || !std::isfinite(config.step)) return "simulator: step must be positive";
   if (!(config.command_timeout > 0.0)) return "simulator: command_timeout must be positive";
   if (!(config.robot.radius > 0.0)) return "simulator: robot radius must be positive";
+  if (!(config.contact_margin >= 0.0) || !std::isfinite(config.contact_margin))
+    return "simulator: contact_margin must be finite and >= 0";
+  if (!(config.mover_release >= config.contact_margin) || !std::isfinite(config.mover_release))
+    return "simulator: mover_release must be finite and >= contact_margin";
   if (std::string why = tb3_fsr::validate(config.robot.accel); !why.empty()) return "simulator: " + why;
   if (std::string why = validate(config.laser); !why.empty()) return why;
   return validate(config.odometry);
@@ -95,7 +99,13 @@ void Simulator::updateContact(bool at_rest) {
   const double reach = config_.robot.radius + config_.contact_margin;
   const bool was = contact_.any();
   contact_.static_world = world_->discCollides(at, reach);
-  contact_.movers = scene_.moversTouching(at, reach);
+  std::vector<int> movers = scene_.moversTouching(at, reach);
+  for (int i : scene_.moversTouching(at, config_.robot.radius + config_.mover_release))
+    if (std::find(contact_.movers.begin(), contact_.movers.end(), i) != contact_.movers.end() &&
+        std::find(movers.begin(), movers.end(), i) == movers.end())
+      movers.push_back(i);  // still pressing on the robot (mover_release)
+  std::sort(movers.begin(), movers.end());
+  contact_.movers = std::move(movers);
   // Who ran into whom is decided when the contact begins.
   if (!was) contact_.robot_at_rest = at_rest;
   if (!contact_.any()) contact_.robot_at_rest = false;

@@ -49,6 +49,7 @@ SimulatorConfig loadSimulatorConfig(const ros::NodeHandle& pnh) {
   c.step = positiveParam(pnh, "step", c.step);
   c.command_timeout = positiveParam(pnh, "cmd_vel_timeout", c.command_timeout);
   c.contact_margin = nonNegativeParam(pnh, "contact_margin", c.contact_margin);
+  c.mover_release = nonNegativeParam(pnh, "mover_release", c.mover_release);
   c.robot = loadRobotConfig(pnh);
   c.laser = loadLaserConfig(pnh);
   c.odometry = loadOdometryNoiseConfig(pnh);
