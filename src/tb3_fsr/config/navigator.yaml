@@ -14,6 +14,8 @@ obstacles:
   unknown_blocks: true         # as the planner's allow_unknown: false
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
   yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait
+  approach_horizon: 1.0        # s: a mover that, walking on, comes within approach_reach of the robot moving on
+  approach_reach: 0.25         # m   (its marks' centre to the robot's) within this is waited for, from any side
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
   mover_waits: 3               # waits again when there is no way round it yet, then a recovery
   contact_wait: 1.0            # s a mover stands against the waiting robot before it steps aside (it waits too)

@@ -265,6 +265,23 @@ TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {
   EXPECT_FALSE(h.update(3.0, near_path).stop);
 }
 
+TEST(BlockageHandler, AMoverComingAtTheRobotFromAnySideIsWaitedFor) {
+  // A mover walking into the robot from behind, far from the path ahead: the robot stops for it too.
+  BlockageHandler h;
+  Situation s = clear();
+  s.mover_approaching = true;
+  s.mover_approaching_at = {-0.5, -0.3};
+  const BlockageAction a = h.update(1.0, s);
+  EXPECT_TRUE(a.stop);
+  EXPECT_NE(a.reason.find("waiting for a moving obstacle coming at the robot at (-0.50, -0.30)"), std::string::npos)
+      << a.reason;
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kWaiting);
+  EXPECT_FALSE(h.update(1.5, s).replan);  // it still comes: the robot stands
+  const BlockageAction b = h.update(2.0, clear());  // it passed, or stopped against the robot
+  EXPECT_TRUE(b.replan);
+  EXPECT_NE(b.reason.find("clear"), std::string::npos) << b.reason;
+}
+
 TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
   // Marks that stay by the path (a box's edge taken for a mover): one wait, a plan round them, then the robot
   // drives on by them, and is stopped for them again only after progress_reset of progress.

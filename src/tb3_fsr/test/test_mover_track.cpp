@@ -66,5 +66,48 @@ TEST(MoverTrack, AnotherMoverStartsAFreshTrack) {
   EXPECT_NEAR(track.walking(t)->x, 1.0, 0.05);
 }
 
+TEST(MoverTrack, AMoverWalkingIntoTheRobotAsItMovesOnIsApproaching) {
+  // Head on at 0.5 m/s into the standing robot: approaching once within reach + horizon * speed.
+  MoverTrack track;
+  double t = 0.0;
+  bool seen = false;
+  for (double x = 1.6; x > 0.4; x -= 0.1, t += 0.2) {
+    track.update(t, marksOf({x, 0.0}), {0.0, 0.0});
+    const std::optional<Point2D> at = track.approaching(t);
+    if (at) EXPECT_LT(at->x, 0.25 + 0.5 + 0.1) << at->x;  // the marks' centre is nearer than the disc's
+    seen = seen || at.has_value();
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_FALSE(track.approaching(t + 1.0));  // nothing seen since: no word on it
+}
+
+TEST(MoverTrack, TheRobotsOwnMotionDecidesWhetherTheyMeet) {
+  // The mover's disc and the robot walk straight on for 0.8 s, 5 updates a second, in a fixed frame.
+  auto approaching = [](Point2D mover, Point2D mv, Point2D rv) {
+    MoverTrack track;
+    Point2D robot{0.0, 0.0};
+    double t = 0.0;
+    for (; t <= 0.8 + 1e-9; t += 0.2) {
+      std::vector<Point2D> marks = marksOf({mover.x - robot.x, mover.y - robot.y});
+      for (Point2D& m : marks) m.x += robot.x, m.y += robot.y;
+      track.update(t, marks, robot);
+      mover.x += 0.2 * mv.x, mover.y += 0.2 * mv.y;
+      robot.x += 0.2 * rv.x, robot.y += 0.2 * rv.y;
+    }
+    return track.approaching(t - 0.2).has_value();
+  };
+  // Crossing just ahead of the robot (0.4 m at the start), the mover walks into it if the robot drives on at
+  // 0.2 m/s, not if it stands.
+  EXPECT_TRUE(approaching({0.56, -0.6}, {0.0, 0.5}, {0.2, 0.0}));
+  EXPECT_FALSE(approaching({0.56, -0.6}, {0.0, 0.5}, {0.0, 0.0}));
+  // Walking into the standing robot from the side, it misses the robot that drives on out of its way.
+  EXPECT_TRUE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.0, 0.0}));
+  EXPECT_FALSE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.22, 0.0}));
+  // Walking past 0.6 m off, or away from the robot, or standing: not approaching.
+  EXPECT_FALSE(approaching({1.5, 0.6}, {-0.5, 0.0}, {0.0, 0.0}));
+  EXPECT_FALSE(approaching({0.5, 0.0}, {0.5, 0.0}, {0.0, 0.0}));
+  EXPECT_FALSE(approaching({0.5, 0.0}, {0.0, 0.0}, {0.0, 0.0}));
+}
+
 }  // namespace
 }  // namespace tb3_fsr

@@ -114,6 +114,10 @@ class NavigatorNode {
     blockage_ = BlockageHandler(loadBlockageParams(pnh));
     movers_.mover_radius = nonNegativeParam(pnh, "obstacles/mover_radius", movers_.mover_radius);
     movers_.yield_distance = nonNegativeParam(pnh, "obstacles/yield_distance", movers_.yield_distance);
+    MoverTrackParams track;
+    track.horizon = nonNegativeParam(pnh, "obstacles/approach_horizon", track.horizon);
+    track.reach = nonNegativeParam(pnh, "obstacles/approach_reach", track.reach);
+    mover_track_ = MoverTrack(track);
     robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
     movers_.next_to = robot_radius_ + 0.35;
     const double check_rate = positiveParam(pnh, "obstacles/check_rate", 10.0);
@@ -281,6 +285,10 @@ class NavigatorNode {
     s.mover_near_path = marks.near_path;
     s.mover_close_ahead = marks.close_ahead;
     s.mover_ahead_at = marks.nearest_ahead;
+    if (const std::optional<Point2D> coming = mover_track_.approaching(ros::Time::now().toSec())) {
+      s.mover_approaching = true;
+      s.mover_approaching_at = *coming;
+    }
     s.safety_stopped = safety_stopped_;
     s.safety_stopped_since = safety_since_;
     s.remaining = life_.distanceRemaining(s.robot);
@@ -553,7 +561,7 @@ class NavigatorNode {
   BlockageCheck check_;
   BlockageHandler blockage_;
   MoverCheck movers_;
-  MoverTrack mover_track_;  // which way the mover nearest the robot walks
+  MoverTrack mover_track_;  // which way the mover nearest the robot walks, and whether it walks into the robot
   double robot_radius_ = burger::kRadius;
   OccupancyGrid costmap_;                 // /costmap with its updates
   std::vector<Point2D> moving_;           // /costmap/moving

@@ -3,7 +3,8 @@
 //
 //   DRIVING ──path blocked ahead by a still obstacle──> replan from the robot's pose; the new plan replaces the
 //      │                                                 old one while the robot keeps moving
-//      ├──blocked by a moving one, or one close ahead by the path (yield before it comes into the robot)
+//      ├──blocked by a moving one, one close ahead by the path, or one walking into the robot as it moves on
+//      │  (yield before it comes into the robot)
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times)
@@ -101,6 +102,8 @@ class BlockageHandler {
     bool mover_near_path = false;   // a moving obstacle near the path ahead (blocking or not)
     bool mover_close_ahead = false; // one so close ahead by the path that it may come into the robot: yield
     Point2D mover_ahead_at;         // the nearest of its marks
+    bool mover_approaching = false; // one walking into the robot as it moves on, from any side (MoverTrack)
+    Point2D mover_approaching_at;   // where it is
     bool safety_stopped = false;
     double safety_stopped_since = 0.0;
     Point2D robot;

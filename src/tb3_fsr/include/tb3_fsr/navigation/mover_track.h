@@ -1,6 +1,8 @@
 // Which way the mover nearest the robot walks, from the moving marks (/costmap/moving) of successive control
 // periods. A mover (a person, a trolley) walks on along its way and stands where the robot is in it: stepping
-// aside across that way, not across the line from the mover to the robot, lets it pass.
+// aside across that way, not across the line from the mover to the robot, lets it pass. And whether it walks
+// into the robot as the robot moves on (from the robot's positions of the same updates): a robot that stops
+// first is at least not the one that runs into it, from whichever side it comes.
 #pragma once
 
 #include <deque>
@@ -19,6 +21,9 @@ struct MoverTrackParams {
   double window = 0.6;     // s of positions the walking direction is taken over
   double min_speed = 0.15; // m/s over the window: slower is standing
   double memory = 10.0;    // s the last walking direction is kept after the mover stopped (it stands waiting)
+  double horizon = 1.0;    // s both walks are carried on ahead (approaching())
+  double reach = 0.25;     // m between the robot's centre and the mover's marks' centre that is a contact
+  double fresh = 0.5;      // s: an older sighting of the mover says nothing about it now
 };
 
 class MoverTrack {
@@ -33,9 +38,16 @@ class MoverTrack {
   // not seen walking.
   std::optional<Point2D> walking(double time) const;
 
+  // Where the tracked mover is (its marks' centre) when, walking on as it walks, it comes within `reach` of
+  // the robot moving on as it moves within `horizon` s (both straight on, over the window); none otherwise.
+  std::optional<Point2D> approaching(double time) const;
+
+  const MoverTrackParams& params() const { return params_; }
+
  private:
   MoverTrackParams params_;
   std::deque<std::pair<double, Point2D>> history_;  // (time, centre of the mover's marks), oldest first
+  std::deque<std::pair<double, Point2D>> robot_;    // (time, the robot's position), oldest first
   Point2D walking_;
   double walking_time_ = -1e18;
 };

@@ -107,17 +107,18 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
-      const bool yield = s.mover_close_ahead && !s.blockage.blocked && s.remaining < yield_below_;
+      const bool yield =
+          (s.mover_close_ahead || s.mover_approaching) && !s.blockage.blocked && s.remaining < yield_below_;
       if (mover_blocks || yield) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
-        blocked_at_ = mover_blocks ? s.blockage.at : s.mover_ahead_at;
+        const char* where = mover_blocks ? "at " : s.mover_close_ahead ? "close ahead at " : "coming at the robot at ";
+        blocked_at_ = mover_blocks ? s.blockage.at : s.mover_close_ahead ? s.mover_ahead_at : s.mover_approaching_at;
         phase_ = Phase::kWaiting;
         since_ = time;
         waits_ = 0;
         BlockageAction a;
         a.stop = true;
-        a.reason = std::string("waiting for a moving obstacle ") + (mover_blocks ? "at " : "close ahead at ") +
-                   at(blocked_at_);
+        a.reason = std::string("waiting for a moving obstacle ") + where + at(blocked_at_);
         return a;
       }
       if (s.blockage.blocked) {
@@ -137,7 +138,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       return {};
     }
     case Phase::kWaiting:
-      if (!s.blockage.blocked && !s.mover_near_path) return replan("the way is clear again");
+      if (!s.blockage.blocked && !s.mover_near_path && !s.mover_approaching) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
       // A mover does not walk on while the robot stands in its way: waiting for it never ends.
       if (!s.mover_near_robot) {
