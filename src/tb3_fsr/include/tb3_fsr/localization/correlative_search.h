@@ -1,7 +1,8 @@
 // Exhaustive search of a pose window for the pose that best lays a scan on the map (Olson's correlative
 // matching, as Cartographer's real-time matcher does): every heading step rotates the returns once, every
-// translation on a lattice of `step` (never finer than the map's cells) scores them by nearest-cell lookups. It finds the basin of the
-// optimiser from a guess that is decimetres and degrees off (an initial pose, a recovery).
+// translation on a lattice of `step` (never finer than the map's cells) scores them by nearest-cell lookups.
+// It finds the basin of the optimiser from a guess that is decimetres and degrees off (an initial pose, a
+// recovery).
 #pragma once
 
 #include <vector>
@@ -26,7 +27,8 @@ struct SearchResult {
   int candidates = 0;  // poses scored
 };
 
-// Throws std::invalid_argument for a negative or non-finite window, a non-positive step, a non-positive truncation or no map.
+// Throws std::invalid_argument for a negative or non-finite window, a non-positive step or truncation, or no
+// map.
 SearchResult correlativeSearch(const DistanceField& field, const std::vector<Point2D>& points,
                                const Pose2D& centre, const SearchWindow& window, double truncation);
 

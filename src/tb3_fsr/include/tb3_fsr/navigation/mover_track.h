@@ -42,8 +42,6 @@ class MoverTrack {
   // the robot moving on as it moves within `horizon` s (both straight on, over the window); none otherwise.
   std::optional<Point2D> approaching(double time) const;
 
-  const MoverTrackParams& params() const { return params_; }
-
  private:
   MoverTrackParams params_;
   std::deque<std::pair<double, Point2D>> history_;  // (time, centre of the mover's marks), oldest first
