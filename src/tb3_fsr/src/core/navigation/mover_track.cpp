@@ -7,6 +7,21 @@
 
 namespace tb3_fsr {
 
+namespace {
+
+// The velocity over a track's samples (oldest first), from half a window of them at least (so that one
+// period's jitter is no walk); none from fewer.
+std::optional<Point2D> velocityOf(const std::deque<std::pair<double, Point2D>>& track, double window) {
+  if (track.size() < 2) return std::nullopt;
+  const auto& [t0, p0] = track.front();
+  const auto& [t1, p1] = track.back();
+  const double dt = t1 - t0;
+  if (dt < 0.5 * window) return std::nullopt;
+  return Point2D{(p1.x - p0.x) / dt, (p1.y - p0.y) / dt};
+}
+
+}  // namespace
+
 void MoverTrack::reset() {
   history_.clear();
   robot_.clear();
@@ -28,11 +43,10 @@ void MoverTrack::update(double time, const std::vector<Point2D>& marks, const Po
   const Point2D centre = *centreOfMarksWithin(marks, *nearest, params_.cluster);
   if (!history_.empty() && distance(history_.back().second, centre) > params_.max_jump) history_.clear();
   history_.emplace_back(time, centre);
-  const auto& [t0, p0] = history_.front();
-  const double dt = time - t0, moved = distance(p0, centre);
-  // Half a window at least, so that one period's jitter is no walk.
-  if (dt >= 0.5 * params_.window && moved >= params_.min_speed * dt) {
-    walking_ = {(centre.x - p0.x) / moved, (centre.y - p0.y) / moved};
+  const std::optional<Point2D> v = velocityOf(history_, params_.window);
+  const double speed = v ? std::hypot(v->x, v->y) : 0.0;
+  if (v && speed > 0.0 && speed >= params_.min_speed) {
+    walking_ = {v->x / speed, v->y / speed};
     walking_time_ = time;
   }
 }
@@ -42,19 +56,6 @@ std::optional<Point2D> MoverTrack::walking(double time) const {
   return walking_;
 }
 
-namespace {
-
-// The velocity over a track's samples (oldest first), from half a window of them at least; none from fewer.
-std::optional<Point2D> velocityOf(const std::deque<std::pair<double, Point2D>>& track, double window) {
-  if (track.size() < 2) return std::nullopt;
-  const auto& [t0, p0] = track.front();
-  const auto& [t1, p1] = track.back();
-  const double dt = t1 - t0;
-  if (dt < 0.5 * window) return std::nullopt;
-  return Point2D{(p1.x - p0.x) / dt, (p1.y - p0.y) / dt};
-}
-
-}  // namespace
 
 std::optional<Point2D> MoverTrack::approaching(double time) const {
   if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
