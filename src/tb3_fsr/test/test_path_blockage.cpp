@@ -2,6 +2,7 @@
 // look-ahead, the escape from a start inside the inflation, unknown cells, the part of the plan behind the robot.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -18,6 +19,13 @@ void set(OccupancyGrid& g, double x, double y, int8_t v) { g.at(g.worldToCell(x,
 
 const std::vector<Point2D> kRoute{{0.2, 1.0}, {2.0, 1.0}, {2.0, 1.8}};
 
+// Every inflated cell blocks, whatever obstacle it was inflated from (these grids set inflated cells alone).
+BlockageCheck everyInflatedCell() {
+  BlockageCheck c;
+  c.keep_clearance = std::numeric_limits<double>::infinity();
+  return c;
+}
+
 TEST(PathBlockage, FreePathIsNotBlocked) {
   EXPECT_FALSE(findBlockage(freeGrid(), {0.2, 1.0}, kRoute, {}).blocked);
 }
@@ -26,18 +34,18 @@ TEST(PathBlockage, FindsTheFirstBlockedPointWithinTheLookAhead) {
   OccupancyGrid g = freeGrid();
   set(g, 1.52, 1.0, Costmap::kInflatedValue);
   set(g, 1.72, 1.0, Costmap::kLethalValue);
-  const Blockage b = findBlockage(g, {0.5, 1.02}, kRoute, {});
+  const Blockage b = findBlockage(g, {0.5, 1.02}, kRoute, everyInflatedCell());
   ASSERT_TRUE(b.blocked);
   EXPECT_NEAR(b.at.x, 1.5, 0.026);  // within half a cell of the inflated cell's near edge
   EXPECT_NEAR(b.distance, 1.0, 0.026);
-  BlockageCheck near;
+  BlockageCheck near = everyInflatedCell();
   near.look_ahead = 0.9;
   EXPECT_FALSE(findBlockage(g, {0.5, 1.02}, kRoute, near).blocked);
   // Past it (the robot beyond the blocked cells) nothing blocks any more: only what is ahead counts.
-  EXPECT_FALSE(findBlockage(g, {1.9, 1.0}, kRoute, {}).blocked);
+  EXPECT_FALSE(findBlockage(g, {1.9, 1.0}, kRoute, everyInflatedCell()).blocked);
   // Round the corner of the route.
   set(g, 2.0, 1.6, Costmap::kLethalValue);
-  const Blockage c = findBlockage(g, {1.9, 1.0}, kRoute, {});
+  const Blockage c = findBlockage(g, {1.9, 1.0}, kRoute, everyInflatedCell());
   ASSERT_TRUE(c.blocked);
   EXPECT_NEAR(c.distance, 0.1 + 0.6, 0.026);  // x = 2.0 is the cell's left edge: the path enters it at y 1.6
 }
@@ -45,17 +53,49 @@ TEST(PathBlockage, FindsTheFirstBlockedPointWithinTheLookAhead) {
 TEST(PathBlockage, InflationAroundTheStartIsEscapedButNotLethalCells) {
   OccupancyGrid g = freeGrid();
   for (double x = 0.1; x <= 0.35; x += 0.05) set(g, x, 1.0, Costmap::kInflatedValue);
-  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked);
-  BlockageCheck strict;
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell()).blocked);
+  BlockageCheck strict = everyInflatedCell();
   strict.escape = 0.05;
   EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, strict).blocked);
   // After the first free cell, inflation blocks again, however close.
   set(g, 0.45, 1.0, Costmap::kInflatedValue);
-  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, {});
+  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell());
   ASSERT_TRUE(b.blocked);
   EXPECT_NEAR(b.at.x, 0.425, 0.026);
   set(g, 0.2, 1.0, Costmap::kLethalValue);
-  EXPECT_EQ(findBlockage(g, {0.2, 1.0}, kRoute, {}).distance, 0.0);
+  EXPECT_EQ(findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell()).distance, 0.0);
+}
+
+TEST(PathBlockage, InflatedCellsBlockOnlyCloserThanTheKeepClearanceToAnObstacle) {
+  // A box's marks 4 cells (0.20 m, the planner's inflation_radius: the plan was pulled tight to it) beside the
+  // route, inflated over it; then the marks grow towards the route, a cell at a time.
+  OccupancyGrid g = freeGrid();
+  const Cell route = g.worldToCell(1.0, 1.0);
+  const auto mark = [&](int rows_off) {
+    for (int x = route.x; x < route.x + 6; ++x) {
+      g.at({x, route.y + rows_off}) = Costmap::kLethalValue;
+      for (int y = route.y; y < route.y + rows_off; ++y) g.at({x, y}) = Costmap::kInflatedValue;
+    }
+  };
+  mark(4);
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "marks 0.20 m away";
+  EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell()).blocked);
+  mark(3);
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "0.15 m: the keep_clearance is not closer";
+  mark(2);
+  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, {});
+  ASSERT_TRUE(b.blocked) << "0.10 m: the footprint (0.105 m) would touch them";
+  EXPECT_NEAR(b.distance, 0.8, 0.026);  // at the marks' first column, x = 1.0
+  // An unknown cell is an obstacle where unknown cells block.
+  OccupancyGrid u = freeGrid();
+  for (int x = route.x; x < route.x + 6; ++x) {
+    u.at({x, route.y + 2}) = OccupancyGrid::kUnknown;
+    for (int y = route.y; y < route.y + 2; ++y) u.at({x, y}) = Costmap::kInflatedValue;
+  }
+  EXPECT_TRUE(findBlockage(u, {0.2, 1.0}, kRoute, {}).blocked);
+  BlockageCheck allow;
+  allow.unknown_blocks = false;
+  EXPECT_FALSE(findBlockage(u, {0.2, 1.0}, kRoute, allow).blocked);
 }
 
 TEST(PathBlockage, UnknownAndOffTheMap) {

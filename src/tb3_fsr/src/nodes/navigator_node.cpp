@@ -90,6 +90,7 @@ BlockageCheck loadBlockageCheck(const ros::NodeHandle& pnh) {
   c.look_ahead = positiveParam(pnh, "obstacles/look_ahead", c.look_ahead);
   c.escape = nonNegativeParam(pnh, "obstacles/escape", c.escape);
   c.unknown_blocks = boolParam(pnh, "obstacles/unknown_blocks", c.unknown_blocks);
+  c.keep_clearance = positiveParam(pnh, "obstacles/keep_clearance", c.keep_clearance);
   return c;
 }
 

@@ -20,12 +20,16 @@ struct BlockageCheck {
   double look_ahead = 2.0;    // m of the remaining path checked
   double escape = 0.4;        // m: inflated cells this close to the robot pass (a plan may start in the inflation)
   bool unknown_blocks = true; // unknown cells block (the planner's allow_unknown false)
+  // m: an inflated cell blocks only with an obstacle cell (or a blocking unknown one) closer. Less than the
+  // planner's inflation_radius, so that a plan keeps its way when fresh marks of an obstacle it passes grow by a
+  // cell or two (the planner pulls plans tight to the inflation); infinite: every inflated cell blocks.
+  double keep_clearance = 0.15;
 };
 
 // The first point of `route` (the plan's vertices), from its point nearest the robot, within look_ahead that
-// lies in a cell the costmap blocks: lethal (Costmap::kLethalValue), inflated (kInflatedValue; not within
-// `escape` of the robot before the path first reaches a free cell) or unknown. Sampled every half cell, and
-// at the route's end.
+// lies in a cell the costmap blocks: lethal (Costmap::kLethalValue), inflated (kInflatedValue) closer than
+// keep_clearance to an obstacle (not within `escape` of the robot before the path first reaches a free cell),
+// or unknown. Sampled every half cell, and at the route's end.
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
                       const BlockageCheck& check);
 

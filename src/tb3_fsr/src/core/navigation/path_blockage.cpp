@@ -8,6 +8,26 @@
 
 namespace tb3_fsr {
 
+namespace {
+
+// An obstacle cell (a blocking unknown one, or off the map) closer than `radius` m to cell c, centre to centre.
+bool obstacleWithin(const OccupancyGrid& costmap, const Cell& c, double radius, bool unknown_blocks) {
+  const double r = radius / costmap.resolution;
+  const double r2 = r * r - 1e-6;  // a cell exactly `radius` away is not closer
+  const int n = static_cast<int>(std::ceil(r));
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx) {
+      if (dx * dx + dy * dy >= r2) continue;
+      const Cell o{c.x + dx, c.y + dy};
+      if (!costmap.contains(o)) return true;
+      const int8_t v = costmap.at(o);
+      if (v == Costmap::kLethalValue || (v < 0 && unknown_blocks)) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
                       const BlockageCheck& check) {
   Blockage b;
@@ -23,7 +43,9 @@ Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const 
     const int8_t v = costmap.at(c);
     if (v == Costmap::kLethalValue) return true;
     if (v < 0) return check.unknown_blocks;
-    if (v >= Costmap::kInflatedValue) return !(escaping && distance(p, robot) <= check.escape);
+    if (v >= Costmap::kInflatedValue &&
+        (!std::isfinite(check.keep_clearance) || obstacleWithin(costmap, c, check.keep_clearance, check.unknown_blocks)))
+      return !(escaping && distance(p, robot) <= check.escape);
     escaping = false;
     return false;
   };
