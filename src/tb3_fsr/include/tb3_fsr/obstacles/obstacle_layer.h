@@ -25,7 +25,8 @@ struct ObstacleLayerParams {
   double moving_window = 1.0;       // s: a return on a cell seen free this recently is a moving obstacle
   double moving_clearance = 0.15;   // m: cells within this of a return are not seen free (range noise, pose error)
   int moving_evidence = 3;          // returns on cells seen free that make a blob a moving obstacle
-  double static_margin = 0.10;      // m: returns this close to a mapped obstacle are that obstacle (pose error)
+  double static_margin = 0.15;      // m: returns this close to a mapped obstacle are that obstacle (pose error,
+                                    // a map within 0.10 m of the surfaces, and a return's cell)
   // m: marks this close to the robot are cleared at every scan, as costmap_2d's footprint clearing: the robot
   // stands there, so they are something against it (a mover's -inf returns land at range_min, inside the
   // footprint) and would make its own start occupied; the collision monitor guards that contact. 0: none.
