@@ -15,6 +15,7 @@ obstacles:
   keep_clearance: 0.15         # m: inflated cells block only closer than this to an obstacle (plans keep 0.20,
                                # the planner's inflation_radius: marks that grow by a cell or two as more of a
                                # box is seen do not replan a plan past it)
+  mover_clearance: 0.25        # m: round a moving mark every inflated cell this close blocks (a mover walks on)
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
   yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait
   approach_horizon: 1.0        # s: a mover that, walking on, comes within approach_reach of the robot moving on

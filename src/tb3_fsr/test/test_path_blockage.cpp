@@ -82,6 +82,12 @@ TEST(PathBlockage, InflatedCellsBlockOnlyCloserThanTheKeepClearanceToAnObstacle)
   EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell()).blocked);
   mark(3);
   EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "0.15 m: the keep_clearance is not closer";
+  // The same marks as a mover's (/costmap/moving): every inflated cell within mover_clearance of them blocks.
+  std::vector<Point2D> moving;
+  for (int x = route.x; x < route.x + 6; ++x) moving.push_back(g.cellToWorld({x, route.y + 3}));
+  const Blockage m = findBlockage(g, {0.2, 1.0}, kRoute, {}, moving);
+  ASSERT_TRUE(m.blocked);
+  EXPECT_NEAR(m.distance, 0.8, 0.026);
   mark(2);
   const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, {});
   ASSERT_TRUE(b.blocked) << "0.10 m: the footprint (0.105 m) would touch them";

@@ -91,6 +91,7 @@ BlockageCheck loadBlockageCheck(const ros::NodeHandle& pnh) {
   c.escape = nonNegativeParam(pnh, "obstacles/escape", c.escape);
   c.unknown_blocks = boolParam(pnh, "obstacles/unknown_blocks", c.unknown_blocks);
   c.keep_clearance = positiveParam(pnh, "obstacles/keep_clearance", c.keep_clearance);
+  c.mover_clearance = nonNegativeParam(pnh, "obstacles/mover_clearance", c.mover_clearance);
   return c;
 }
 
@@ -280,7 +281,7 @@ class NavigatorNode {
     s.robot = position(robot);
     std::vector<Point2D> route;
     for (const Pose2D& p : life_.plan()) route.push_back(position(p));
-    s.blockage = findBlockage(costmap_, s.robot, route, check_);
+    s.blockage = findBlockage(costmap_, s.robot, route, check_, moving_);
     const MovingMarks marks = findMovingMarks(moving_, robot, route, s.blockage, check_, movers_);
     s.moving = marks.at_blockage;
     s.mover_near_path = marks.near_path;

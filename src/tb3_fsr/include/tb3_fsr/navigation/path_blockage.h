@@ -24,14 +24,17 @@ struct BlockageCheck {
   // planner's inflation_radius, so that a plan keeps its way when fresh marks of an obstacle it passes grow by a
   // cell or two (the planner pulls plans tight to the inflation); infinite: every inflated cell blocks.
   double keep_clearance = 0.15;
+  // m: round a moving mark (/costmap/moving) an inflated cell blocks this close to it, the planner's inflation
+  // and more: a mover's marks lag where it walks, and it walks into a plan that passes close.
+  double mover_clearance = 0.25;
 };
 
 // The first point of `route` (the plan's vertices), from its point nearest the robot, within look_ahead that
 // lies in a cell the costmap blocks: lethal (Costmap::kLethalValue), inflated (kInflatedValue) closer than
-// keep_clearance to an obstacle (not within `escape` of the robot before the path first reaches a free cell),
-// or unknown. Sampled every half cell, and at the route's end.
+// keep_clearance to an obstacle or mover_clearance to one of the `moving` marks (not within `escape` of the
+// robot before the path first reaches a free cell), or unknown. Sampled every half cell, and at the route's end.
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
-                      const BlockageCheck& check);
+                      const BlockageCheck& check, const std::vector<Point2D>& moving = {});
 
 // The centre of the marks within `radius` of `around`; none when no mark is.
 std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, const Point2D& around, double radius);

@@ -29,7 +29,7 @@ bool obstacleWithin(const OccupancyGrid& costmap, const Cell& c, double radius, 
 }  // namespace
 
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
-                      const BlockageCheck& check) {
+                      const BlockageCheck& check, const std::vector<Point2D>& moving) {
   Blockage b;
   const std::vector<Point2D> rest = remainingPolyline(robot, route);
   if (rest.empty() || costmap.empty()) return b;
@@ -43,8 +43,13 @@ Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const 
     const int8_t v = costmap.at(c);
     if (v == Costmap::kLethalValue) return true;
     if (v < 0) return check.unknown_blocks;
+    const auto movingWithin = [&] {
+      return std::any_of(moving.begin(), moving.end(),
+                         [&](const Point2D& m) { return distance(m, p) < check.mover_clearance; });
+    };
     if (v >= Costmap::kInflatedValue &&
-        (!std::isfinite(check.keep_clearance) || obstacleWithin(costmap, c, check.keep_clearance, check.unknown_blocks)))
+        (!std::isfinite(check.keep_clearance) || movingWithin() ||
+         obstacleWithin(costmap, c, check.keep_clearance, check.unknown_blocks)))
       return !(escaping && distance(p, robot) <= check.escape);
     escaping = false;
     return false;
