@@ -1,5 +1,6 @@
 // The navigator's path check against a costmap as /costmap carries it: lethal and inflated cells ahead within the
-// look-ahead, the escape from a start inside the inflation, unknown cells, the part of the plan behind the robot.
+// look-ahead (inflated ones closer than keep_clearance to an obstacle, or mover_clearance to a moving mark), the
+// escape from a start inside the inflation, unknown cells, the part of the plan behind the robot.
 #include <gtest/gtest.h>
 
 #include <limits>
