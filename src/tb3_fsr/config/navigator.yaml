@@ -12,10 +12,9 @@ obstacles:
   look_ahead: 2.0              # m of the remaining plan checked
   escape: 0.4                  # m: inflated cells this close to the robot do not block (plans may start there)
   unknown_blocks: true         # as the planner's allow_unknown: false
-  keep_clearance: 0.25         # m: inflated cells block only closer than this to an obstacle; above the planner's
-                               # inflation_radius (0.20) every one does. 0.15: marks that grow by a cell as more
-                               # of a box is seen no longer replan a plan past it (boxes: 6x fewer replans), but
-                               # I/O linearization then aborted 4-5 of 30 missions among movers
+  keep_clearance: 0.15         # m: inflated cells block only closer than this to an obstacle (plans keep 0.20,
+                               # the planner's inflation_radius: marks that grow by a cell or two as more of a
+                               # box is seen do not replan a plan past it)
   mover_clearance: 0.25        # m: round a moving mark every inflated cell this close blocks (a mover walks on)
   mover_radius: 0.5            # m: moving marks (/costmap/moving) this close to the blockage make it a mover
   yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait

@@ -78,22 +78,19 @@ TEST(PathBlockage, InflatedCellsBlockOnlyCloserThanTheKeepClearanceToAnObstacle)
       for (int y = route.y; y < route.y + rows_off; ++y) g.at({x, y}) = Costmap::kInflatedValue;
     }
   };
-  BlockageCheck keep;
-  keep.keep_clearance = 0.15;
   mark(4);
-  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, keep).blocked) << "marks 0.20 m away";
-  EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "the default: every inflated cell blocks";
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "marks 0.20 m away";
   EXPECT_TRUE(findBlockage(g, {0.2, 1.0}, kRoute, everyInflatedCell()).blocked);
   mark(3);
-  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, keep).blocked) << "0.15 m: the keep_clearance is not closer";
+  EXPECT_FALSE(findBlockage(g, {0.2, 1.0}, kRoute, {}).blocked) << "0.15 m: the keep_clearance is not closer";
   // The same marks as a mover's (/costmap/moving): every inflated cell within mover_clearance of them blocks.
   std::vector<Point2D> moving;
   for (int x = route.x; x < route.x + 6; ++x) moving.push_back(g.cellToWorld({x, route.y + 3}));
-  const Blockage m = findBlockage(g, {0.2, 1.0}, kRoute, keep, moving);
+  const Blockage m = findBlockage(g, {0.2, 1.0}, kRoute, {}, moving);
   ASSERT_TRUE(m.blocked);
   EXPECT_NEAR(m.distance, 0.8, 0.026);
   mark(2);
-  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, keep);
+  const Blockage b = findBlockage(g, {0.2, 1.0}, kRoute, {});
   ASSERT_TRUE(b.blocked) << "0.10 m: the footprint (0.105 m) would touch them";
   EXPECT_NEAR(b.distance, 0.8, 0.026);  // at the marks' first column, x = 1.0
   // An unknown cell is an obstacle where unknown cells block.
@@ -102,8 +99,8 @@ TEST(PathBlockage, InflatedCellsBlockOnlyCloserThanTheKeepClearanceToAnObstacle)
     u.at({x, route.y + 2}) = OccupancyGrid::kUnknown;
     for (int y = route.y; y < route.y + 2; ++y) u.at({x, y}) = Costmap::kInflatedValue;
   }
-  EXPECT_TRUE(findBlockage(u, {0.2, 1.0}, kRoute, keep).blocked);
-  BlockageCheck allow = keep;
+  EXPECT_TRUE(findBlockage(u, {0.2, 1.0}, kRoute, {}).blocked);
+  BlockageCheck allow;
   allow.unknown_blocks = false;
   EXPECT_FALSE(findBlockage(u, {0.2, 1.0}, kRoute, allow).blocked);
 }

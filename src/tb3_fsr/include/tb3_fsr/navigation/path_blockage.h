@@ -20,11 +20,10 @@ struct BlockageCheck {
   double look_ahead = 2.0;    // m of the remaining path checked
   double escape = 0.4;        // m: inflated cells this close to the robot pass (a plan may start in the inflation)
   bool unknown_blocks = true; // unknown cells block (the planner's allow_unknown false)
-  // m: an inflated cell blocks only with an obstacle cell (or a blocking unknown one) closer. Below the planner's
-  // inflation_radius a plan keeps its way when fresh marks of an obstacle it passes grow by a cell or two (the
-  // planner pulls plans tight to the inflation); above it (the default) every inflated cell blocks: 0.15 cut the
-  // replans round boxes 6-fold but made I/O linearization abort among movers (README, "Obstacles").
-  double keep_clearance = 0.25;
+  // m: an inflated cell blocks only with an obstacle cell (or a blocking unknown one) closer. Less than the
+  // planner's inflation_radius, so that a plan keeps its way when fresh marks of an obstacle it passes grow by a
+  // cell or two (the planner pulls plans tight to the inflation); infinite: every inflated cell blocks.
+  double keep_clearance = 0.15;
   // m: round a moving mark (/costmap/moving) an inflated cell blocks this close to it, the planner's inflation
   // and more: a mover's marks lag where it walks, and it walks into a plan that passes close.
   double mover_clearance = 0.25;
