@@ -7,5 +7,6 @@ reaction_time: 0.1       # s: command period, transport and the drive's delay, t
 scan_timeout: 0.5        # s without /scan -> zero commands
 range: 2.0               # m: returns farther away are not considered
 min_speed: 0.01          # m/s: a slower allowed speed stops the robot instead
+at_rest: 0.02            # m/s: slower, a robot stopped for a return still turns on the spot as commanded
 status_rate: 2.0         # Hz, /safety/status besides every change
 lockstep_relay_timeout: 0.05  # wall s a lockstep answer waits for upstream commands that may have been lost

@@ -103,6 +103,21 @@ TEST(CollisionMonitor, TurningOnTheSpotAndDrivingAwayPass) {
   EXPECT_EQ(m.filter({0.1, 0.0}, {}, 0.0, 0.1).state, SafetyState::kStopped);
 }
 
+TEST(CollisionMonitor, AStopForAReturnLetsTheTurnThroughOnceTheRobotStands) {
+  CollisionMonitor m({});
+  m.setScan({{0.1, 0.0}}, 0.0);  // touching, ahead
+  // I/O linearization next to a person: a little forward, mostly turning.
+  SafetyDecision d = m.filter({0.05, -1.4}, {}, 0.0, 0.1);
+  EXPECT_EQ(d.state, SafetyState::kStopped);
+  EXPECT_EQ(d.command.v, 0.0);
+  EXPECT_EQ(d.command.omega, -1.4);
+  // Still braking: nothing goes through.
+  d = m.filter({0.05, -1.4}, {}, 0.1, 0.1);
+  EXPECT_EQ(d.state, SafetyState::kStopped);
+  EXPECT_EQ(d.command.v, 0.0);
+  EXPECT_EQ(d.command.omega, 0.0);
+}
+
 TEST(CollisionMonitor, SlowingKeepsTheCurvature) {
   CollisionMonitor m({});
   m.setScan({{0.20, 0.0}}, 0.0);

@@ -39,6 +39,7 @@ CollisionMonitorParams loadParams(const ros::NodeHandle& pnh) {
   p.scan_timeout = positiveParam(pnh, "scan_timeout", p.scan_timeout);
   p.range = positiveParam(pnh, "range", p.range);
   p.min_speed = nonNegativeParam(pnh, "min_speed", p.min_speed);
+  p.at_rest = nonNegativeParam(pnh, "at_rest", p.at_rest);
   requireValid(pnh, validate(p));
   return p;
 }

@@ -1,7 +1,9 @@
 // The last guard before the wheels (as Nav2's collision_monitor): every velocity command is checked against
 // the latest laser returns along the arc it would drive. The footprint's free travel along that arc decides:
 //   stop zone: the braking distance at the current speed under the drive's deceleration limit, plus a
-//              reaction time and a margin. A return inside it: STOPPED, zero command.
+//              reaction time and a margin. A return inside it: STOPPED, zero speed; the command's turn
+//              still goes through once the robot stands (a disc turning on the spot sweeps nothing new), so
+//              a controller that turns while it drives (I/O linearization) can turn away from a return.
 //   slow-down zone: the same with a comfortable deceleration. Inside it the speed is cut (curvature kept) to
 //              what still stops within the free travel at that deceleration: SLOWING (below min_speed:
 //              STOPPED).
@@ -27,6 +29,7 @@ struct CollisionMonitorParams {
   double scan_timeout = 0.5;                   // s without a scan -> stop
   double range = 2.0;                          // m: returns farther from the robot are not considered
   double min_speed = 0.01;                     // m/s: a slower limit stops (no endless creeping up to the margin)
+  double at_rest = 0.02;                       // m/s: slower, a stopped robot still turns as commanded
 };
 
 // Empty when usable, else what is wrong.

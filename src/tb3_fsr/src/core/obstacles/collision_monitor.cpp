@@ -53,6 +53,7 @@ std::string validate(const CollisionMonitorParams& p) {
   if (!positive(p.scan_timeout)) return "scan_timeout must be finite and > 0";
   if (!positive(p.range)) return "range must be finite and > 0";
   if (!(std::isfinite(p.min_speed) && p.min_speed >= 0.0)) return "min_speed must be finite and >= 0";
+  if (!(std::isfinite(p.at_rest) && p.at_rest >= 0.0)) return "at_rest must be finite and >= 0";
   return {};
 }
 
@@ -136,7 +137,8 @@ SafetyDecision CollisionMonitor::filter(const Twist2D& command, const Pose2D& po
   d.speed_limit = speedLimit(d.free_distance, params_.slow_decel);
   if (d.free_distance <= d.stop_zone || d.speed_limit < params_.min_speed) {
     d.state = SafetyState::kStopped;
-    d.command = {};
+    // Braking, the turn waits too: the arc the robot brakes along stays the one checked.
+    d.command = {0.0, speed <= params_.at_rest ? command.omega : 0.0};
     d.speed_limit = 0.0;
     d.reason = format("laser return %.3f m ", d.free_distance) + way +
                format(", within the stop zone (%.3f m at %.2f m/s)", std::max(d.stop_zone, zone(params_.min_speed, params_.slow_decel)), speed);
