@@ -158,13 +158,14 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
   ASSERT_TRUE(a.manoeuvre) << a.reason;
   EXPECT_NE(a.reason.find("stepping aside"), std::string::npos) << a.reason;
   // Away from the mover is -y; its free side (right of that line) is -x, behind the robot, leaning away from the
-  // mover by about 20 degrees: a short turn, then 0.4 m backwards.
+  // mover by about 20 degrees, to 0.4 m off the line: a short turn, then backwards.
   const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
-  EXPECT_NEAR(distance(target, s.robot), 0.4, 1e-12);
-  EXPECT_LT(target.x, -0.37);
+  const double step = 0.4 / std::sqrt(1.0 - 0.35 * 0.35);
+  EXPECT_NEAR(distance(target, s.robot), step, 1e-12);
+  EXPECT_NEAR(target.x, -0.4, 1e-12);
   EXPECT_LT(target.y, -0.12);
   EXPECT_NEAR(std::abs(a.motion.twist.omega) * a.motion.duration, std::atan2(-target.y, -target.x), 1e-9);
-  EXPECT_NEAR(a.motion.then.v * a.motion.then_duration, -0.4, 1e-9);
+  EXPECT_NEAR(a.motion.then.v * a.motion.then_duration, -step, 1e-9);
 }
 
 TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
@@ -202,8 +203,30 @@ TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
   ASSERT_TRUE(b.manoeuvre) << b.reason;
   EXPECT_LT(b.motion.then.v, 0.0);  // -y: backwards, facing +y
   const Point2D other = stepAsideTarget(s.robot, s.mover_at, s.mover_line, 1, 0.4);
-  EXPECT_LT(other.y, -0.2);
   EXPECT_LT(other.x, -0.2);  // away from the mover, not into it
+  // Across its way first (at y = -0.08), then on to 0.4 m off it: a longer step than on the robot's own side.
+  EXPECT_NEAR(other.y, -0.48, 1e-9);
+  EXPECT_GT(distance(other, s.robot), 0.5);
+  EXPECT_NEAR(-b.motion.then.v * b.motion.then_duration, distance(other, s.robot), 1e-9);
+}
+
+TEST(BlockageHandler, StepsAsideToTheSideOfItsWayTheRobotStandsOnHoweverClose) {
+  // A mover that walked -x into the robot, its marks' centre 3 cm to the robot's right (the robot a little right
+  // of its way, +y): crossing in front of it would take the robot along its way, and it walks on into it.
+  BlockageHandler h;
+  Situation s = blocked(true);
+  s.mover_near_robot = true;
+  s.mover_at = {0.3, -0.03};
+  s.mover_line = stepAsideLine(s.robot, s.mover_at, Point2D{-1.0, 0.0});
+  EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line, 0.0), -1);
+  s.heading = M_PI / 2;
+  s.left_free = s.right_free = true;
+  h.update(0.0, s);
+  ASSERT_TRUE(h.update(5.0, s).replan);
+  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
+  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  EXPECT_GT(a.motion.then.v, 0.0);  // +y, facing it
+  EXPECT_LT(a.motion.duration * std::abs(a.motion.twist.omega), 0.4);
 }
 
 TEST(BlockageHandler, AMoverThatStandsAgainstTheWaitingRobotIsSteppedAsideFrom) {

@@ -54,8 +54,9 @@ std::string validate(const BlockageParams& params);
 // line from its marks next to the robot (centred on `mover`) through the robot.
 Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::optional<Point2D>& walking);
 
-// Where stepping aside takes the robot at `robot`: `step_aside` m to the left (side +1) or right (-1) of `line`,
-// and never towards the mover at `mover`: at least about 20 degrees away from it (straight across brushes a mover
+// Where stepping aside takes the robot at `robot`: to `step_aside` m left (side +1) or right (-1) of `line`
+// through `mover` (a step of step_aside at least, of twice that at most: from the other side it crosses the line
+// first), and never towards the mover: at least about 20 degrees away from it (straight across brushes a mover
 // that touches the robot just ahead of abeam; the collision monitor, and the mover, stop that). The node checks
 // that the footprint there is free.
 Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside);

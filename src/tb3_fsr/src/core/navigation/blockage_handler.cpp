@@ -1,5 +1,6 @@
 #include "tb3_fsr/navigation/blockage_handler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -54,7 +55,8 @@ Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::opt
 Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside) {
   constexpr double kLean = 0.35;  // the least share of the step that goes away from the mover (about 20 degrees)
   const double s = side > 0 ? 1.0 : -1.0;
-  Point2D way{-s * line.y, s * line.x};
+  const Point2D across_line{-s * line.y, s * line.x};
+  Point2D way = across_line;
   const double d = distance(robot, mover);
   if (d > 0.0) {
     const Point2D away{(robot.x - mover.x) / d, (robot.y - mover.y) / d};
@@ -68,7 +70,13 @@ Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2
       way = {across * tangent.x + kLean * away.x, across * tangent.y + kLean * away.y};
     }
   }
-  return {robot.x + step_aside * way.x, robot.y + step_aside * way.y};
+  // From the other side of the line, the step crosses it first: as far as ends step_aside m off it (twice that
+  // at most), or the mover walks on into the robot still in its way.
+  const double offset = across_line.x * (robot.x - mover.x) + across_line.y * (robot.y - mover.y);
+  const double gain = across_line.x * way.x + across_line.y * way.y;
+  double length = step_aside;
+  if (gain > 1e-9) length = std::clamp((step_aside - offset) / gain, step_aside, 2.0 * step_aside);
+  return {robot.x + length * way.x, robot.y + length * way.y};
 }
 
 int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line, double on_line) {
@@ -236,7 +244,7 @@ bool BlockageHandler::canStepAside(const Situation& s) const {
 Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s) const {
   // Off the mover's way, to the side of it the robot is on when that is free (else the free one); backwards
   // when that needs less turning.
-  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line);
+  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line, 0.0);
   const int side = on > 0 ? (s.left_free ? 1 : -1) : on < 0 ? (s.right_free ? -1 : 1) : (s.left_free ? 1 : -1);
   const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, params_.step_aside);
   double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
