@@ -37,6 +37,28 @@ Situation moverCloseAhead() {
   return s;
 }
 
+// A mover against the robot (its marks centred on `at`) that walked along `walked` (none: not seen walking); both
+// sides free, the robot facing `heading`.
+Situation moverAgainstTheRobot(const Point2D& at, const std::optional<Point2D>& walked, double heading) {
+  Situation s = blocked(true);
+  s.mover_near_robot = true;
+  s.mover_at = at;
+  s.mover_line = stepAsideLine(s.robot, s.mover_at, walked);
+  s.heading = heading;
+  s.left_free = s.right_free = true;
+  return s;
+}
+
+// What a fresh handler does when, after waiting blocked_wait for the mover, no plan starts from the robot's place.
+BlockageAction afterWaitingInVain(const Situation& s) {
+  BlockageHandler h;
+  h.update(0.0, s);
+  EXPECT_TRUE(h.update(5.0, s).replan);
+  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
+  EXPECT_TRUE(a.manoeuvre) << a.reason;
+  return a;
+}
+
 // Drives the recovery after a failed replan through its manoeuvre and settling up to the next replan.
 BlockageAction throughRecovery(BlockageHandler& h, double& t, const BlockageAction& start) {
   EXPECT_TRUE(start.stop && start.clear_obstacles && start.manoeuvre) << start.reason;
@@ -143,19 +165,10 @@ TEST(BlockageHandler, TurnsOnTheSpotWhenTheWayBackIsBlockedAndStuckRecoversToo) 
 TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
   // A mover against the robot's left (+y), not seen walking: waiting would never end (it stands while the robot
   // is in its way). Its line runs through the robot.
-  BlockageHandler h;
-  Situation s = blocked(true);
-  s.mover_near_robot = true;
-  s.mover_at = {0.0, 0.35};
-  s.mover_line = stepAsideLine(s.robot, s.mover_at, std::nullopt);
+  Situation s = moverAgainstTheRobot({0.0, 0.35}, std::nullopt, 0.0);
   EXPECT_NEAR(s.mover_line.y, -1.0, 1e-12);
-  s.heading = 0.0;
   s.left_free = false;
-  s.right_free = true;
-  h.update(0.0, s);
-  ASSERT_TRUE(h.update(5.0, s).replan);
-  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
-  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  const BlockageAction a = afterWaitingInVain(s);
   EXPECT_NE(a.reason.find("stepping aside"), std::string::npos) << a.reason;
   // Away from the mover is -y; its free side (right of that line) is -x, behind the robot, leaning away from the
   // mover by about 20 degrees, to 0.4 m off the line: a short turn, then backwards.
@@ -171,18 +184,9 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
 TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
   // A mover that walked -x into the robot and touches it a little ahead of abeam on the right: the step goes
   // across its way (+-y), to the side of it the robot stands on (+y, the robot's left), leaning away from it.
-  BlockageHandler h;
-  Situation s = blocked(true);
-  s.mover_near_robot = true;
-  s.mover_at = {0.25, -0.08};
-  s.mover_line = stepAsideLine(s.robot, s.mover_at, Point2D{-1.0, 0.0});
+  Situation s = moverAgainstTheRobot({0.25, -0.08}, Point2D{-1.0, 0.0}, M_PI / 2);
   EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line), -1);  // right of a way walked -x, at y = -0.08
-  s.heading = M_PI / 2;
-  s.left_free = s.right_free = true;
-  h.update(0.0, s);
-  ASSERT_TRUE(h.update(5.0, s).replan);
-  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
-  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  const BlockageAction a = afterWaitingInVain(s);
   // The robot is right of the way (cross < 0): the step goes to its right side, +y; straight across would go
   // a little towards the mover, so it leans away: a fifth of it or more.
   const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
@@ -196,11 +200,7 @@ TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
   EXPECT_GT(a.motion.then.v, 0.0);
   // Its right side taken: the other one.
   s.right_free = false;
-  BlockageHandler g;
-  g.update(0.0, s);
-  ASSERT_TRUE(g.update(5.0, s).replan);
-  const BlockageAction b = g.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
-  ASSERT_TRUE(b.manoeuvre) << b.reason;
+  const BlockageAction b = afterWaitingInVain(s);
   EXPECT_LT(b.motion.then.v, 0.0);  // -y: backwards, facing +y
   const Point2D other = stepAsideTarget(s.robot, s.mover_at, s.mover_line, 1, 0.4);
   EXPECT_LT(other.x, -0.2);  // away from the mover, not into it
@@ -213,18 +213,9 @@ TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
 TEST(BlockageHandler, StepsAsideToTheSideOfItsWayTheRobotStandsOnHoweverClose) {
   // A mover that walked -x into the robot, its marks' centre 3 cm to the robot's right (the robot a little right
   // of its way, +y): crossing in front of it would take the robot along its way, and it walks on into it.
-  BlockageHandler h;
-  Situation s = blocked(true);
-  s.mover_near_robot = true;
-  s.mover_at = {0.3, -0.03};
-  s.mover_line = stepAsideLine(s.robot, s.mover_at, Point2D{-1.0, 0.0});
+  const Situation s = moverAgainstTheRobot({0.3, -0.03}, Point2D{-1.0, 0.0}, M_PI / 2);
   EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line, 0.0), -1);
-  s.heading = M_PI / 2;
-  s.left_free = s.right_free = true;
-  h.update(0.0, s);
-  ASSERT_TRUE(h.update(5.0, s).replan);
-  const BlockageAction a = h.planResult(5.0, false, "START_OCCUPIED: robot footprint in collision", s, true);
-  ASSERT_TRUE(a.manoeuvre) << a.reason;
+  const BlockageAction a = afterWaitingInVain(s);
   EXPECT_GT(a.motion.then.v, 0.0);  // +y, facing it
   EXPECT_LT(a.motion.duration * std::abs(a.motion.twist.omega), 0.4);
 }
