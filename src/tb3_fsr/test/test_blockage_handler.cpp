@@ -214,7 +214,7 @@ TEST(BlockageHandler, StepsAsideToTheSideOfItsWayTheRobotStandsOnHoweverClose) {
   // A mover that walked -x into the robot, its marks' centre 3 cm to the robot's right (the robot a little right
   // of its way, +y): crossing in front of it would take the robot along its way, and it walks on into it.
   const Situation s = moverAgainstTheRobot({0.3, -0.03}, Point2D{-1.0, 0.0}, M_PI / 2);
-  EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line, 0.0), -1);
+  EXPECT_EQ(sideOfLine(s.robot, s.mover_at, s.mover_line), -1);
   const BlockageAction a = afterWaitingInVain(s);
   EXPECT_GT(a.motion.then.v, 0.0);  // +y, facing it
   EXPECT_LT(a.motion.duration * std::abs(a.motion.twist.omega), 0.4);

@@ -61,9 +61,9 @@ Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::opt
 // that the footprint there is free.
 Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside);
 
-// The side of the mover's line (through `mover` along `line`) the robot stands on: +1 left, -1 right, 0 within
-// `on_line` m of it.
-int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line, double on_line = 0.05);
+// The side of the mover's line (through `mover` along `line`) the robot stands on: +1 left, -1 right, 0 on it.
+// However close: a robot near a mover's way that crosses in front of it is followed.
+int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line);
 
 // A motion on the spot (while the controller is stopped): drive `twist` for `duration` s, then `then` for
 // `then_duration` s.

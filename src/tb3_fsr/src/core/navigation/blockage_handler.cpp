@@ -79,9 +79,9 @@ Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2
   return {robot.x + length * way.x, robot.y + length * way.y};
 }
 
-int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line, double on_line) {
+int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line) {
   const double cross = line.x * (robot.y - mover.y) - line.y * (robot.x - mover.x);
-  return cross > on_line ? 1 : cross < -on_line ? -1 : 0;
+  return cross > 0.0 ? 1 : cross < 0.0 ? -1 : 0;
 }
 
 BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params) {
@@ -244,7 +244,7 @@ bool BlockageHandler::canStepAside(const Situation& s) const {
 Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s) const {
   // Off the mover's way, to the side of it the robot is on when that is free (else the free one); backwards
   // when that needs less turning.
-  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line, 0.0);
+  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line);
   const int side = on > 0 ? (s.left_free ? 1 : -1) : on < 0 ? (s.right_free ? -1 : 1) : (s.left_free ? 1 : -1);
   const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, params_.step_aside);
   double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
