@@ -14,7 +14,9 @@
 namespace tb3_fsr {
 
 struct WaypointParams {
-  PostureGains gains;               // legs between vertices
+  // Legs between vertices. k1 = 2 (the final approach's is 1): v = k1 rho cos(gamma) brakes into each vertex
+  // along an exponential tail of time constant 1 / k1 (config/posture_regulation.yaml).
+  PostureGains gains{2.0, 3.0, 2.0};
   double switch_tolerance = 0.02;   // m, rho at which a vertex counts as reached
   bool turn_first = true;           // turn on the spot towards each vertex before regulating to it
 };
