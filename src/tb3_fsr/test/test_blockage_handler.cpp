@@ -37,6 +37,18 @@ Situation moverCloseAhead() {
   return s;
 }
 
+// A mover close ahead that walks -x down its way at y = 0.1 into the robot, 1.8 m off, there in `arrival` s; both
+// sides of its way free.
+Situation moverOncoming(double arrival) {
+  Situation s = moverCloseAhead();
+  s.mover_oncoming = true;
+  s.oncoming_at = {1.8, 0.1};
+  s.oncoming_line = {-1.0, 0.0};
+  s.oncoming_arrival = arrival;
+  s.oncoming_left_free = s.oncoming_right_free = true;
+  return s;
+}
+
 // A mover against the robot (its marks centred on `at`) that walked along `walked` (none: not seen walking); both
 // sides free, the robot facing `heading`.
 Situation moverAgainstTheRobot(const Point2D& at, const std::optional<Point2D>& walked, double heading) {
@@ -236,6 +248,17 @@ TEST(BlockageHandler, AMoverThatStandsAgainstTheWaitingRobotIsSteppedAsideFrom) 
   s.mover_near_robot = true;
   EXPECT_FALSE(h.update(2.0, s).manoeuvre);
   EXPECT_FALSE(h.update(2.9, s).manoeuvre);
+  // Nor does a contact of an earlier wait count: after the way cleared and the robot drove on, a new wait with a
+  // mover against the robot takes contact_wait again.
+  BlockageHandler again;
+  ASSERT_TRUE(again.update(0.0, s).stop);
+  EXPECT_FALSE(again.update(0.1, s).manoeuvre);
+  ASSERT_TRUE(again.update(0.5, clear()).replan);
+  ASSERT_TRUE(again.planResult(0.5, true, "", clear()).reason.empty());
+  ASSERT_TRUE(again.update(20.0, s).stop);
+  EXPECT_FALSE(again.update(20.1, s).manoeuvre);
+  EXPECT_FALSE(again.update(20.9, s).manoeuvre);
+  EXPECT_TRUE(again.update(21.2, s).manoeuvre);
   const BlockageAction a = h.update(3.0, s);
   ASSERT_TRUE(a.manoeuvre) << a.reason;
   EXPECT_TRUE(a.stop && a.clear_obstacles);
@@ -262,15 +285,10 @@ TEST(BlockageHandler, AWaitingRobotInAMoversWayStepsOutOfItWhenItHasTheTime) {
   // Waiting for a mover close ahead that walks -x down its way at y = 0.1 into the robot (facing +x): the robot,
   // on the left of that way (-y), steps farther to its left, backwards and round, before the mover comes.
   BlockageHandler h;
-  Situation s = moverCloseAhead();
-  ASSERT_TRUE(h.update(0.0, s).stop);
-  s.mover_oncoming = true;
-  s.oncoming_at = {1.8, 0.1};
-  s.oncoming_line = {-1.0, 0.0};
-  s.oncoming_left_free = s.oncoming_right_free = true;
-  s.oncoming_arrival = 2.0;  // too soon: the step takes longer, the mover would catch the robot moving
-  EXPECT_FALSE(h.update(0.1, s).manoeuvre);
-  s.oncoming_arrival = 4.0;
+  ASSERT_TRUE(h.update(0.0, moverCloseAhead()).stop);
+  // Too soon: the step takes longer, the mover would catch the robot moving.
+  EXPECT_FALSE(h.update(0.1, moverOncoming(2.0)).manoeuvre);
+  Situation s = moverOncoming(4.0);
   const BlockageAction a = h.update(0.2, s);
   ASSERT_TRUE(a.manoeuvre);
   EXPECT_TRUE(a.stop && a.clear_obstacles);

@@ -135,6 +135,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         phase_ = Phase::kWaiting;
         since_ = time;
         waits_ = 0;
+        contact_since_ = -1.0;  // a contact of an earlier wait is no time against this one
         BlockageAction a;
         a.stop = true;
         a.reason = std::string("waiting for a moving obstacle ") + where + at(blocked_at_);
