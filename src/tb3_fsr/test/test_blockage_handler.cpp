@@ -309,8 +309,17 @@ TEST(BlockageHandler, AWaitingRobotInAMoversWayStepsOutOfItWhenItHasTheTime) {
             0.13);
   EXPECT_LT(a.motion.then.v, 0.0);
   EXPECT_EQ(h.recoveries(), 1);
+  // Out of its way, the robot waits for it to pass (a plan now would go round its marks), then plans from there.
   h.manoeuvreDone(3.7);
-  EXPECT_TRUE(h.update(4.4, s).replan);
+  const BlockageAction out = h.update(4.4, s);
+  EXPECT_FALSE(out.replan);
+  EXPECT_NE(out.reason.find("out of the way of the moving obstacle at (1.80, 0.10): waiting for it to pass"),
+            std::string::npos)
+      << out.reason;
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kWaiting);
+  Situation passing = moverCloseAhead();
+  EXPECT_FALSE(h.update(5.0, passing).replan);
+  EXPECT_TRUE(h.update(6.0, clear()).replan);
   // Only its free side: the other one. Neither free, or no more steps before progress: the robot waits.
   auto first = [](Situation w) {
     BlockageHandler g;
@@ -336,9 +345,8 @@ TEST(BlockageHandler, AWaitingRobotInAMoversWayStepsOutOfItWhenItHasTheTime) {
     const BlockageAction step = g.update(t, s);
     ASSERT_TRUE(step.manoeuvre) << k;
     g.manoeuvreDone(t += 3.0);
-    ASSERT_TRUE(g.update(t += 0.7, s).replan);
-    g.planResult(t, true, "", s);
-    ASSERT_TRUE(g.update(t += 0.1, moverCloseAhead()).stop);
+    g.update(t += 0.7, moverCloseAhead());
+    ASSERT_EQ(g.phase(), BlockageHandler::Phase::kWaiting) << k;
     t += 0.1;
   }
   EXPECT_FALSE(g.update(t, s).manoeuvre);

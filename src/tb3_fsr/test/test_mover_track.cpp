@@ -31,8 +31,10 @@ TEST(MoverTrack, TheWayAMoverWalksIsKeptWhileItStandsAgainstTheRobot) {
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
   EXPECT_NEAR(std::hypot(track.walking(t)->x, track.walking(t)->y), 1.0, 1e-9);
+  EXPECT_FALSE(track.standing(t - 0.2));
   const double stopped = t;
   for (; t < stopped + 5.0; t += 0.2) track.update(t, marksOf({0.36, -0.1}), robot);
+  EXPECT_TRUE(track.standing(t - 0.2));
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
   // Forgotten after `memory`.

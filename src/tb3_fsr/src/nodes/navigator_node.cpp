@@ -299,10 +299,11 @@ class NavigatorNode {
     // Backing off: the footprint where it would end must meet no obstacle cell of the costmap.
     const double back = blockage_.params().back_off_distance;
     s.can_back_off = footprintFree({robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)});
-    // A mover right next to the robot (it ran into it), or one walking into it from afar: the sides off its line.
+    // A mover standing right next to the robot (it ran into it; not one walking past), or one walking into it
+    // from afar: the sides off its line.
     s.heading = robot.theta;
     const double step = blockage_.params().step_aside;
-    if (marks.next_to_robot) {
+    if (marks.next_to_robot && mover_track_.standing(now)) {
       s.mover_near_robot = true;
       s.mover_at = marks.next_to_at;
       s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(now));

@@ -9,7 +9,8 @@
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times)
 //      │                                  ├──a mover walking down its way into the waiting robot, with time
-//      │                                  │    to step out of it before it arrives──> step aside, replan
+//      │                                  │    to step out of it before it arrives──> step out of its way,
+//      │                                  │    wait there
 //      │                                  └──a mover against the robot for contact_wait (it waits for the
 //      │                                       robot)──> step aside from it, replan (no recovery used up)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
@@ -157,8 +158,9 @@ class BlockageHandler {
  private:
   BlockageAction recover(double time, const std::string& why, const Situation& s);
   // A yield, not a failure: out of a mover's way (the recoveries left are kept; mover_waits of them before
-  // progress at most).
-  BlockageAction stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover, const std::string& why);
+  // progress at most); then a replan, or with wait_after a wait for it to pass.
+  BlockageAction stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover, const std::string& why,
+                           bool wait_after = false);
   bool canStepAside(const Situation& s) const;
   // To `target` (of the side), on the side of the line through `mover` along `line` the robot stands on when
   // that is free.
@@ -184,6 +186,7 @@ class BlockageHandler {
   int failed_recoveries_ = 0;     // since the last progress
   int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
   std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
+  bool wait_after_manoeuvre_ = false;  // after it, wait (out of a mover's way) rather than replan
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
   Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)
 };

@@ -50,6 +50,10 @@ class MoverTrack {
   // the robot moving on as it moves within `horizon` s (both straight on, over the window); none otherwise.
   std::optional<Point2D> approaching(double time) const;
 
+  // The tracked mover stands (slower than min_speed over the window, or not seen long enough to tell): one
+  // next to the robot that walks on past it is no mover standing against it.
+  bool standing(double time) const;
+
   // The tracked mover when it walks towards the robot (ahead of it along its walk) with the robot within
   // half_width of its line, as the robot stands; none otherwise.
   std::optional<OncomingMover> oncoming(double time, double half_width) const;

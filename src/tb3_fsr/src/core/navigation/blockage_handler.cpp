@@ -167,7 +167,8 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         if (const std::optional<Manoeuvre> step = stepOutOfTheWay(s))
           return stepAside(s, *step, s.oncoming_at,
                            "a moving obstacle at " + at(s.oncoming_at) + " walks into the waiting robot in " +
-                               seconds(s.oncoming_arrival) + ": stepping out of its way");
+                               seconds(s.oncoming_arrival) + ": stepping out of its way",
+                           true);
       } else if (contact_since_ < 0.0) {
         contact_since_ = time;
       } else if (time - contact_since_ >= params_.contact_wait && contact_steps_ < params_.mover_waits &&
@@ -187,8 +188,17 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       }
       return {};
     case Phase::kSettling:
-      if (time - since_ >= params_.settle_time) return replan(after_manoeuvre_);
-      return {};
+      if (time - since_ < params_.settle_time) return {};
+      if (wait_after_manoeuvre_) {
+        // Out of the mover's way: let it pass, then plan from here (a plan now would go round its marks).
+        phase_ = Phase::kWaiting;
+        since_ = time;
+        contact_since_ = -1.0;
+        BlockageAction a;
+        a.reason = "out of the way of the moving obstacle at " + at(blocked_at_) + ": waiting for it to pass";
+        return a;
+      }
+      return replan(after_manoeuvre_);
     case Phase::kReplanning:
     case Phase::kManoeuvring:
     case Phase::kAborted:
@@ -253,6 +263,7 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   const std::string count =
       "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries);
   after_manoeuvre_ = count + ": replanning";
+  wait_after_manoeuvre_ = false;
   a.reason = count + " (" + why + "): clearing the obstacle layer, " + how;
   return a;
 }
@@ -289,7 +300,7 @@ std::optional<Manoeuvre> BlockageHandler::stepOutOfTheWay(const Situation& s) co
 }
 
 BlockageAction BlockageHandler::stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover,
-                                          const std::string& why) {
+                                          const std::string& why, bool wait_after) {
   ++contact_steps_;
   ++recoveries_;
   if (progress_mark_ < 0.0) progress_mark_ = s.remaining;
@@ -299,6 +310,7 @@ BlockageAction BlockageHandler::stepAside(const Situation& s, const Manoeuvre& m
   a.motion = motion;
   phase_ = Phase::kManoeuvring;
   after_manoeuvre_ = "after stepping aside: replanning";
+  wait_after_manoeuvre_ = wait_after;
   a.reason = why + " (" + std::to_string(contact_steps_) + " of " + std::to_string(params_.mover_waits) + ")";
   return a;
 }

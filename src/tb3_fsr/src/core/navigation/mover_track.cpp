@@ -74,6 +74,12 @@ std::optional<Point2D> MoverTrack::approaching(double time) const {
   return at;
 }
 
+bool MoverTrack::standing(double time) const {
+  if (history_.empty() || time - history_.back().first > params_.fresh) return true;
+  const std::optional<Point2D> v = velocityOf(history_, params_.window);
+  return !v || std::hypot(v->x, v->y) < params_.min_speed;
+}
+
 std::optional<OncomingMover> MoverTrack::oncoming(double time, double half_width) const {
   if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
   const std::optional<Point2D> v = velocityOf(history_, params_.window);
