@@ -350,6 +350,16 @@ TEST(BlockageHandler, AWaitingRobotInAMoversWayStepsOutOfItWhenItHasTheTime) {
     t += 0.1;
   }
   EXPECT_FALSE(g.update(t, s).manoeuvre);
+  // They leave the steps from a mover against the robot untouched.
+  Situation against = moverCloseAhead();
+  against.mover_near_robot = true;
+  against.mover_at = {0.3, 0.1};
+  against.mover_line = {-1.0, 0.0};
+  against.left_free = against.right_free = true;
+  g.update(t += 0.1, against);
+  const BlockageAction contact = g.update(t += 1.1, against);
+  ASSERT_TRUE(contact.manoeuvre);
+  EXPECT_NE(contact.reason.find("stepping aside (1 of 3)"), std::string::npos) << contact.reason;
 }
 
 TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {

@@ -185,6 +185,7 @@ class BlockageHandler {
   int recoveries_ = 0;            // in all, for the goal
   int failed_recoveries_ = 0;     // since the last progress
   int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
+  int way_steps_ = 0;             // steps out of the way of an oncoming mover, since the last progress
   std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
   bool wait_after_manoeuvre_ = false;  // after it, wait (out of a mover's way) rather than replan
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting

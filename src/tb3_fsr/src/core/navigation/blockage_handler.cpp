@@ -101,7 +101,7 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
-  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = 0;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = way_steps_ = 0;
   last_replan_ = -1e9;
   contact_since_ = -1.0;
   yield_below_ = std::numeric_limits<double>::infinity();
@@ -122,7 +122,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
   switch (phase_) {
     case Phase::kDriving: {
       if (progress_mark_ >= 0.0 && progress_mark_ - s.remaining >= params_.progress_reset) {
-        failed_recoveries_ = contact_steps_ = 0;
+        failed_recoveries_ = contact_steps_ = way_steps_ = 0;
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
@@ -291,7 +291,7 @@ Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s, StepTarget to, co
 
 std::optional<Manoeuvre> BlockageHandler::stepOutOfTheWay(const Situation& s) const {
   if (!s.mover_oncoming || !(s.oncoming_left_free || s.oncoming_right_free) || params_.step_aside <= 0.0 ||
-      contact_steps_ >= params_.mover_waits)
+      way_steps_ >= params_.mover_waits)
     return std::nullopt;
   const Manoeuvre m = stepAsideMotion(s, stepOutOfTheWayTarget, s.oncoming_at, s.oncoming_line, s.oncoming_left_free,
                                       s.oncoming_right_free);
@@ -301,7 +301,10 @@ std::optional<Manoeuvre> BlockageHandler::stepOutOfTheWay(const Situation& s) co
 
 BlockageAction BlockageHandler::stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover,
                                           const std::string& why, bool wait_after) {
-  ++contact_steps_;
+  // Steps out of an oncoming mover's way and steps from one against the robot count apart: the first must not
+  // use up the second (a mover against a robot that may not step aside waits for it for ever).
+  int& steps = wait_after ? way_steps_ : contact_steps_;
+  ++steps;
   ++recoveries_;
   if (progress_mark_ < 0.0) progress_mark_ = s.remaining;
   blocked_at_ = mover;
@@ -311,7 +314,7 @@ BlockageAction BlockageHandler::stepAside(const Situation& s, const Manoeuvre& m
   phase_ = Phase::kManoeuvring;
   after_manoeuvre_ = "after stepping aside: replanning";
   wait_after_manoeuvre_ = wait_after;
-  a.reason = why + " (" + std::to_string(contact_steps_) + " of " + std::to_string(params_.mover_waits) + ")";
+  a.reason = why + " (" + std::to_string(steps) + " of " + std::to_string(params_.mover_waits) + ")";
   return a;
 }
 
