@@ -20,8 +20,6 @@ obstacles:
   yield_distance: 1.0          # m: a moving mark this close in front and within mover_radius of the path: wait
   approach_horizon: 1.0        # s: a mover that, walking on, comes within approach_reach of the robot moving on
   approach_reach: 0.25         # m   (its marks' centre to the robot's) within this is waited for, from any side
-  track_radius: 3.0            # m: the mover nearest the robot is tracked this far (the obstacle range): a waiting
-                               # robot in its way (step_aside either side of its line) steps out of it in time
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
   mover_waits: 3               # waits again when there is no way round it yet, then a recovery
   contact_wait: 1.0            # s a mover stands against the waiting robot before it steps aside (it waits too)

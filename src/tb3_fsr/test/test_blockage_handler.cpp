@@ -37,18 +37,6 @@ Situation moverCloseAhead() {
   return s;
 }
 
-// A mover close ahead that walks -x down its way at y = 0.1 into the robot, 1.8 m off, there in `arrival` s; both
-// sides of its way free.
-Situation moverOncoming(double arrival) {
-  Situation s = moverCloseAhead();
-  s.mover_oncoming = true;
-  s.oncoming_at = {1.8, 0.1};
-  s.oncoming_line = {-1.0, 0.0};
-  s.oncoming_arrival = arrival;
-  s.oncoming_left_free = s.oncoming_right_free = true;
-  return s;
-}
-
 // A mover against the robot (its marks centred on `at`) that walked along `walked` (none: not seen walking); both
 // sides free, the robot facing `heading`.
 Situation moverAgainstTheRobot(const Point2D& at, const std::optional<Point2D>& walked, double heading) {
@@ -184,7 +172,7 @@ TEST(BlockageHandler, StepsAsideFromAMoverThatRanIntoTheRobot) {
   EXPECT_NE(a.reason.find("stepping aside"), std::string::npos) << a.reason;
   // Away from the mover is -y; its free side (right of that line) is -x, behind the robot, leaning away from the
   // mover by about 20 degrees, to 0.4 m off the line: a short turn, then backwards.
-  const Point2D target = stepAsideFromContactTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
   const double step = 0.4 / std::sqrt(1.0 - 0.35 * 0.35);
   EXPECT_NEAR(distance(target, s.robot), step, 1e-12);
   EXPECT_NEAR(target.x, -0.4, 1e-12);
@@ -201,7 +189,7 @@ TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
   const BlockageAction a = afterWaitingInVain(s);
   // The robot is right of the way (cross < 0): the step goes to its right side, +y; straight across would go
   // a little towards the mover, so it leans away: a fifth of it or more.
-  const Point2D target = stepAsideFromContactTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, -1, 0.4);
   EXPECT_NEAR(distance(target, s.robot), 0.4, 1e-12);
   EXPECT_GT(target.y, 0.35);
   const double d = distance(s.robot, s.mover_at);
@@ -214,7 +202,7 @@ TEST(BlockageHandler, StepsAsideAcrossTheWayAMoverWalked) {
   s.right_free = false;
   const BlockageAction b = afterWaitingInVain(s);
   EXPECT_LT(b.motion.then.v, 0.0);  // -y: backwards, facing +y
-  const Point2D other = stepAsideFromContactTarget(s.robot, s.mover_at, s.mover_line, 1, 0.4);
+  const Point2D other = stepAsideTarget(s.robot, s.mover_at, s.mover_line, 1, 0.4);
   EXPECT_LT(other.x, -0.2);  // away from the mover, not into it
   // Across its way first (at y = -0.08), then on to 0.4 m off it: a longer step than on the robot's own side.
   EXPECT_NEAR(other.y, -0.48, 1e-9);
@@ -279,87 +267,6 @@ TEST(BlockageHandler, AMoverThatStandsAgainstTheWaitingRobotIsSteppedAsideFrom) 
     r = h.planResult(t, false, "NO_PATH: no way", clear());
   }
   EXPECT_TRUE(r.abort) << r.reason;
-}
-
-TEST(BlockageHandler, AWaitingRobotInAMoversWayStepsOutOfItWhenItHasTheTime) {
-  // Waiting for a mover close ahead that walks -x down its way at y = 0.1 into the robot (facing +x): the robot,
-  // on the left of that way (-y), steps farther to its left, backwards and round, before the mover comes.
-  BlockageHandler h;
-  ASSERT_TRUE(h.update(0.0, moverCloseAhead()).stop);
-  // Too soon: the step takes longer, the mover would catch the robot moving.
-  EXPECT_FALSE(h.update(0.1, moverOncoming(2.0)).manoeuvre);
-  Situation s = moverOncoming(4.0);
-  const BlockageAction a = h.update(0.2, s);
-  ASSERT_TRUE(a.manoeuvre);
-  EXPECT_TRUE(a.stop && a.clear_obstacles);
-  EXPECT_NE(a.reason.find("a moving obstacle at (1.80, 0.10) walks into the waiting robot in 4.0 s: stepping out "
-                          "of its way (1 of 3)"),
-            std::string::npos)
-      << a.reason;
-  EXPECT_LE(a.motion.duration + a.motion.then_duration, 4.0);
-  // Leaning away from the mover (+x), the step ends behind the robot, just beyond 0.4 m off the way: 0.35 m.
-  const Point2D target = stepOutOfTheWayTarget(s.robot, s.oncoming_at, s.oncoming_line, 1, 0.4);
-  EXPECT_NEAR(target.y, 0.1 - 0.4 - kWayMargin, 1e-9);
-  EXPECT_LT(target.x, 0.0);
-  EXPECT_LT(distance(target, s.robot), 0.4);
-  EXPECT_NEAR(-a.motion.then.v * a.motion.then_duration, distance(target, s.robot), 1e-9);
-  // Nearer the edge of its way, a shorter step: 0.34 m off it, some 10 cm.
-  EXPECT_LT(distance(stepOutOfTheWayTarget({0.0, 0.1 - 0.34}, s.oncoming_at, s.oncoming_line, 1, 0.4),
-                     Point2D{0.0, 0.1 - 0.34}),
-            0.13);
-  EXPECT_LT(a.motion.then.v, 0.0);
-  EXPECT_EQ(h.recoveries(), 1);
-  // Out of its way, the robot waits for it to pass (a plan now would go round its marks), then plans from there.
-  h.manoeuvreDone(3.7);
-  const BlockageAction out = h.update(4.4, s);
-  EXPECT_FALSE(out.replan);
-  EXPECT_NE(out.reason.find("out of the way of the moving obstacle at (1.80, 0.10): waiting for it to pass"),
-            std::string::npos)
-      << out.reason;
-  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kWaiting);
-  Situation passing = moverCloseAhead();
-  EXPECT_FALSE(h.update(5.0, passing).replan);
-  EXPECT_TRUE(h.update(6.0, clear()).replan);
-  // Only its free side: the other one. Neither free, or no more steps before progress: the robot waits.
-  auto first = [](Situation w) {
-    BlockageHandler g;
-    g.update(0.0, moverCloseAhead());
-    return g.update(0.1, w);
-  };
-  s.oncoming_left_free = false;
-  s.oncoming_arrival = 6.0;
-  const BlockageAction right = first(s);
-  ASSERT_TRUE(right.manoeuvre);
-  // +y: across the way first, then on beyond 0.4 m off it, a longer step.
-  const Point2D across = stepOutOfTheWayTarget(s.robot, s.oncoming_at, s.oncoming_line, -1, 0.4);
-  EXPECT_NEAR(across.y, 0.1 + 0.4 + kWayMargin, 1e-9);
-  EXPECT_NEAR(std::abs(right.motion.then.v) * right.motion.then_duration, distance(s.robot, across), 1e-9);
-  EXPECT_GT(distance(s.robot, across), 0.5);
-  s.oncoming_right_free = false;
-  EXPECT_FALSE(first(s).manoeuvre);
-  s.oncoming_left_free = s.oncoming_right_free = true;
-  BlockageHandler g;
-  g.update(0.0, moverCloseAhead());
-  double t = 0.1;
-  for (int k = 1; k <= 3; ++k) {
-    const BlockageAction step = g.update(t, s);
-    ASSERT_TRUE(step.manoeuvre) << k;
-    g.manoeuvreDone(t += 3.0);
-    g.update(t += 0.7, moverCloseAhead());
-    ASSERT_EQ(g.phase(), BlockageHandler::Phase::kWaiting) << k;
-    t += 0.1;
-  }
-  EXPECT_FALSE(g.update(t, s).manoeuvre);
-  // They leave the steps from a mover against the robot untouched.
-  Situation against = moverCloseAhead();
-  against.mover_near_robot = true;
-  against.mover_at = {0.3, 0.1};
-  against.mover_line = {-1.0, 0.0};
-  against.left_free = against.right_free = true;
-  g.update(t += 0.1, against);
-  const BlockageAction contact = g.update(t += 1.1, against);
-  ASSERT_TRUE(contact.manoeuvre);
-  EXPECT_NE(contact.reason.find("stepping aside (1 of 3)"), std::string::npos) << contact.reason;
 }
 
 TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {

@@ -31,10 +31,8 @@ TEST(MoverTrack, TheWayAMoverWalksIsKeptWhileItStandsAgainstTheRobot) {
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
   EXPECT_NEAR(std::hypot(track.walking(t)->x, track.walking(t)->y), 1.0, 1e-9);
-  EXPECT_FALSE(track.standing(t - 0.2));
   const double stopped = t;
   for (; t < stopped + 5.0; t += 0.2) track.update(t, marksOf({0.36, -0.1}), robot);
-  EXPECT_TRUE(track.standing(t - 0.2));
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
   // Forgotten after `memory`.
@@ -109,29 +107,6 @@ TEST(MoverTrack, TheRobotsOwnMotionDecidesWhetherTheyMeet) {
   EXPECT_FALSE(approaching({1.5, 0.6}, {-0.5, 0.0}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.5, 0.0}, {0.5, 0.0}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.5, 0.0}, {0.0, 0.0}, {0.0, 0.0}));
-}
-
-TEST(MoverTrack, AMoverWalkingDownItsWayIntoTheStandingRobotIsOncoming) {
-  // Walking -x at 0.5 m/s from 3 m away, 5 scans a second; the robot stands at the origin, `offset` off its line.
-  MoverTrackParams p;
-  p.radius = 3.0;
-  auto oncoming = [&](double offset, double vx) {
-    MoverTrack track(p);
-    double x = 2.8, t = 0.0;
-    for (int k = 0; k < 5; ++k, x += 0.2 * vx, t += 0.2) track.update(t, marksOf({x, offset}), {0.0, 0.0});
-    return track.oncoming(t - 0.2, 0.4);
-  };
-  const std::optional<OncomingMover> head_on = oncoming(0.1, -0.5);
-  ASSERT_TRUE(head_on);
-  EXPECT_NEAR(head_on->direction.x, -1.0, 0.02);
-  // Its marks' centre lies on the side that faces the robot, 2 m off: it comes within reach 0.25 in 3.5 s or so.
-  EXPECT_GT(head_on->at.x, 1.8);
-  EXPECT_NEAR(head_on->arrival, (head_on->at.x - 0.25) / 0.5, 0.1);
-  EXPECT_GT(head_on->arrival, 3.0);
-  EXPECT_TRUE(oncoming(-0.35, -0.5));   // just within half_width of its line, on the other side
-  EXPECT_FALSE(oncoming(0.6, -0.5));    // it walks past
-  EXPECT_FALSE(oncoming(0.1, 0.5));     // it walks away
-  EXPECT_FALSE(oncoming(0.1, 0.0));     // it stands
 }
 
 }  // namespace

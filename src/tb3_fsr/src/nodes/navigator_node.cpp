@@ -119,7 +119,6 @@ class NavigatorNode {
     MoverTrackParams track;
     track.horizon = nonNegativeParam(pnh, "obstacles/approach_horizon", track.horizon);
     track.reach = nonNegativeParam(pnh, "obstacles/approach_reach", track.reach);
-    track.radius = positiveParam(pnh, "obstacles/track_radius", track.radius);
     mover_track_ = MoverTrack(track);
     robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
     movers_.next_to = robot_radius_ + 0.35;
@@ -288,8 +287,7 @@ class NavigatorNode {
     s.mover_near_path = marks.near_path;
     s.mover_close_ahead = marks.close_ahead;
     s.mover_ahead_at = marks.nearest_ahead;
-    const double now = ros::Time::now().toSec();
-    if (const std::optional<Point2D> coming = mover_track_.approaching(now)) {
+    if (const std::optional<Point2D> coming = mover_track_.approaching(ros::Time::now().toSec())) {
       s.mover_approaching = true;
       s.mover_approaching_at = *coming;
     }
@@ -299,26 +297,15 @@ class NavigatorNode {
     // Backing off: the footprint where it would end must meet no obstacle cell of the costmap.
     const double back = blockage_.params().back_off_distance;
     s.can_back_off = footprintFree({robot.x - back * std::cos(robot.theta), robot.y - back * std::sin(robot.theta)});
-    // A mover standing right next to the robot (it ran into it; not one walking past), or one walking into it
-    // from afar: the sides off its line.
+    // A mover right next to the robot (it ran into it): the sides off its line.
     s.heading = robot.theta;
-    const double step = blockage_.params().step_aside;
-    if (marks.next_to_robot && mover_track_.standing(now)) {
+    if (marks.next_to_robot) {
       s.mover_near_robot = true;
       s.mover_at = marks.next_to_at;
-      s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(now));
+      s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(ros::Time::now().toSec()));
       for (int side : {1, -1})
         (side > 0 ? s.left_free : s.right_free) =
-            footprintFree(stepAsideFromContactTarget(s.robot, s.mover_at, s.mover_line, side, step));
-    }
-    if (const std::optional<OncomingMover> on = mover_track_.oncoming(now, step)) {
-      s.mover_oncoming = true;
-      s.oncoming_at = on->at;
-      s.oncoming_line = on->direction;
-      s.oncoming_arrival = on->arrival;
-      for (int side : {1, -1})
-        (side > 0 ? s.oncoming_left_free : s.oncoming_right_free) =
-            footprintFree(stepOutOfTheWayTarget(s.robot, on->at, on->direction, side, step));
+            footprintFree(stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, blockage_.params().step_aside));
     }
     return s;
   }

@@ -8,9 +8,6 @@
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times)
-//      │                                  ├──a mover walking down its way into the waiting robot, with time
-//      │                                  │    to step out of it before it arrives──> step out of its way,
-//      │                                  │    wait there
 //      │                                  └──a mover against the robot for contact_wait (it waits for the
 //      │                                       robot)──> step aside from it, replan (no recovery used up)
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
@@ -57,24 +54,12 @@ std::string validate(const BlockageParams& params);
 // line from its marks next to the robot (centred on `mover`) through the robot.
 Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::optional<Point2D>& walking);
 
-// Where stepping aside takes the robot at `robot`: to `off_line` m left (side +1) or right (-1) of `line`
-// through `mover` (a step of least_step at least, of twice off_line at most: from the other side it crosses the
-// line first), and never towards the mover: at least about 20 degrees away from it (straight across brushes a
-// mover that touches the robot just ahead of abeam; the collision monitor, and the mover, stop that). The node
-// checks that the footprint there is free.
-Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double off_line,
-                        double least_step);
-
-// The step from a mover against the robot: step_aside off its line, and step_aside long at least (its line is
-// a guess from marks next to the robot).
-Point2D stepAsideFromContactTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side,
-                                   double step_aside);
-
-// The step out of the way of a mover walking into the waiting robot from afar: just beyond step_aside off its
-// line (by kWayMargin, the estimate's noise; MoverTrack::oncoming calls within step_aside in its way).
-inline constexpr double kWayMargin = 0.05;  // m
-Point2D stepOutOfTheWayTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side,
-                              double step_aside);
+// Where stepping aside takes the robot at `robot`: to `step_aside` m left (side +1) or right (-1) of `line`
+// through `mover` (a step of step_aside at least, of twice that at most: from the other side it crosses the line
+// first), and never towards the mover: at least about 20 degrees away from it (straight across brushes a mover
+// that touches the robot just ahead of abeam; the collision monitor, and the mover, stop that). The node checks
+// that the footprint there is free.
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside);
 
 // The side of the mover's line (through `mover` along `line`) the robot stands on: +1 left, -1 right, 0 on it.
 // However close: a robot near a mover's way that crosses in front of it is followed.
@@ -131,14 +116,6 @@ class BlockageHandler {
     double heading = 0.0;           // the robot's yaw
     bool left_free = false;         // step_aside to the left (right) of mover_line is free
     bool right_free = false;
-    // A mover walking towards the robot with the robot within step_aside of its way (MoverTrack::oncoming):
-    // where it is, the way it walks, in how many seconds it arrives, and the sides free off that way.
-    bool mover_oncoming = false;
-    Point2D oncoming_at;
-    Point2D oncoming_line;
-    double oncoming_arrival = 0.0;
-    bool oncoming_left_free = false;
-    bool oncoming_right_free = false;
   };
   BlockageAction update(double time, const Situation& s);
   // The result of the replan asked for: `ok` with a plan (the node hands it over), else why not and whether the
@@ -157,18 +134,9 @@ class BlockageHandler {
 
  private:
   BlockageAction recover(double time, const std::string& why, const Situation& s);
-  // A yield, not a failure: out of a mover's way (the recoveries left are kept; mover_waits of them before
-  // progress at most); then a replan, or with wait_after a wait for it to pass.
-  BlockageAction stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover, const std::string& why,
-                           bool wait_after = false);
+  BlockageAction stepAsideFromContact(const Situation& s);
   bool canStepAside(const Situation& s) const;
-  // To `target` (of the side), on the side of the line through `mover` along `line` the robot stands on when
-  // that is free.
-  using StepTarget = Point2D (*)(const Point2D&, const Point2D&, const Point2D&, int, double);
-  Manoeuvre stepAsideMotion(const Situation& s, StepTarget target, const Point2D& mover, const Point2D& line,
-                            bool left_free, bool right_free) const;
-  // The step out of an oncoming mover's way, when it ends before the mover arrives; none otherwise.
-  std::optional<Manoeuvre> stepOutOfTheWay(const Situation& s) const;
+  Manoeuvre stepAsideMotion(const Situation& s) const;
   BlockageAction replan(const std::string& why, bool mover = false);
 
   BlockageParams params_;
@@ -185,9 +153,7 @@ class BlockageHandler {
   int recoveries_ = 0;            // in all, for the goal
   int failed_recoveries_ = 0;     // since the last progress
   int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
-  int way_steps_ = 0;             // steps out of the way of an oncoming mover, since the last progress
   std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
-  bool wait_after_manoeuvre_ = false;  // after it, wait (out of a mover's way) rather than replan
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
   Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)
 };

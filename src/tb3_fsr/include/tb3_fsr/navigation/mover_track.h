@@ -2,8 +2,7 @@
 // periods. A mover (a person, a trolley) walks on along its way and stands where the robot is in it: stepping
 // aside across that way, not across the line from the mover to the robot, lets it pass. And whether it walks
 // into the robot as the robot moves on (from the robot's positions of the same updates): a robot that stops
-// first is at least not the one that runs into it, from whichever side it comes. And whether the robot waits
-// in its way while it comes from afar (oncoming): time to step out of it before it arrives.
+// first is at least not the one that runs into it, from whichever side it comes.
 #pragma once
 
 #include <deque>
@@ -27,13 +26,6 @@ struct MoverTrackParams {
   double fresh = 0.5;      // s: an older sighting of the mover says nothing about it now
 };
 
-// A mover walking towards the robot's place with the robot in its way.
-struct OncomingMover {
-  Point2D at;         // its marks' centre
-  Point2D direction;  // the unit direction it walks in
-  double arrival = 0.0;  // s until it comes within `reach` of the robot, walking on at its speed
-};
-
 class MoverTrack {
  public:
   explicit MoverTrack(const MoverTrackParams& params = {}) : params_(params) {}
@@ -49,14 +41,6 @@ class MoverTrack {
   // Where the tracked mover is (its marks' centre) when, walking on as it walks, it comes within `reach` of
   // the robot moving on as it moves within `horizon` s (both straight on, over the window); none otherwise.
   std::optional<Point2D> approaching(double time) const;
-
-  // The tracked mover stands (slower than min_speed over the window, or not seen long enough to tell): one
-  // next to the robot that walks on past it is no mover standing against it.
-  bool standing(double time) const;
-
-  // The tracked mover when it walks towards the robot (ahead of it along its walk) with the robot within
-  // half_width of its line, as the robot stands; none otherwise.
-  std::optional<OncomingMover> oncoming(double time, double half_width) const;
 
  private:
   MoverTrackParams params_;

@@ -52,8 +52,7 @@ Point2D stepAsideLine(const Point2D& robot, const Point2D& mover, const std::opt
   return {(robot.x - mover.x) / d, (robot.y - mover.y) / d};
 }
 
-Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double off_line,
-                        double least_step) {
+Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side, double step_aside) {
   constexpr double kLean = 0.35;  // the least share of the step that goes away from the mover (about 20 degrees)
   const double s = side > 0 ? 1.0 : -1.0;
   const Point2D across_line{-s * line.y, s * line.x};
@@ -71,23 +70,13 @@ Point2D stepAsideTarget(const Point2D& robot, const Point2D& mover, const Point2
       way = {across * tangent.x + kLean * away.x, across * tangent.y + kLean * away.y};
     }
   }
-  // From the other side of the line, the step crosses it first: as far as ends off_line m off it (twice that
+  // From the other side of the line, the step crosses it first: as far as ends step_aside m off it (twice that
   // at most), or the mover walks on into the robot still in its way.
   const double offset = across_line.x * (robot.x - mover.x) + across_line.y * (robot.y - mover.y);
   const double gain = across_line.x * way.x + across_line.y * way.y;
-  double length = std::max(least_step, off_line);
-  if (gain > 1e-9) length = std::clamp((off_line - offset) / gain, least_step, std::max(least_step, 2.0 * off_line));
+  double length = step_aside;
+  if (gain > 1e-9) length = std::clamp((step_aside - offset) / gain, step_aside, 2.0 * step_aside);
   return {robot.x + length * way.x, robot.y + length * way.y};
-}
-
-Point2D stepAsideFromContactTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side,
-                                   double step_aside) {
-  return stepAsideTarget(robot, mover, line, side, step_aside, step_aside);
-}
-
-Point2D stepOutOfTheWayTarget(const Point2D& robot, const Point2D& mover, const Point2D& line, int side,
-                              double step_aside) {
-  return stepAsideTarget(robot, mover, line, side, step_aside + kWayMargin, 0.0);
 }
 
 int sideOfLine(const Point2D& robot, const Point2D& mover, const Point2D& line) {
@@ -101,7 +90,7 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
-  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = way_steps_ = 0;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = 0;
   last_replan_ = -1e9;
   contact_since_ = -1.0;
   yield_below_ = std::numeric_limits<double>::infinity();
@@ -122,7 +111,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
   switch (phase_) {
     case Phase::kDriving: {
       if (progress_mark_ >= 0.0 && progress_mark_ - s.remaining >= params_.progress_reset) {
-        failed_recoveries_ = contact_steps_ = way_steps_ = 0;
+        failed_recoveries_ = contact_steps_ = 0;
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
@@ -160,24 +149,15 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
     case Phase::kWaiting:
       if (!s.blockage.blocked && !s.mover_near_path && !s.mover_approaching) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
-      // A mover does not walk on while the robot stands in its way: waiting for it never ends. Out of the way
-      // before it comes, when there is time; else once it stands against the robot.
+      // A mover does not walk on while the robot stands in its way: waiting for it never ends.
       if (!s.mover_near_robot) {
         contact_since_ = -1.0;
-        if (const std::optional<Manoeuvre> step = stepOutOfTheWay(s))
-          return stepAside(s, *step, s.oncoming_at,
-                           "a moving obstacle at " + at(s.oncoming_at) + " walks into the waiting robot in " +
-                               seconds(s.oncoming_arrival) + ": stepping out of its way",
-                           true);
       } else if (contact_since_ < 0.0) {
         contact_since_ = time;
       } else if (time - contact_since_ >= params_.contact_wait && contact_steps_ < params_.mover_waits &&
                  canStepAside(s)) {
         contact_since_ = -1.0;
-        const Manoeuvre step =
-            stepAsideMotion(s, stepAsideFromContactTarget, s.mover_at, s.mover_line, s.left_free, s.right_free);
-        return stepAside(s, step, s.mover_at,
-                         "a moving obstacle stands against the robot at " + at(s.mover_at) + ": stepping aside");
+        return stepAsideFromContact(s);
       }
       if (time - since_ >= params_.blocked_wait) {
         // Marks that stay are no mover to yield to (a box's edge taken for one): not again before progress.
@@ -188,17 +168,8 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       }
       return {};
     case Phase::kSettling:
-      if (time - since_ < params_.settle_time) return {};
-      if (wait_after_manoeuvre_) {
-        // Out of the mover's way: let it pass, then plan from here (a plan now would go round its marks).
-        phase_ = Phase::kWaiting;
-        since_ = time;
-        contact_since_ = -1.0;
-        BlockageAction a;
-        a.reason = "out of the way of the moving obstacle at " + at(blocked_at_) + ": waiting for it to pass";
-        return a;
-      }
-      return replan(after_manoeuvre_);
+      if (time - since_ >= params_.settle_time) return replan(after_manoeuvre_);
+      return {};
     case Phase::kReplanning:
     case Phase::kManoeuvring:
     case Phase::kAborted:
@@ -251,7 +222,7 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   const bool back = !canStepAside(s) && s.can_back_off && params_.back_off_distance > 0.0;
   std::string how = "turning on the spot";
   if (canStepAside(s)) {
-    a.motion = stepAsideMotion(s, stepAsideFromContactTarget, s.mover_at, s.mover_line, s.left_free, s.right_free);
+    a.motion = stepAsideMotion(s);
     how = "stepping aside from a mover";
   } else if (back) {
     a.motion = {{-params_.back_off_speed, 0.0}, params_.back_off_distance / params_.back_off_speed, {}, 0.0};
@@ -263,7 +234,6 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   const std::string count =
       "recovery " + std::to_string(failed_recoveries_) + " of " + std::to_string(params_.max_recoveries);
   after_manoeuvre_ = count + ": replanning";
-  wait_after_manoeuvre_ = false;
   a.reason = count + " (" + why + "): clearing the obstacle layer, " + how;
   return a;
 }
@@ -272,13 +242,12 @@ bool BlockageHandler::canStepAside(const Situation& s) const {
   return s.mover_near_robot && (s.left_free || s.right_free) && params_.step_aside > 0.0;
 }
 
-Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s, StepTarget to, const Point2D& mover,
-                                           const Point2D& line, bool left_free, bool right_free) const {
+Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s) const {
   // Off the mover's way, to the side of it the robot is on when that is free (else the free one); backwards
   // when that needs less turning.
-  const int on = sideOfLine(s.robot, mover, line);
-  const int side = on > 0 ? (left_free ? 1 : -1) : on < 0 ? (right_free ? -1 : 1) : (left_free ? 1 : -1);
-  const Point2D target = to(s.robot, mover, line, side, params_.step_aside);
+  const int on = sideOfLine(s.robot, s.mover_at, s.mover_line);
+  const int side = on > 0 ? (s.left_free ? 1 : -1) : on < 0 ? (s.right_free ? -1 : 1) : (s.left_free ? 1 : -1);
+  const Point2D target = stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, params_.step_aside);
   double turn = normalizeAngle(std::atan2(target.y - s.robot.y, target.x - s.robot.x) - s.heading);
   double v = params_.step_aside_speed;
   if (std::abs(turn) > M_PI / 2) {
@@ -289,32 +258,19 @@ Manoeuvre BlockageHandler::stepAsideMotion(const Situation& s, StepTarget to, co
           distance(s.robot, target) / params_.step_aside_speed};
 }
 
-std::optional<Manoeuvre> BlockageHandler::stepOutOfTheWay(const Situation& s) const {
-  if (!s.mover_oncoming || !(s.oncoming_left_free || s.oncoming_right_free) || params_.step_aside <= 0.0 ||
-      way_steps_ >= params_.mover_waits)
-    return std::nullopt;
-  const Manoeuvre m = stepAsideMotion(s, stepOutOfTheWayTarget, s.oncoming_at, s.oncoming_line, s.oncoming_left_free,
-                                      s.oncoming_right_free);
-  if (m.duration + m.then_duration > s.oncoming_arrival) return std::nullopt;  // it would catch the robot moving
-  return m;
-}
-
-BlockageAction BlockageHandler::stepAside(const Situation& s, const Manoeuvre& motion, const Point2D& mover,
-                                          const std::string& why, bool wait_after) {
-  // Steps out of an oncoming mover's way and steps from one against the robot count apart: the first must not
-  // use up the second (a mover against a robot that may not step aside waits for it for ever).
-  int& steps = wait_after ? way_steps_ : contact_steps_;
-  ++steps;
+BlockageAction BlockageHandler::stepAsideFromContact(const Situation& s) {
+  // A yield, not a failure: the recoveries left are kept; mover_waits of them before progress at most.
+  ++contact_steps_;
   ++recoveries_;
   if (progress_mark_ < 0.0) progress_mark_ = s.remaining;
-  blocked_at_ = mover;
+  blocked_at_ = s.mover_at;
   BlockageAction a;
   a.stop = a.clear_obstacles = a.manoeuvre = true;
-  a.motion = motion;
+  a.motion = stepAsideMotion(s);
   phase_ = Phase::kManoeuvring;
   after_manoeuvre_ = "after stepping aside: replanning";
-  wait_after_manoeuvre_ = wait_after;
-  a.reason = why + " (" + std::to_string(steps) + " of " + std::to_string(params_.mover_waits) + ")";
+  a.reason = "a moving obstacle stands against the robot at " + at(s.mover_at) + ": stepping aside (" +
+             std::to_string(contact_steps_) + " of " + std::to_string(params_.mover_waits) + ")";
   return a;
 }
 

@@ -74,24 +74,4 @@ std::optional<Point2D> MoverTrack::approaching(double time) const {
   return at;
 }
 
-bool MoverTrack::standing(double time) const {
-  if (history_.empty() || time - history_.back().first > params_.fresh) return true;
-  const std::optional<Point2D> v = velocityOf(history_, params_.window);
-  return !v || std::hypot(v->x, v->y) < params_.min_speed;
-}
-
-std::optional<OncomingMover> MoverTrack::oncoming(double time, double half_width) const {
-  if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
-  const std::optional<Point2D> v = velocityOf(history_, params_.window);
-  const double speed = v ? std::hypot(v->x, v->y) : 0.0;
-  if (!v || speed < params_.min_speed || speed <= 0.0) return std::nullopt;
-  const Point2D direction{v->x / speed, v->y / speed};
-  const Point2D at = history_.back().second, robot = robot_.back().second;
-  const Point2D r{robot.x - at.x, robot.y - at.y};
-  const double along = r.x * direction.x + r.y * direction.y;
-  const double across = direction.x * r.y - direction.y * r.x;
-  if (along <= 0.0 || std::abs(across) > half_width) return std::nullopt;
-  return OncomingMover{at, direction, std::max(0.0, along - params_.reach) / speed};
-}
-
 }  // namespace tb3_fsr
