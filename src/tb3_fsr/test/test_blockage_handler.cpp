@@ -236,6 +236,17 @@ TEST(BlockageHandler, AMoverThatStandsAgainstTheWaitingRobotIsSteppedAsideFrom) 
   s.mover_near_robot = true;
   EXPECT_FALSE(h.update(2.0, s).manoeuvre);
   EXPECT_FALSE(h.update(2.9, s).manoeuvre);
+  // A mover that walks past the robot, touching it, waits for nothing: no step (it could take the robot back
+  // into its way); once it stands, contact_wait counts from then.
+  BlockageHandler past;
+  ASSERT_TRUE(past.update(0.0, s).stop);
+  s.mover_walks_past = true;
+  EXPECT_FALSE(past.update(0.1, s).manoeuvre);
+  EXPECT_FALSE(past.update(2.0, s).manoeuvre);
+  s.mover_walks_past = false;
+  EXPECT_FALSE(past.update(2.1, s).manoeuvre);
+  EXPECT_FALSE(past.update(3.0, s).manoeuvre);
+  EXPECT_TRUE(past.update(3.2, s).manoeuvre);
   // Nor does a contact of an earlier wait count: after the way cleared and the robot drove on, a new wait with a
   // mover against the robot takes contact_wait again.
   BlockageHandler again;
@@ -309,7 +320,8 @@ TEST(BlockageHandler, AMoverComingAtTheRobotFromAnySideIsWaitedFor) {
 
 TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
   // Marks that stay by the path (a box's edge taken for a mover): one wait, a plan round them, then the robot
-  // drives on by them, and is stopped for them again only after progress_reset of progress.
+  // drives on by them, however long the new plan; marks close ahead elsewhere, and a mover walking into the
+  // robot there, are yielded to again.
   BlockageHandler h;
   Situation s = moverCloseAhead();
   ASSERT_TRUE(h.update(0.0, s).stop);
@@ -318,10 +330,28 @@ TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
   EXPECT_NE(round.reason.find("planning round a moving obstacle"), std::string::npos) << round.reason;
   h.planResult(5.0, true, "", s);
   EXPECT_FALSE(h.update(5.1, s).stop);
-  s.remaining = 9.5;
+  s.remaining = 30.0;  // a detour round them
   EXPECT_FALSE(h.update(7.0, s).stop);
-  s.remaining = 8.9;
-  EXPECT_TRUE(h.update(9.0, s).stop);
+  s.remaining = 8.0;
+  s.mover_ahead_at = {1.0, 0.6};  // 0.45 m from where they stayed
+  EXPECT_FALSE(h.update(9.0, s).stop);
+  Situation coming = s;
+  coming.mover_approaching = true;
+  coming.mover_approaching_at = s.mover_ahead_at;
+  const BlockageAction a = h.update(9.5, coming);
+  ASSERT_TRUE(a.stop);
+  EXPECT_NE(a.reason.find("coming at the robot"), std::string::npos) << a.reason;
+  BlockageHandler other;
+  ASSERT_TRUE(other.update(0.0, moverCloseAhead()).stop);
+  ASSERT_TRUE(other.update(5.0, moverCloseAhead()).replan);
+  other.planResult(5.0, true, "", s);
+  s.mover_ahead_at = {1.2, 0.8};  // 0.72 m away: another mover
+  const BlockageAction b = other.update(6.0, s);
+  ASSERT_TRUE(b.stop);
+  EXPECT_NE(b.reason.find("close ahead at (1.20, 0.80)"), std::string::npos) << b.reason;
+  // A new goal forgets them.
+  other.reset();
+  EXPECT_TRUE(other.update(7.0, moverCloseAhead()).stop);
 }
 
 TEST(BlockageHandler, ProgressStartsTheCountAgain) {
@@ -355,6 +385,9 @@ TEST(BlockageHandler, BadParametersAreNamed) {
   p.back_off_speed = 0.0;
   EXPECT_NE(validate(p).find("back_off_speed"), std::string::npos);
   EXPECT_THROW(BlockageHandler{p}, std::invalid_argument);
+  BlockageParams q;
+  q.stale_radius = -0.1;
+  EXPECT_NE(validate(q).find("stale_radius"), std::string::npos);
 }
 
 }  // namespace

@@ -31,12 +31,18 @@ TEST(MoverTrack, TheWayAMoverWalksIsKeptWhileItStandsAgainstTheRobot) {
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
   EXPECT_NEAR(std::hypot(track.walking(t)->x, track.walking(t)->y), 1.0, 1e-9);
+  EXPECT_TRUE(track.walksNow(t - 0.2));
   const double stopped = t;
   for (; t < stopped + 5.0; t += 0.2) track.update(t, marksOf({0.36, -0.1}), robot);
   ASSERT_TRUE(track.walking(t));
   EXPECT_NEAR(track.walking(t)->x, -1.0, 0.05);
+  EXPECT_FALSE(track.walksNow(t - 0.2));  // it stands now: its way is kept, but it walks no more
   // Forgotten after `memory`.
   EXPECT_FALSE(track.walking(stopped + 10.5));
+  // Walking on past the robot, it walks now; a sighting older than `fresh` says nothing.
+  for (double x = 0.36; x > -0.5; x -= 0.1, t += 0.2) track.update(t, marksOf({x, -0.4}), robot);
+  EXPECT_TRUE(track.walksNow(t - 0.2));
+  EXPECT_FALSE(track.walksNow(t + 1.0));
 }
 
 TEST(MoverTrack, StillMarksAndFarOnesAreNoWalk) {
@@ -68,13 +74,17 @@ TEST(MoverTrack, AnotherMoverStartsAFreshTrack) {
 
 TEST(MoverTrack, AMoverWalkingIntoTheRobotAsItMovesOnIsApproaching) {
   // Head on at 0.5 m/s into the standing robot: approaching once within reach + horizon * speed.
-  MoverTrack track;
+  const MoverTrackParams p;
+  MoverTrack track(p);
   double t = 0.0;
   bool seen = false;
-  for (double x = 1.6; x > 0.4; x -= 0.1, t += 0.2) {
+  for (double x = 2.0; x > 0.4; x -= 0.1, t += 0.2) {
     track.update(t, marksOf({x, 0.0}), {0.0, 0.0});
     const std::optional<Point2D> at = track.approaching(t);
-    if (at) EXPECT_LT(at->x, 0.25 + 0.5 + 0.1) << at->x;  // the marks' centre is nearer than the disc's
+    // The marks' centre is nearer than the disc's.
+    if (at) {
+      EXPECT_LT(at->x, p.reach + p.horizon * 0.5 + 0.1) << at->x;
+    }
     seen = seen || at.has_value();
   }
   EXPECT_TRUE(seen);
@@ -103,6 +113,9 @@ TEST(MoverTrack, TheRobotsOwnMotionDecidesWhetherTheyMeet) {
   // Walking into the standing robot from the side, it misses the robot that drives on out of its way.
   EXPECT_TRUE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.22, 0.0}));
+  // Catching up from behind at 0.4 m/s with the robot driving on at 0.22 m/s: it closes only 0.18 m/s, and is
+  // yielded to within the 2 s horizon (1 s would see it only 0.2 m before it arrives).
+  EXPECT_TRUE(approaching({-0.9, 0.0}, {0.4, 0.0}, {0.22, 0.0}));
   // Walking past 0.6 m off, or away from the robot, or standing: not approaching.
   EXPECT_FALSE(approaching({1.5, 0.6}, {-0.5, 0.0}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.5, 0.0}, {0.5, 0.0}, {0.0, 0.0}));

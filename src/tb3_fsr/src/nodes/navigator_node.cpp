@@ -81,6 +81,7 @@ BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
   p.safety_stop_limit = positiveParam(pnh, "obstacles/safety_stop_limit", p.safety_stop_limit);
   p.progress_reset = positiveParam(pnh, "obstacles/progress_reset", p.progress_reset);
   p.replan_interval = nonNegativeParam(pnh, "obstacles/replan_interval", p.replan_interval);
+  p.stale_radius = nonNegativeParam(pnh, "obstacles/stale_radius", p.stale_radius);
   requireValid(pnh, validate(p));
   return p;
 }
@@ -302,6 +303,7 @@ class NavigatorNode {
     if (marks.next_to_robot) {
       s.mover_near_robot = true;
       s.mover_at = marks.next_to_at;
+      s.mover_walks_past = mover_track_.walksNow(ros::Time::now().toSec());
       s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(ros::Time::now().toSec()));
       for (int side : {1, -1})
         (side > 0 ? s.left_free : s.right_free) =

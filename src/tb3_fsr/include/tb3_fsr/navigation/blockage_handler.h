@@ -8,8 +8,9 @@
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times)
-//      │                                  └──a mover against the robot for contact_wait (it waits for the
-//      │                                       robot)──> step aside from it, replan (no recovery used up)
+//      │                                  └──a mover standing against the robot for contact_wait (it waits
+//      │                                       for the robot)──> step aside from it, replan (no recovery used
+//      │                                       up); one that walks past is waited for
 //      └──no plan round it / stuck (the controller's no progress, the collision monitor's stop for too long)
 //              ──> RECOVERING: stop, clear the obstacle layer round the robot, back off (rotate in place when
 //                  the way back is blocked; step aside, off its line, from a mover next to the robot), let fresh
@@ -19,9 +20,9 @@
 // The count of recoveries starts again once the robot has made progress_reset metres of progress.
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tb3_fsr/common/kinematics.h"
 #include "tb3_fsr/common/pose.h"
@@ -45,6 +46,8 @@ struct BlockageParams {
   double safety_stop_limit = 5.0;  // s held by the collision monitor while driving: stuck
   double progress_reset = 1.0;     // m of progress along the plan that start the recovery count again
   double replan_interval = 1.0;    // s: a still obstacle ahead is replanned round at most this often
+  double stale_radius = 0.5;       // m round marks that stayed a whole blocked_wait (a box's edge taken for a
+                                   // mover): marks close ahead there are not yielded to again for the goal
 };
 
 // Empty when usable, else what is wrong.
@@ -112,6 +115,7 @@ class BlockageHandler {
     bool can_back_off = false;
     bool mover_near_robot = false;  // moving marks right next to the robot: a mover that ran into it
     Point2D mover_at;               // their centre
+    bool mover_walks_past = false;  // that mover walks on (MoverTrack::walksNow): it is not waiting for the robot
     Point2D mover_line;             // the line to step aside from (stepAsideLine)
     double heading = 0.0;           // the robot's yaw
     bool left_free = false;         // step_aside to the left (right) of mover_line is free
@@ -136,6 +140,7 @@ class BlockageHandler {
   BlockageAction recover(double time, const std::string& why, const Situation& s);
   BlockageAction stepAsideFromContact(const Situation& s);
   bool canStepAside(const Situation& s) const;
+  bool nearStaleMarks(const Point2D& p) const;
   Manoeuvre stepAsideMotion(const Situation& s) const;
   BlockageAction replan(const std::string& why, bool mover = false);
 
@@ -144,9 +149,9 @@ class BlockageHandler {
   double since_ = 0.0;            // start of the current wait or settling
   double contact_since_ = -1.0;   // since when a mover stands against the waiting robot (-1: none)
   double last_replan_ = -1e9;     // when the latest replan round a still obstacle was asked for
-  // A mover close ahead is yielded to while the remaining distance is below this: after a wait that ran out,
-  // only once progress_reset more of the way is done.
-  double yield_below_ = std::numeric_limits<double>::infinity();
+  // Where waits ran out: marks close ahead within stale_radius of these are not yielded to (a mover walking
+  // into the robot still is).
+  std::vector<Point2D> stale_;
   int replans_ = 0;
   int waits_ = 0;                 // waits for the current moving obstacle
   bool mover_ = false;            // the replan asked for is one round a moving obstacle

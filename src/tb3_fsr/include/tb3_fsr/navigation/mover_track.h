@@ -21,7 +21,8 @@ struct MoverTrackParams {
   double window = 0.6;     // s of positions the walking direction is taken over
   double min_speed = 0.15; // m/s over the window: slower is standing
   double memory = 10.0;    // s the last walking direction is kept after the mover stopped (it stands waiting)
-  double horizon = 1.0;    // s both walks are carried on ahead (approaching())
+  double horizon = 2.0;    // s both walks are carried on ahead (approaching()): a mover that closes slowly
+                           // (from behind, at a slant) is still yielded to before it arrives
   double reach = 0.25;     // m between the robot's centre and the mover's marks' centre that is a contact
   double fresh = 0.5;      // s: an older sighting of the mover says nothing about it now
 };
@@ -37,6 +38,10 @@ class MoverTrack {
   // The unit direction the tracked mover last walked in, within `memory` s before `time`; none when it was
   // not seen walking.
   std::optional<Point2D> walking(double time) const;
+
+  // Whether the tracked mover, freshly seen, walks now (at min_speed over the window): one that walks past the
+  // robot is not waiting for it to step aside.
+  bool walksNow(double time) const;
 
   // Where the tracked mover is (its marks' centre) when, walking on as it walks, it comes within `reach` of
   // the robot moving on as it moves within `horizon` s (both straight on, over the window); none otherwise.

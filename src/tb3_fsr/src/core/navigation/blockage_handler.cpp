@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <stdexcept>
 
 namespace tb3_fsr {
@@ -42,6 +41,7 @@ std::string validate(const BlockageParams& p) {
   if (!positive(p.safety_stop_limit)) return "safety_stop_limit must be finite and > 0";
   if (!positive(p.progress_reset)) return "progress_reset must be finite and > 0";
   if (!(std::isfinite(p.replan_interval) && p.replan_interval >= 0.0)) return "replan_interval must be finite and >= 0";
+  if (!(std::isfinite(p.stale_radius) && p.stale_radius >= 0.0)) return "stale_radius must be finite and >= 0";
   return {};
 }
 
@@ -93,7 +93,7 @@ void BlockageHandler::reset() {
   replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = 0;
   last_replan_ = -1e9;
   contact_since_ = -1.0;
-  yield_below_ = std::numeric_limits<double>::infinity();
+  stale_.clear();
   mover_ = false;
   progress_mark_ = -1.0;
 }
@@ -115,12 +115,12 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         progress_mark_ = -1.0;
       }
       const bool mover_blocks = s.blockage.blocked && s.moving;
-      const bool yield =
-          (s.mover_close_ahead || s.mover_approaching) && !s.blockage.blocked && s.remaining < yield_below_;
+      const bool close_ahead = s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at);
+      const bool yield = (close_ahead || s.mover_approaching) && !s.blockage.blocked;
       if (mover_blocks || yield) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
-        const char* where = mover_blocks ? "at " : s.mover_close_ahead ? "close ahead at " : "coming at the robot at ";
-        blocked_at_ = mover_blocks ? s.blockage.at : s.mover_close_ahead ? s.mover_ahead_at : s.mover_approaching_at;
+        const char* where = mover_blocks ? "at " : close_ahead ? "close ahead at " : "coming at the robot at ";
+        blocked_at_ = mover_blocks ? s.blockage.at : close_ahead ? s.mover_ahead_at : s.mover_approaching_at;
         phase_ = Phase::kWaiting;
         since_ = time;
         waits_ = 0;
@@ -149,8 +149,9 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
     case Phase::kWaiting:
       if (!s.blockage.blocked && !s.mover_near_path && !s.mover_approaching) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
-      // A mover does not walk on while the robot stands in its way: waiting for it never ends.
-      if (!s.mover_near_robot) {
+      // A mover does not walk on while the robot stands in its way: waiting for it never ends. One that walks
+      // past the robot goes by of itself (a step could take the robot back into its way).
+      if (!s.mover_near_robot || s.mover_walks_past) {
         contact_since_ = -1.0;
       } else if (contact_since_ < 0.0) {
         contact_since_ = time;
@@ -160,8 +161,9 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         return stepAsideFromContact(s);
       }
       if (time - since_ >= params_.blocked_wait) {
-        // Marks that stay are no mover to yield to (a box's edge taken for one): not again before progress.
-        yield_below_ = s.remaining - params_.progress_reset;
+        // Marks that stay are no mover to yield to (a box's edge taken for one): not again there. By place, not
+        // by the distance left: the plan round them may be longer than the one before.
+        stale_.push_back(blocked_at_);
         return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
                           at(blocked_at_),
                       true);
@@ -236,6 +238,11 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   after_manoeuvre_ = count + ": replanning";
   a.reason = count + " (" + why + "): clearing the obstacle layer, " + how;
   return a;
+}
+
+bool BlockageHandler::nearStaleMarks(const Point2D& p) const {
+  return std::any_of(stale_.begin(), stale_.end(),
+                     [&](const Point2D& q) { return distance(p, q) <= params_.stale_radius; });
 }
 
 bool BlockageHandler::canStepAside(const Situation& s) const {

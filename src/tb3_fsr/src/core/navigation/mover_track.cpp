@@ -56,6 +56,11 @@ std::optional<Point2D> MoverTrack::walking(double time) const {
   return walking_;
 }
 
+bool MoverTrack::walksNow(double time) const {
+  if (history_.empty() || time - history_.back().first > params_.fresh) return false;
+  const std::optional<Point2D> v = velocityOf(history_, params_.window);
+  return v && std::hypot(v->x, v->y) >= params_.min_speed;
+}
 
 std::optional<Point2D> MoverTrack::approaching(double time) const {
   if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
