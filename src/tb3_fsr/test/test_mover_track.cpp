@@ -114,8 +114,8 @@ TEST(MoverTrack, TheRobotsOwnMotionDecidesWhetherTheyMeet) {
   EXPECT_TRUE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.0, -1.2}, {0.0, 0.5}, {0.22, 0.0}));
   // Catching up from behind at 0.4 m/s with the robot driving on at 0.22 m/s: it closes only 0.18 m/s, and is
-  // yielded to within the 2 s horizon (1 s would see it only 0.2 m before it arrives).
-  EXPECT_TRUE(approaching({-0.9, 0.0}, {0.4, 0.0}, {0.22, 0.0}));
+  // yielded to within the 1.5 s horizon (1 s would see it only 0.2 m before it arrives).
+  EXPECT_TRUE(approaching({-0.85, 0.0}, {0.4, 0.0}, {0.22, 0.0}));
   // Walking past 0.6 m off, or away from the robot, or standing: not approaching.
   EXPECT_FALSE(approaching({1.5, 0.6}, {-0.5, 0.0}, {0.0, 0.0}));
   EXPECT_FALSE(approaching({0.5, 0.0}, {0.5, 0.0}, {0.0, 0.0}));

@@ -21,7 +21,7 @@ struct MoverTrackParams {
   double window = 0.6;     // s of positions the walking direction is taken over
   double min_speed = 0.15; // m/s over the window: slower is standing
   double memory = 10.0;    // s the last walking direction is kept after the mover stopped (it stands waiting)
-  double horizon = 2.0;    // s both walks are carried on ahead (approaching()): a mover that closes slowly
+  double horizon = 1.5;    // s both walks are carried on ahead (approaching()): a mover that closes slowly
                            // (from behind, at a slant) is still yielded to before it arrives
   double reach = 0.25;     // m between the robot's centre and the mover's marks' centre that is a contact
   double fresh = 0.5;      // s: an older sighting of the mover says nothing about it now

@@ -41,7 +41,11 @@ std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, co
 
 struct MoverCheck {
   double mover_radius = 0.5;    // m: a moving mark this close to the blockage, or to the path, is a mover's
-  double yield_distance = 1.0;  // m: a mover's mark this close in front of the robot, by the path, is waited for
+  // m: a mover's mark this close in front of the robot, by the path, is waited for. 0: off (the default): a mover
+  // walking into the robot is waited for from MoverTrack::approaching, one on the path from the path check, and
+  // the collision monitor stops short of one in front; yielding to every mover by the path cost time and saved
+  // no contact in the movers bench.
+  double yield_distance = 0.0;
   double next_to = 0.455;       // m from the robot's centre: a mover that ran into it
 };
 
