@@ -31,6 +31,7 @@ obstacles:
   step_aside: 0.4              # m sideways off a mover's line when one ran into the robot (a turn, then a drive)
   step_aside_speed: 0.2        # m/s of that drive: out of the mover's way before it walks on into the robot
   rotate_speed: 1.0            # rad/s
+  manoeuvre_clearance: 0.05    # m kept between the footprint and obstacle cells where a back-off or a step ends
   settle_time: 0.6             # s for fresh scans to mark what is there before replanning
   safety_stop_limit: 5.0       # s held by the collision monitor while driving counts as stuck
   progress_reset: 1.0          # m of progress that start the recovery count again

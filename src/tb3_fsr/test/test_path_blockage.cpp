@@ -148,6 +148,24 @@ TEST(PathBlockage, MovingMarksAgainstTheRobotAndItsPath) {
   EXPECT_NEAR(touching.next_to_at.y, 1.3, 1e-12);
 }
 
+TEST(PathBlockage, ADiscIsFreeOnlyClearOfObstacleUnknownAndTheEdge) {
+  // A 4 m x 2 m grid of 5 cm cells; an obstacle cell [1.00, 1.05) x [1.00, 1.05).
+  OccupancyGrid g = freeGrid();
+  set(g, 1.02, 1.02, Costmap::kLethalValue);
+  EXPECT_TRUE(discFree(g, {1.5, 1.0}, 0.155));
+  // 0.12 m from the cell's side the footprint (0.105 m) clears it; with 0.05 m round it, not.
+  EXPECT_TRUE(discFree(g, {1.05 + 0.12, 1.02}, 0.105));
+  EXPECT_FALSE(discFree(g, {1.05 + 0.12, 1.02}, 0.155));
+  EXPECT_FALSE(discFree(g, {1.02, 1.02}, 0.0));
+  // Inflated cells are no obstacle; unknown ones and the edge of the map are.
+  set(g, 2.02, 1.02, Costmap::kInflatedValue);
+  EXPECT_TRUE(discFree(g, {2.02, 1.02}, 0.155));
+  set(g, 3.02, 1.02, OccupancyGrid::kUnknown);
+  EXPECT_FALSE(discFree(g, {3.1, 1.02}, 0.155));
+  EXPECT_FALSE(discFree(g, {0.1, 1.0}, 0.155));
+  EXPECT_FALSE(discFree(OccupancyGrid(), {0.1, 1.0}, 0.1));
+}
+
 TEST(PathBlockage, CentreOfTheMarksWithinARadius) {
   const std::vector<Point2D> marks{{1.0, 0.0}, {1.0, 0.2}, {0.8, 0.1}, {3.0, 3.0}};
   const std::optional<Point2D> c = centreOfMarksWithin(marks, {1.0, 0.1}, 0.25);

@@ -122,6 +122,7 @@ class NavigatorNode {
     track.reach = nonNegativeParam(pnh, "obstacles/approach_reach", track.reach);
     mover_track_ = MoverTrack(track);
     robot_radius_ = positiveParam(pnh, "robot/radius", robot_radius_);
+    manoeuvre_clearance_ = nonNegativeParam(pnh, "obstacles/manoeuvre_clearance", manoeuvre_clearance_);
     movers_.next_to = robot_radius_ + 0.35;
     const double check_rate = positiveParam(pnh, "obstacles/check_rate", 10.0);
 
@@ -312,15 +313,9 @@ class NavigatorNode {
     return s;
   }
 
-  // The footprint at p meets no obstacle cell (nor unknown, nor off the map) of the costmap.
+  // The footprint at p, with manoeuvre_clearance round it, meets no obstacle cell (nor unknown, nor off the map).
   bool footprintFree(const Point2D& p) const {
-    if (costmap_.empty()) return false;
-    for (int k = 0; k <= 16; ++k) {
-      const double r = k == 16 ? 0.0 : robot_radius_, a = k * M_PI / 8.0;
-      const Cell c = costmap_.worldToCell(p.x + r * std::cos(a), p.y + r * std::sin(a));
-      if (!costmap_.contains(c) || costmap_.at(c) < 0 || costmap_.at(c) == Costmap::kLethalValue) return false;
-    }
-    return true;
+    return discFree(costmap_, p, robot_radius_ + manoeuvre_clearance_);
   }
 
   void onCheck(const ros::TimerEvent&) {
@@ -567,6 +562,7 @@ class NavigatorNode {
   MoverCheck movers_;
   MoverTrack mover_track_;  // which way the mover nearest the robot walks, and whether it walks into the robot
   double robot_radius_ = burger::kRadius;
+  double manoeuvre_clearance_ = 0.05;  // m between the footprint and obstacles where a back-off or a step ends
   OccupancyGrid costmap_;                 // /costmap with its updates
   std::vector<Point2D> moving_;           // /costmap/moving
   bool safety_stopped_ = false;

@@ -36,6 +36,10 @@ struct BlockageCheck {
 Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const std::vector<Point2D>& route,
                       const BlockageCheck& check, const std::vector<Point2D>& moving = {});
 
+// No obstacle cell (Costmap::kLethalValue), unknown cell or edge of the map within `radius` of `at` (to the
+// nearest point of each cell): where a manoeuvre of the robot may end.
+bool discFree(const OccupancyGrid& costmap, const Point2D& at, double radius);
+
 // The centre of the marks within `radius` of `around`; none when no mark is.
 std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, const Point2D& around, double radius);
 

@@ -80,6 +80,23 @@ Blockage findBlockage(const OccupancyGrid& costmap, const Point2D& robot, const 
   return b;
 }
 
+bool discFree(const OccupancyGrid& costmap, const Point2D& at, double radius) {
+  if (costmap.empty()) return false;
+  const Cell lo = costmap.worldToCell(at.x - radius, at.y - radius);
+  const Cell hi = costmap.worldToCell(at.x + radius, at.y + radius);
+  const double half = 0.5 * costmap.resolution;
+  for (int y = lo.y; y <= hi.y; ++y)
+    for (int x = lo.x; x <= hi.x; ++x) {
+      const Cell c{x, y};
+      const Point2D centre = costmap.cellToWorld(c);
+      const double dx = std::max(0.0, std::abs(at.x - centre.x) - half);
+      const double dy = std::max(0.0, std::abs(at.y - centre.y) - half);
+      if (std::hypot(dx, dy) > radius) continue;
+      if (!costmap.contains(c) || costmap.at(c) < 0 || costmap.at(c) == Costmap::kLethalValue) return false;
+    }
+  return true;
+}
+
 std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, const Point2D& around, double radius) {
   Point2D sum;
   int n = 0;
