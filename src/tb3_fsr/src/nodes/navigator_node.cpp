@@ -289,7 +289,8 @@ class NavigatorNode {
     s.mover_near_path = marks.near_path;
     s.mover_close_ahead = marks.close_ahead;
     s.mover_ahead_at = marks.nearest_ahead;
-    if (const std::optional<Point2D> coming = mover_track_.approaching(ros::Time::now().toSec())) {
+    const double now = ros::Time::now().toSec();
+    if (const std::optional<Point2D> coming = mover_track_.approaching(now)) {
       s.mover_approaching = true;
       s.mover_approaching_at = *coming;
     }
@@ -304,8 +305,8 @@ class NavigatorNode {
     if (marks.next_to_robot) {
       s.mover_near_robot = true;
       s.mover_at = marks.next_to_at;
-      s.mover_walks_past = mover_track_.walksNow(ros::Time::now().toSec());
-      s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(ros::Time::now().toSec()));
+      s.mover_walks_past = mover_track_.walksNow(now);
+      s.mover_line = stepAsideLine(s.robot, s.mover_at, mover_track_.walking(now));
       for (int side : {1, -1})
         (side > 0 ? s.left_free : s.right_free) =
             footprintFree(stepAsideTarget(s.robot, s.mover_at, s.mover_line, side, blockage_.params().step_aside));

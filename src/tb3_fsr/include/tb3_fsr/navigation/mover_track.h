@@ -48,6 +48,9 @@ class MoverTrack {
   std::optional<Point2D> approaching(double time) const;
 
  private:
+  // The tracked mover's velocity over the window when it was seen within `fresh` and walks; none otherwise.
+  std::optional<Point2D> walkingVelocity(double time) const;
+
   MoverTrackParams params_;
   std::deque<std::pair<double, Point2D>> history_;  // (time, centre of the mover's marks), oldest first
   std::deque<std::pair<double, Point2D>> robot_;    // (time, the robot's position), oldest first

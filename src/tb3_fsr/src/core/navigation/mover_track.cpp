@@ -56,16 +56,18 @@ std::optional<Point2D> MoverTrack::walking(double time) const {
   return walking_;
 }
 
-bool MoverTrack::walksNow(double time) const {
-  if (history_.empty() || time - history_.back().first > params_.fresh) return false;
+std::optional<Point2D> MoverTrack::walkingVelocity(double time) const {
+  if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
   const std::optional<Point2D> v = velocityOf(history_, params_.window);
-  return v && std::hypot(v->x, v->y) >= params_.min_speed;
+  if (!v || std::hypot(v->x, v->y) < params_.min_speed) return std::nullopt;  // standing
+  return v;
 }
 
+bool MoverTrack::walksNow(double time) const { return walkingVelocity(time).has_value(); }
+
 std::optional<Point2D> MoverTrack::approaching(double time) const {
-  if (history_.empty() || time - history_.back().first > params_.fresh) return std::nullopt;
-  const std::optional<Point2D> mover = velocityOf(history_, params_.window);
-  if (!mover || std::hypot(mover->x, mover->y) < params_.min_speed) return std::nullopt;  // standing
+  const std::optional<Point2D> mover = walkingVelocity(time);
+  if (!mover) return std::nullopt;
   const Point2D robot_velocity = velocityOf(robot_, params_.window).value_or(Point2D{});
   // The mover relative to the robot, now and how it moves: its closest approach within the horizon.
   const Point2D at = history_.back().second, robot = robot_.back().second;
