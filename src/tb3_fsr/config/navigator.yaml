@@ -21,6 +21,8 @@ obstacles:
                                # (0: off; approach_horizon, the path check and the collision monitor do it)
   approach_horizon: 1.5        # s: a mover that, walking on, comes within approach_reach of the robot moving on
   approach_reach: 0.25         # m   (its marks' centre to the robot's) within this is waited for, from any side
+  mover_stop_distance: 0.6     # m along the path: a mover on it farther ahead is driven towards (it walks on),
+                               # waited for this close
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
   mover_waits: 3               # waits again when there is no way round it yet, then a recovery
   contact_wait: 1.0            # s a mover stands against the waiting robot before it steps aside (it waits too)

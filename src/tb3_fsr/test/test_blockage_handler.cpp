@@ -21,9 +21,10 @@ Situation clear() {
   return s;
 }
 
+// A still obstacle 1.2 m ahead, or a mover 0.5 m ahead (within mover_stop_distance: waited for).
 Situation blocked(bool moving = false) {
   Situation s = clear();
-  s.blockage = {true, 1.2, {1.2, 0.05}};
+  s.blockage = moving ? Blockage{true, 0.5, {0.5, 0.05}} : Blockage{true, 1.2, {1.2, 0.05}};
   s.moving = moving;
   return s;
 }
@@ -118,6 +119,36 @@ TEST(BlockageHandler, AMoverIsWaitedForThenPlannedRound) {
   const BlockageAction go = g.update(2.5, clear());
   EXPECT_TRUE(go.replan);
   EXPECT_EQ(go.reason, "the way is clear again");
+}
+
+TEST(BlockageHandler, AMoverFartherAheadOnThePathIsDrivenTowardsAndWaitedForClose) {
+  BlockageHandler h;
+  Situation far = blocked(true);
+  far.blockage = {true, 1.5, {1.5, 0.05}};
+  // It walks on (a crossing is over before the robot gets there): no stop, no plan round it.
+  for (double t = 0.0; t < 3.0; t += 0.1) {
+    const BlockageAction a = h.update(t, far);
+    ASSERT_FALSE(a.stop || a.replan || a.manoeuvre) << t << ": " << a.reason;
+  }
+  EXPECT_EQ(h.phase(), BlockageHandler::Phase::kDriving);
+  // Still there as the robot comes within mover_stop_distance: waited for.
+  Situation close = far;
+  close.blockage = {true, 0.6, {1.5, 0.05}};
+  const BlockageAction wait = h.update(3.0, close);
+  EXPECT_TRUE(wait.stop);
+  EXPECT_NE(wait.reason.find("waiting for a moving obstacle at (1.50, 0.05)"), std::string::npos) << wait.reason;
+  // One farther ahead that walks into the robot as it moves on is waited for at once.
+  BlockageHandler g;
+  far.mover_approaching = true;
+  far.mover_approaching_at = {1.8, 0.3};
+  const BlockageAction coming = g.update(0.0, far);
+  EXPECT_TRUE(coming.stop);
+  EXPECT_NE(coming.reason.find("coming at the robot at (1.80, 0.30)"), std::string::npos) << coming.reason;
+  // A still obstacle that far ahead is planned round at once.
+  BlockageHandler still;
+  Situation box = far;
+  box.moving = box.mover_approaching = false;
+  EXPECT_TRUE(still.update(0.0, box).replan);
 }
 
 TEST(BlockageHandler, NoPathRoundRecoversThenAbortsWithTheReason) {
@@ -388,6 +419,9 @@ TEST(BlockageHandler, BadParametersAreNamed) {
   BlockageParams q;
   q.stale_radius = -0.1;
   EXPECT_NE(validate(q).find("stale_radius"), std::string::npos);
+  BlockageParams r;
+  r.mover_stop_distance = std::nan("");
+  EXPECT_NE(validate(r).find("mover_stop_distance"), std::string::npos);
 }
 
 }  // namespace

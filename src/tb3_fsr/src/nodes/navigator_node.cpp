@@ -68,6 +68,7 @@ std::string plannerCodeName(uint8_t code) {
 BlockageParams loadBlockageParams(const ros::NodeHandle& pnh) {
   BlockageParams p;
   p.blocked_wait = nonNegativeParam(pnh, "obstacles/blocked_wait", p.blocked_wait);
+  p.mover_stop_distance = nonNegativeParam(pnh, "obstacles/mover_stop_distance", p.mover_stop_distance);
   p.mover_waits = positiveIntParam(pnh, "obstacles/mover_waits", p.mover_waits);
   p.contact_wait = nonNegativeParam(pnh, "obstacles/contact_wait", p.contact_wait);
   p.max_recoveries = positiveIntParam(pnh, "obstacles/max_recoveries", p.max_recoveries);

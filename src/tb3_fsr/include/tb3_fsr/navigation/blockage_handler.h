@@ -3,8 +3,9 @@
 //
 //   DRIVING ──path blocked ahead by a still obstacle──> replan from the robot's pose; the new plan replaces the
 //      │                                                 old one while the robot keeps moving
-//      ├──blocked by a moving one, one close ahead by the path, or one walking into the robot as it moves on
-//      │  (yield before it comes into the robot)
+//      ├──blocked by a moving one within mover_stop_distance (one farther ahead is driven towards: it walks
+//      │  on), one close ahead by the path, or one walking into the robot as it moves on (yield before it
+//      │  comes into the robot)
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times)
@@ -32,6 +33,9 @@ namespace tb3_fsr {
 
 struct BlockageParams {
   double blocked_wait = 5.0;       // s a moving obstacle in the way is waited for before planning round it
+  double mover_stop_distance = 0.6; // m along the path: a moving obstacle on it farther ahead is driven towards
+                                    // (it walks on: a crossing is over before the robot gets there), waited for
+                                    // this close
   int mover_waits = 3;             // waits for a moving obstacle without a way round it before recovering
   double contact_wait = 1.0;       // s a mover stands against the waiting robot before it steps aside (at
                                    // most mover_waits times before progress; no recovery is used up)

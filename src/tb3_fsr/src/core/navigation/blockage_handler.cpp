@@ -27,6 +27,8 @@ std::string seconds(double s) {
 
 std::string validate(const BlockageParams& p) {
   if (!(std::isfinite(p.blocked_wait) && p.blocked_wait >= 0.0)) return "blocked_wait must be finite and >= 0";
+  if (!(std::isfinite(p.mover_stop_distance) && p.mover_stop_distance >= 0.0))
+    return "mover_stop_distance must be finite and >= 0";
   if (p.max_recoveries < 0) return "max_recoveries must be >= 0";
   if (p.mover_waits < 0) return "mover_waits must be >= 0";
   if (!(std::isfinite(p.contact_wait) && p.contact_wait >= 0.0)) return "contact_wait must be finite and >= 0";
@@ -114,9 +116,11 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         failed_recoveries_ = contact_steps_ = 0;
         progress_mark_ = -1.0;
       }
-      const bool mover_blocks = s.blockage.blocked && s.moving;
+      const bool mover_on_path = s.blockage.blocked && s.moving;
+      const bool mover_blocks = mover_on_path && s.blockage.distance <= params_.mover_stop_distance;
+      const bool mover_farther = mover_on_path && !mover_blocks;  // driven towards: it walks on
       const bool close_ahead = s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at);
-      const bool yield = (close_ahead || s.mover_approaching) && !s.blockage.blocked;
+      const bool yield = (close_ahead || s.mover_approaching) && (!s.blockage.blocked || mover_farther);
       if (mover_blocks || yield) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
         const char* where = mover_blocks ? "at " : close_ahead ? "close ahead at " : "coming at the robot at ";
@@ -130,7 +134,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         a.reason = std::string("waiting for a moving obstacle ") + where + at(blocked_at_);
         return a;
       }
-      if (s.blockage.blocked) {
+      if (s.blockage.blocked && !mover_farther) {
         blocked_at_ = s.blockage.at;
         // A fresh plan that is blocked at once (the robot deep in an inflation) is not replanned in a loop: the
         // collision monitor keeps it safe meanwhile.
