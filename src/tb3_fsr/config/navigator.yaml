@@ -24,7 +24,8 @@ obstacles:
   mover_stop_distance: 0.6     # m along the path: a mover on it farther ahead is driven towards (it walks on),
                                # waited for this close
   blocked_wait: 5.0            # s a mover in the way is waited for before planning round it
-  mover_waits: 3               # waits again when there is no way round it yet, then a recovery
+  mover_waits: 3               # waits again when there is no way round it yet, then a recovery (also after as
+                               # many plans round it in a row without progress_reset of progress)
   contact_wait: 1.0            # s a mover stands against the waiting robot before it steps aside (it waits too)
   max_recoveries: 3            # recoveries without a plan before the goal aborts "blocked at (x, y): ..."
   clear_radius: 1.0            # m of the obstacle layer forgotten round the robot in a recovery

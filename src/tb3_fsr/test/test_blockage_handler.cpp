@@ -385,6 +385,39 @@ TEST(BlockageHandler, MarksThatStayCloseAheadAreYieldedToOnce) {
   EXPECT_TRUE(other.update(7.0, moverCloseAhead()).stop);
 }
 
+TEST(BlockageHandler, AMoverThatStaysInTheWayOfEveryPlanRoundItIsRecoveredFrom) {
+  // It stands where each plan round it goes on (it waits for the robot to clear its way): the plans succeed, and
+  // each is blocked by it again at once.
+  BlockageHandler h;
+  double t = 0.0;
+  const auto waitRunsOut = [&]() {
+    EXPECT_TRUE(h.update(t, blocked(true)).stop);
+    t += 5.0;
+    return h.update(t, blocked(true));
+  };
+  for (int k = 1; k <= 3; ++k) {
+    const BlockageAction round = waitRunsOut();
+    ASSERT_TRUE(round.replan) << k << ": " << round.reason;
+    h.planResult(t, true, "", blocked(true));
+  }
+  const BlockageAction move = waitRunsOut();
+  EXPECT_TRUE(move.manoeuvre && move.clear_obstacles) << move.reason;
+  EXPECT_NE(move.reason.find("a moving obstacle in the way of 3 plans round it in a row"), std::string::npos)
+      << move.reason;
+  EXPECT_EQ(h.recoveries(), 1);
+  // Plans round it with progress_reset of progress between them are no deadlock.
+  BlockageHandler g;
+  Situation s = blocked(true);
+  for (int k = 1; k <= 6; ++k) {
+    g.update(t, s);
+    t += 5.0;
+    ASSERT_TRUE(g.update(t, s).replan) << k;
+    g.planResult(t, true, "", s);
+    s.remaining -= 1.5;
+  }
+  EXPECT_EQ(g.recoveries(), 0);
+}
+
 TEST(BlockageHandler, ProgressStartsTheCountAgain) {
   BlockageParams p;
   p.max_recoveries = 1;

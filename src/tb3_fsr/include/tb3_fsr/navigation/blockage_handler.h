@@ -8,7 +8,9 @@
 //      │  comes into the robot)
 //      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
-//      │                                  │                           again, up to mover_waits times)
+//      │                                  │                           again, up to mover_waits times;
+//      │                                  │                           after mover_waits plans round it without
+//      │                                  │                           progress: a recovery)
 //      │                                  └──a mover standing against the robot for contact_wait (it waits
 //      │                                       for the robot)──> step aside from it, replan (no recovery used
 //      │                                       up); one that walks past is waited for
@@ -36,7 +38,9 @@ struct BlockageParams {
   double mover_stop_distance = 0.6; // m along the path: a moving obstacle on it farther ahead is driven towards
                                     // (it walks on: a crossing is over before the robot gets there), waited for
                                     // this close
-  int mover_waits = 3;             // waits for a moving obstacle without a way round it before recovering
+  int mover_waits = 3;             // waits for a moving obstacle without a way round it before recovering;
+                                   // also plans round one, each blocked by it again at once (no
+                                   // progress_reset of progress): the next wait that runs out recovers
   double contact_wait = 1.0;       // s a mover stands against the waiting robot before it steps aside (at
                                    // most mover_waits times before progress; no recovery is used up)
   int max_recoveries = 3;          // recoveries without a plan before the goal is aborted
@@ -162,6 +166,8 @@ class BlockageHandler {
   int recoveries_ = 0;            // in all, for the goal
   int failed_recoveries_ = 0;     // since the last progress
   int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
+  int plans_round_ = 0;           // plans round a moving obstacle, since the last progress
+  double plans_round_mark_ = 0.0; // remaining distance when plans_round_ started counting
   std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
   double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
   Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)

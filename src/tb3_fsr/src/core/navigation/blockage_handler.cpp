@@ -92,7 +92,7 @@ BlockageHandler::BlockageHandler(const BlockageParams& params) : params_(params)
 
 void BlockageHandler::reset() {
   phase_ = Phase::kDriving;
-  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = 0;
+  replans_ = recoveries_ = failed_recoveries_ = waits_ = contact_steps_ = plans_round_ = 0;
   last_replan_ = -1e9;
   contact_since_ = -1.0;
   stale_.clear();
@@ -116,6 +116,7 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         failed_recoveries_ = contact_steps_ = 0;
         progress_mark_ = -1.0;
       }
+      if (plans_round_ > 0 && plans_round_mark_ - s.remaining >= params_.progress_reset) plans_round_ = 0;
       const bool mover_on_path = s.blockage.blocked && s.moving;
       const bool mover_blocks = mover_on_path && s.blockage.distance <= params_.mover_stop_distance;
       const bool mover_farther = mover_on_path && !mover_blocks;  // driven towards: it walks on
@@ -168,6 +169,13 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         // Marks that stay are no mover to yield to (a box's edge taken for one): not again there. By place, not
         // by the distance left: the plan round them may be longer than the one before.
         stale_.push_back(blocked_at_);
+        // Each plan round it blocked by it again at once (a mover that stands where the robot goes on, waiting
+        // for it to clear its way) would wait for ever: move instead.
+        if (plans_round_ >= params_.mover_waits && params_.mover_waits > 0) {
+          plans_round_ = 0;
+          return recover(time, "a moving obstacle in the way of " + std::to_string(params_.mover_waits) +
+                                   " plans round it in a row", s);
+        }
         return replan("planning round a moving obstacle that stayed " + seconds(time - since_) + " at " +
                           at(blocked_at_),
                       true);
@@ -200,6 +208,7 @@ BlockageAction BlockageHandler::planResult(double time, bool ok, const std::stri
   }
   if (!ok) return recover(time, why, s);
   ++replans_;
+  if (mover_ && plans_round_++ == 0) plans_round_mark_ = s.remaining;
   phase_ = Phase::kDriving;
   return {};
 }
