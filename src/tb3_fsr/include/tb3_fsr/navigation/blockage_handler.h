@@ -167,9 +167,8 @@ class BlockageHandler {
   int failed_recoveries_ = 0;     // since the last progress
   int contact_steps_ = 0;         // steps aside from a mover against the waiting robot, since the last progress
   int plans_round_ = 0;           // plans round a moving obstacle, since the last progress
-  double plans_round_mark_ = 0.0; // remaining distance when plans_round_ started counting
   std::string after_manoeuvre_;   // the reason of the replan after the current manoeuvre
-  double progress_mark_ = -1.0;   // remaining distance when failed_recoveries_ last started counting
+  double progress_mark_ = -1.0;   // remaining distance when the counts since the last progress began
   Point2D blocked_at_;            // the latest blockage (the robot's pose when stuck without one)
 };
 

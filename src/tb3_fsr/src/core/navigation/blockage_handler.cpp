@@ -113,10 +113,9 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
   switch (phase_) {
     case Phase::kDriving: {
       if (progress_mark_ >= 0.0 && progress_mark_ - s.remaining >= params_.progress_reset) {
-        failed_recoveries_ = contact_steps_ = 0;
+        failed_recoveries_ = contact_steps_ = plans_round_ = 0;
         progress_mark_ = -1.0;
       }
-      if (plans_round_ > 0 && plans_round_mark_ - s.remaining >= params_.progress_reset) plans_round_ = 0;
       const bool mover_on_path = s.blockage.blocked && s.moving;
       const bool mover_blocks = mover_on_path && s.blockage.distance <= params_.mover_stop_distance;
       const bool mover_farther = mover_on_path && !mover_blocks;  // driven towards: it walks on
@@ -208,7 +207,10 @@ BlockageAction BlockageHandler::planResult(double time, bool ok, const std::stri
   }
   if (!ok) return recover(time, why, s);
   ++replans_;
-  if (mover_ && plans_round_++ == 0) plans_round_mark_ = s.remaining;
+  if (mover_) {
+    ++plans_round_;
+    if (progress_mark_ < 0.0) progress_mark_ = s.remaining;
+  }
   phase_ = Phase::kDriving;
   return {};
 }
