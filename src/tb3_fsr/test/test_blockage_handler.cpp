@@ -33,7 +33,6 @@ Situation blocked(bool moving = false) {
 Situation moverCloseAhead() {
   Situation s = clear();
   s.mover_close_ahead = true;
-  s.mover_near_path = true;
   s.mover_ahead_at = {0.6, 0.4};
   return s;
 }
@@ -110,15 +109,29 @@ TEST(BlockageHandler, AMoverIsWaitedForThenPlannedRound) {
   }
   EXPECT_TRUE(h.planResult(21.0, false, "NO_PATH", blocked(true)).manoeuvre);
   EXPECT_EQ(h.recoveries(), 1);
-  // A mover that walks on: the old path clears, and once the mover is off the path the robot goes on.
+  // A mover that walks on off the path: the robot goes on as soon as the path is free, however near the path the
+  // mover still walks.
   BlockageHandler g;
   g.update(1.0, blocked(true));
-  Situation near = clear();
-  near.mover_near_path = true;
-  EXPECT_FALSE(g.update(2.0, near).replan);
-  const BlockageAction go = g.update(2.5, clear());
+  EXPECT_FALSE(g.update(1.5, blocked(true)).replan);
+  const BlockageAction go = g.update(2.0, clear());
   EXPECT_TRUE(go.replan);
   EXPECT_EQ(go.reason, "the way is clear again");
+  // One that walks on along the path: driven towards once it is farther ahead than mover_stop_distance.
+  BlockageHandler f;
+  f.update(1.0, blocked(true));
+  Situation on_ahead = blocked(true);
+  on_ahead.blockage = {true, 0.59, {0.59, 0.05}};
+  EXPECT_FALSE(f.update(1.5, on_ahead).replan);
+  on_ahead.blockage = {true, 0.61, {0.61, 0.05}};
+  EXPECT_EQ(f.update(2.0, on_ahead).reason, "the way is clear again");
+  // Marks that stop moving there are no way on: the robot waits them out, then plans round them.
+  BlockageHandler e;
+  e.update(1.0, blocked(true));
+  Situation stays = blocked(true);
+  stays.moving = false;
+  EXPECT_FALSE(e.update(2.0, stays).replan);
+  EXPECT_NE(e.update(6.0, stays).reason.find("planning round a moving obstacle that stayed"), std::string::npos);
 }
 
 TEST(BlockageHandler, AMoverFartherAheadOnThePathIsDrivenTowardsAndWaitedForClose) {
@@ -325,11 +338,11 @@ TEST(BlockageHandler, AMoverCloseAheadIsYieldedToBeforeItBlocksThePath) {
   const BlockageAction b = h.update(2.5, clear());
   EXPECT_TRUE(b.replan);
   EXPECT_NE(b.reason.find("clear"), std::string::npos) << b.reason;
-  // A mover far or off the path does not stop the robot.
+  // A mover off the path, or on it beyond mover_stop_distance, does not stop the robot.
   ASSERT_TRUE(h.planResult(2.5, true, "", clear()).reason.empty());
-  Situation near_path = clear();
-  near_path.mover_near_path = true;
-  EXPECT_FALSE(h.update(3.0, near_path).stop);
+  Situation farther = blocked(true);
+  farther.blockage = {true, 1.5, {1.5, 0.05}};
+  EXPECT_FALSE(h.update(3.0, farther).stop);
 }
 
 TEST(BlockageHandler, AMoverComingAtTheRobotFromAnySideIsWaitedFor) {

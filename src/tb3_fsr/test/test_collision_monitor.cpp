@@ -155,7 +155,9 @@ TEST(CollisionMonitor, AFullSpeedCommandStopsShortOfAReturnAhead) {
     const double closest = closedLoop({{kR + gap, 0.0}}, {0.22, 0.0}, 8.0, &state);
     EXPECT_GT(closest, 0.0) << gap;
     EXPECT_EQ(state, SafetyState::kStopped) << gap;
-    if (gap > 0.1) EXPECT_NEAR(closest, 0.05, 0.01) << gap;  // it creeps up to the margin
+    if (gap > 0.1) {
+      EXPECT_NEAR(closest, 0.05, 0.01) << gap;  // it creeps up to the margin
+    }
   }
   // On an arc, and backwards.
   EXPECT_GT(closedLoop({{0.4, 0.25}}, {0.22, 1.0}, 8.0), 0.0);

@@ -238,7 +238,9 @@ TEST(Costmap, WindowedUpdateEqualsARebuild) {
     expectSameCostmap(costmap, fresh);
     if (round == 7) {  // the doorway closed: the rooms are apart
       const Cell left = fresh.cellOf({0.0, 0.9}), right = fresh.cellOf({2.5, 0.9});
-      if (fresh.isFree(left) && fresh.isFree(right)) EXPECT_NE(fresh.component(left), fresh.component(right));
+      if (fresh.isFree(left) && fresh.isFree(right)) {
+        EXPECT_NE(fresh.component(left), fresh.component(right));
+      }
     }
   }
   // Cells outside the window are not read: a grid that differs only there changes nothing.

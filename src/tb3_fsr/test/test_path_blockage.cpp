@@ -124,25 +124,23 @@ TEST(PathBlockage, MovingMarksAgainstTheRobotAndItsPath) {
   // The robot at the route's start, facing along it (+x).
   const Pose2D robot{0.2, 1.0, 0.0};
   const Blockage blocked{true, 1.0, {1.2, 1.0}};
-  const MovingMarks none = findMovingMarks({}, robot, kRoute, blocked, {}, {});
-  EXPECT_FALSE(none.at_blockage || none.near_path || none.close_ahead || none.next_to_robot);
+  const MovingMarks none = findMovingMarks({}, robot, kRoute, blocked, {});
+  EXPECT_FALSE(none.at_blockage || none.close_ahead || none.next_to_robot);
   // A mark by the path 0.8 m ahead and one 0.6 m behind: with a yield_distance of 1 m only the one in front is
   // waited for; with the default (0, off) neither.
   MoverCheck yielding;
   yielding.yield_distance = 1.0;
-  EXPECT_FALSE(findMovingMarks({{1.0, 1.3}, {-0.4, 1.0}}, robot, kRoute, blocked, {}, {}).close_ahead);
-  const MovingMarks m = findMovingMarks({{1.0, 1.3}, {-0.4, 1.0}}, robot, kRoute, blocked, {}, yielding);
+  EXPECT_FALSE(findMovingMarks({{1.0, 1.3}, {-0.4, 1.0}}, robot, kRoute, blocked, {}).close_ahead);
+  const MovingMarks m = findMovingMarks({{1.0, 1.3}, {-0.4, 1.0}}, robot, kRoute, blocked, yielding);
   EXPECT_TRUE(m.at_blockage);
-  EXPECT_TRUE(m.near_path);
   EXPECT_TRUE(m.close_ahead);
   EXPECT_NEAR(m.nearest_ahead.x, 1.0, 1e-12);
   EXPECT_FALSE(m.next_to_robot);
-  // Beyond yield_distance, or off the path: near it, not close ahead; none at the blockage when it is free.
-  const MovingMarks far = findMovingMarks({{1.5, 1.2}, {1.0, 0.2}}, robot, kRoute, Blockage{}, {}, yielding);
-  EXPECT_TRUE(far.near_path);
+  // Beyond yield_distance, or off the path: not close ahead; none at the blockage when it is free.
+  const MovingMarks far = findMovingMarks({{1.5, 1.2}, {1.0, 0.2}}, robot, kRoute, Blockage{}, yielding);
   EXPECT_FALSE(far.close_ahead || far.at_blockage);
   // Marks against the robot: their centre.
-  const MovingMarks touching = findMovingMarks({{0.2, 1.3}, {0.4, 1.3}}, robot, kRoute, Blockage{}, {}, {});
+  const MovingMarks touching = findMovingMarks({{0.2, 1.3}, {0.4, 1.3}}, robot, kRoute, Blockage{}, {});
   EXPECT_TRUE(touching.next_to_robot);
   EXPECT_NEAR(touching.next_to_at.x, 0.3, 1e-12);
   EXPECT_NEAR(touching.next_to_at.y, 1.3, 1e-12);

@@ -285,9 +285,8 @@ class NavigatorNode {
     std::vector<Point2D> route;
     for (const Pose2D& p : life_.plan()) route.push_back(position(p));
     s.blockage = findBlockage(costmap_, s.robot, route, check_, moving_);
-    const MovingMarks marks = findMovingMarks(moving_, robot, route, s.blockage, check_, movers_);
+    const MovingMarks marks = findMovingMarks(moving_, robot, route, s.blockage, movers_);
     s.moving = marks.at_blockage;
-    s.mover_near_path = marks.near_path;
     s.mover_close_ahead = marks.close_ahead;
     s.mover_ahead_at = marks.nearest_ahead;
     const double now = ros::Time::now().toSec();

@@ -6,7 +6,8 @@
 //      ├──blocked by a moving one within mover_stop_distance (one farther ahead is driven towards: it walks
 //      │  on), one close ahead by the path, or one walking into the robot as it moves on (yield before it
 //      │  comes into the robot)
-//      │      ──> WAITING (stopped) ──way clear, the mover off the path──> replan, drive on
+//      │      ──> WAITING (stopped) ──none of these left (a mover that walked on beside the path, or along it
+//      │                                  beyond mover_stop_distance, is driven on by)──> replan, drive on
 //      │                                  ├──blocked_wait──────────> replan round it (no way round yet: wait
 //      │                                  │                           again, up to mover_waits times;
 //      │                                  │                           after mover_waits plans round it without
@@ -111,7 +112,6 @@ class BlockageHandler {
   struct Situation {
     Blockage blockage;
     bool moving = false;            // a moving obstacle at the blockage
-    bool mover_near_path = false;   // a moving obstacle near the path ahead (blocking or not)
     bool mover_close_ahead = false; // one so close ahead by the path that it may come into the robot: yield
     Point2D mover_ahead_at;         // the nearest of its marks
     bool mover_approaching = false; // one walking into the robot as it moves on, from any side (MoverTrack)
@@ -148,6 +148,9 @@ class BlockageHandler {
   BlockageAction recover(double time, const std::string& why, const Situation& s);
   BlockageAction stepAsideFromContact(const Situation& s);
   bool canStepAside(const Situation& s) const;
+  bool moverBlocks(const Situation& s) const;   // a mover on the path within mover_stop_distance
+  bool moverFarther(const Situation& s) const;  // one on it farther ahead: driven towards
+  bool closeAhead(const Situation& s) const;    // one close ahead to yield to (not at stale marks)
   bool nearStaleMarks(const Point2D& p) const;
   Manoeuvre stepAsideMotion(const Situation& s) const;
   BlockageAction replan(const std::string& why, bool mover = false);

@@ -56,13 +56,12 @@ struct MoverCheck {
 // Where the moving marks (/costmap/moving) stand against the robot, the blockage and the rest of the route.
 struct MovingMarks {
   bool at_blockage = false;    // one within mover_radius of the blockage
-  bool near_path = false;      // one within look_ahead + mover_radius of the robot, mover_radius of the path
   bool close_ahead = false;    // one in front of the robot (not behind), within yield_distance, by the path
   Point2D nearest_ahead;       // the nearest of those
   bool next_to_robot = false;  // some within next_to of the robot
   Point2D next_to_at;          // their centre
 };
 MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& robot, const std::vector<Point2D>& route,
-                            const Blockage& blockage, const BlockageCheck& check, const MoverCheck& movers);
+                            const Blockage& blockage, const MoverCheck& movers);
 
 }  // namespace tb3_fsr

@@ -116,10 +116,9 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         failed_recoveries_ = contact_steps_ = plans_round_ = 0;
         progress_mark_ = -1.0;
       }
-      const bool mover_on_path = s.blockage.blocked && s.moving;
-      const bool mover_blocks = mover_on_path && s.blockage.distance <= params_.mover_stop_distance;
-      const bool mover_farther = mover_on_path && !mover_blocks;  // driven towards: it walks on
-      const bool close_ahead = s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at);
+      const bool mover_blocks = moverBlocks(s);
+      const bool mover_farther = moverFarther(s);
+      const bool close_ahead = closeAhead(s);
       const bool yield = (close_ahead || s.mover_approaching) && (!s.blockage.blocked || mover_farther);
       if (mover_blocks || yield) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
@@ -151,7 +150,10 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       return {};
     }
     case Phase::kWaiting:
-      if (!s.blockage.blocked && !s.mover_near_path && !s.mover_approaching) return replan("the way is clear again");
+      // Over once no reason to wait is left: a mover that walked on beside the path, or on along it farther
+      // than mover_stop_distance, is driven on by, as when driving (waiting out its whole pass costs the time).
+      if (!s.mover_approaching && !closeAhead(s) && (!s.blockage.blocked || moverFarther(s)))
+        return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
       // A mover does not walk on while the robot stands in its way: waiting for it never ends. One that walks
       // past the robot goes by of itself (a step could take the robot back into its way).
@@ -253,6 +255,18 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   after_manoeuvre_ = count + ": replanning";
   a.reason = count + " (" + why + "): clearing the obstacle layer, " + how;
   return a;
+}
+
+bool BlockageHandler::moverBlocks(const Situation& s) const {
+  return s.blockage.blocked && s.moving && s.blockage.distance <= params_.mover_stop_distance;
+}
+
+bool BlockageHandler::moverFarther(const Situation& s) const {
+  return s.blockage.blocked && s.moving && s.blockage.distance > params_.mover_stop_distance;
+}
+
+bool BlockageHandler::closeAhead(const Situation& s) const {
+  return s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at);
 }
 
 bool BlockageHandler::nearStaleMarks(const Point2D& p) const {

@@ -110,7 +110,7 @@ std::optional<Point2D> centreOfMarksWithin(const std::vector<Point2D>& marks, co
 }
 
 MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& robot, const std::vector<Point2D>& route,
-                            const Blockage& blockage, const BlockageCheck& check, const MoverCheck& movers) {
+                            const Blockage& blockage, const MoverCheck& movers) {
   MovingMarks out;
   const Point2D at{robot.x, robot.y};
   const std::vector<Point2D> ahead = remainingPolyline(at, route);
@@ -120,7 +120,6 @@ MovingMarks findMovingMarks(const std::vector<Point2D>& marks, const Pose2D& rob
     out.at_blockage = out.at_blockage || (blockage.blocked && distance(m, blockage.at) <= movers.mover_radius);
     const bool by_path = !ahead.empty() && distanceToPolyline(m, ahead) <= movers.mover_radius;
     const double d = distance(m, at);
-    out.near_path = out.near_path || (by_path && d <= check.look_ahead + movers.mover_radius);
     // In front of the robot only: one coming from behind is not waited for.
     const bool in_front = (m.x - at.x) * forward.x + (m.y - at.y) * forward.y > 0.0;
     if (by_path && in_front && d <= nearest) {
