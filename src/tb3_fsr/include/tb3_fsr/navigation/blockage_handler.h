@@ -148,9 +148,15 @@ class BlockageHandler {
   BlockageAction recover(double time, const std::string& why, const Situation& s);
   BlockageAction stepAsideFromContact(const Situation& s);
   bool canStepAside(const Situation& s) const;
-  bool moverBlocks(const Situation& s) const;   // a mover on the path within mover_stop_distance
-  bool moverFarther(const Situation& s) const;  // one on it farther ahead: driven towards
-  bool closeAhead(const Situation& s) const;    // one close ahead to yield to (not at stale marks)
+  // The mover the robot stands for now (how the status names it, and where): one on the path within
+  // mover_stop_distance, else, unless a still obstacle blocks the path, one close ahead (not at stale marks) or
+  // one walking into the robot. None: the robot drives on.
+  struct MoverToWaitFor {
+    const char* where;
+    Point2D at;
+  };
+  std::optional<MoverToWaitFor> moverToWaitFor(const Situation& s) const;
+  bool stillBlockage(const Situation& s) const;  // the path blocked by an obstacle that does not move
   bool nearStaleMarks(const Point2D& p) const;
   Manoeuvre stepAsideMotion(const Situation& s) const;
   BlockageAction replan(const std::string& why, bool mover = false);

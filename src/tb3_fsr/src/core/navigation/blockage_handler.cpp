@@ -116,24 +116,19 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
         failed_recoveries_ = contact_steps_ = plans_round_ = 0;
         progress_mark_ = -1.0;
       }
-      const bool mover_blocks = moverBlocks(s);
-      const bool mover_farther = moverFarther(s);
-      const bool close_ahead = closeAhead(s);
-      const bool yield = (close_ahead || s.mover_approaching) && (!s.blockage.blocked || mover_farther);
-      if (mover_blocks || yield) {
+      if (const std::optional<MoverToWaitFor> mover = moverToWaitFor(s)) {
         // A mover does not avoid the robot: stopped, the robot is at least not the one running into it.
-        const char* where = mover_blocks ? "at " : close_ahead ? "close ahead at " : "coming at the robot at ";
-        blocked_at_ = mover_blocks ? s.blockage.at : close_ahead ? s.mover_ahead_at : s.mover_approaching_at;
+        blocked_at_ = mover->at;
         phase_ = Phase::kWaiting;
         since_ = time;
         waits_ = 0;
         contact_since_ = -1.0;  // a contact of an earlier wait is no time against this one
         BlockageAction a;
         a.stop = true;
-        a.reason = std::string("waiting for a moving obstacle ") + where + at(blocked_at_);
+        a.reason = std::string("waiting for a moving obstacle ") + mover->where + at(blocked_at_);
         return a;
       }
-      if (s.blockage.blocked && !mover_farther) {
+      if (stillBlockage(s)) {
         blocked_at_ = s.blockage.at;
         // A fresh plan that is blocked at once (the robot deep in an inflation) is not replanned in a loop: the
         // collision monitor keeps it safe meanwhile.
@@ -150,10 +145,10 @@ BlockageAction BlockageHandler::update(double time, const Situation& s) {
       return {};
     }
     case Phase::kWaiting:
-      // Over once no reason to wait is left: a mover that walked on beside the path, or on along it farther
-      // than mover_stop_distance, is driven on by, as when driving (waiting out its whole pass costs the time).
-      if (!s.mover_approaching && !closeAhead(s) && (!s.blockage.blocked || moverFarther(s)))
-        return replan("the way is clear again");
+      // Over once driving would neither wait nor plan round a still obstacle: a mover that walked on beside the
+      // path, or on along it farther than mover_stop_distance, is driven on by (waiting out its whole pass costs
+      // the time). Marks that stopped moving on the path are waited out, then planned round.
+      if (!moverToWaitFor(s) && !stillBlockage(s)) return replan("the way is clear again");
       if (s.blockage.blocked) blocked_at_ = s.blockage.at;
       // A mover does not walk on while the robot stands in its way: waiting for it never ends. One that walks
       // past the robot goes by of itself (a step could take the robot back into its way).
@@ -257,17 +252,18 @@ BlockageAction BlockageHandler::recover(double, const std::string& why, const Si
   return a;
 }
 
-bool BlockageHandler::moverBlocks(const Situation& s) const {
-  return s.blockage.blocked && s.moving && s.blockage.distance <= params_.mover_stop_distance;
+std::optional<BlockageHandler::MoverToWaitFor> BlockageHandler::moverToWaitFor(const Situation& s) const {
+  const bool on_path = s.blockage.blocked && s.moving;
+  if (on_path && s.blockage.distance <= params_.mover_stop_distance) return MoverToWaitFor{"at ", s.blockage.at};
+  // A still obstacle on the path is planned round, not waited for; a mover on it farther ahead is driven towards.
+  if (s.blockage.blocked && !on_path) return std::nullopt;
+  if (s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at))
+    return MoverToWaitFor{"close ahead at ", s.mover_ahead_at};
+  if (s.mover_approaching) return MoverToWaitFor{"coming at the robot at ", s.mover_approaching_at};
+  return std::nullopt;
 }
 
-bool BlockageHandler::moverFarther(const Situation& s) const {
-  return s.blockage.blocked && s.moving && s.blockage.distance > params_.mover_stop_distance;
-}
-
-bool BlockageHandler::closeAhead(const Situation& s) const {
-  return s.mover_close_ahead && !nearStaleMarks(s.mover_ahead_at);
-}
+bool BlockageHandler::stillBlockage(const Situation& s) const { return s.blockage.blocked && !s.moving; }
 
 bool BlockageHandler::nearStaleMarks(const Point2D& p) const {
   return std::any_of(stale_.begin(), stale_.end(),
